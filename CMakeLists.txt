@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.25)
+project(vakhum VERSION 0.1.0 LANGUAGES CXX)
+
+# vakhum: a toolkit for the VAKHUM lower-limb database (see README.md).
+option(VAKHUM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VAKHUM_BUILD_BENCH "Build the Google Benchmark kernels in bench/" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Strict warnings for every target of ours.
+function(vakhum_strict_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                           -Wno-sign-conversion)
+endfunction()
+
+# The example trial is compiled into the library so that `vakhum demo` runs
+# with no file to download or install.
+set(VAKHUM_EXAMPLE_PGD ${CMAKE_CURRENT_SOURCE_DIR}/data/example/vakhum_example-walking.pgd)
+set(VAKHUM_EXAMPLE_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/example_trial_text.cpp)
+add_custom_command(
+  OUTPUT ${VAKHUM_EXAMPLE_CPP}
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${VAKHUM_EXAMPLE_PGD} -DOUTPUT=${VAKHUM_EXAMPLE_CPP}
+          -DSYMBOL=example_trial_text -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${VAKHUM_EXAMPLE_PGD} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding the example PGD trial")
+
+add_library(vakhum
+  src/geometry/rotation_vector.cpp
+  src/geometry/quaternion.cpp
+  src/geometry/axis_rotation.cpp
+  src/geometry/rigid_transform.cpp
+  src/io/parse_error.cpp
+  src/io/atomic_output.cpp
+  src/io/text_scanner.cpp
+  src/io/number_format.cpp
+  src/kinematics/segment_codes.cpp
+  src/kinematics/pgd_reader.cpp
+  src/kinematics/pgd_writer.cpp
+  src/kinematics/trial.cpp
+  src/kinematics/anatomical_segment.cpp
+  src/kinematics/reference_posture.cpp
+  src/kinematics/segment_motion.cpp
+  src/kinematics/example_trial.cpp
+  src/kinematics/simulation.cpp
+  ${VAKHUM_EXAMPLE_CPP}
+)
+add_library(vakhum::vakhum ALIAS vakhum)
+target_include_directories(vakhum PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(vakhum PUBLIC Eigen3::Eigen)
+vakhum_strict_warnings(vakhum)
+
+add_executable(vakhum_cli
+  cli/main.cpp
+  cli/rotation_command.cpp
+  cli/pgd_command.cpp
+  cli/demo_command.cpp
+)
+set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
+target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)
+vakhum_strict_warnings(vakhum_cli)
+
+if(VAKHUM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VAKHUM_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,32 @@
+#pragma once
+// The vakhum command line: one file per command group, each a thin layer
+// over the library. Exit codes (also in `vakhum --help`):
+//   0 success, 1 unexpected failure, 2 bad command line,
+//   3 malformed input file, 4 input that parses but cannot be used.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace vakhum::cli {
+
+enum ExitCode : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_bad_file = 3, exit_bad_input = 4 };
+
+/// Options every command shares.
+struct Globals {
+  bool quiet = false;  ///< no progress or notes on stderr
+};
+
+/// Registers a command group; `run` is set to the chosen command's action.
+using Action = std::function<void()>;
+void add_rotation_command(CLI::App& app, const Globals& globals, Action& run);
+void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run);
+void add_demo_command(CLI::App& app, const Globals& globals, Action& run);
+
+/// A note on stderr unless --quiet.
+void note(const Globals& globals, const std::string& text);
+
+/// A progress reporter for long work: "label: 42%" on stderr, updated in place.
+std::function<void(std::size_t, std::size_t)> progress_reporter(const Globals& globals, std::string label);
+
+}  // namespace vakhum::cli

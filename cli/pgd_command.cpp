@@ -1,0 +1,225 @@
+// vakhum pgd info|pose|simulate|format: chapter VI from the command line.
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/anatomical_segment.h"
+#include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/segment_motion.h"
+#include "vakhum/kinematics/simulation.h"
+
+namespace vakhum::cli {
+namespace {
+
+nlohmann::json matrix_json(const Eigen::Matrix3d& r) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({r(i, 0), r(i, 1), r(i, 2)});
+  return rows;
+}
+
+// The landmarks of each segment, by the default rule and the overrides.
+std::map<std::string, std::vector<std::string>> landmarks_by_segment(const Trial& trial,
+                                                                     const LandmarkAssignment& overrides) {
+  std::map<std::string, std::vector<std::string>> result;
+  for (const CalRecord* cal : calibration_landmarks(trial)) {
+    result[segment_of_landmark(cal->landmark, overrides)].push_back(cal->landmark);
+  }
+  return result;
+}
+
+void print_info(const std::string& file, const LandmarkAssignment& overrides, bool json) {
+  const Trial trial = read_pgd(file);
+  const auto landmarks = landmarks_by_segment(trial, overrides);
+  std::size_t frames = 0;
+  double interval = 0.0;
+  for (const auto& segment : trial_segments(trial)) {
+    if (const DofRecord* dof = find_dof(trial, segment); dof && dof->frame_count() > frames) {
+      frames = dof->frame_count();
+      interval = dof->interval;
+    }
+  }
+  const double duration = frames > 0 ? static_cast<double>(frames - 1) * interval : 0.0;
+  const auto landmarks_of = [&](const std::string& segment) {
+    const auto it = landmarks.find(segment);
+    return it == landmarks.end() ? std::vector<std::string>{} : it->second;
+  };
+
+  if (json) {
+    nlohmann::json segments = nlohmann::json::array();
+    for (const auto& segment : trial_segments(trial)) {
+      const DofRecord* dof = find_dof(trial, segment);
+      segments.push_back({{"segment", segment},
+                          {"name", std::string(segment_name(segment))},
+                          {"has_urp", find_urp(trial, segment) != nullptr},
+                          {"frames", dof ? dof->frame_count() : 0},
+                          {"interval", dof ? dof->interval : 0.0},
+                          {"landmarks", landmarks_of(segment)}});
+    }
+    nlohmann::json out = {{"file", file},        {"frames", frames},     {"interval", interval},
+                          {"duration", duration}, {"segments", segments}, {"unassigned", landmarks_of("")}};
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  std::printf("%s\n", file.c_str());
+  std::printf("  frames %zu, sampling interval %.6g s (%.6g Hz), duration %.6g s\n", frames, interval,
+              interval > 0 ? 1.0 / interval : 0.0, duration);
+  std::printf("  %-4s %-12s %4s %7s  %s\n", "seg", "name", "URP", "frames", "landmarks (CAL)");
+  for (const auto& segment : trial_segments(trial)) {
+    const DofRecord* dof = find_dof(trial, segment);
+    std::string names;
+    for (const auto& name : landmarks_of(segment)) names += (names.empty() ? "" : " ") + name;
+    std::printf("  %-4s %-12s %4s %7zu  %s\n", segment.c_str(), std::string(segment_name(segment)).c_str(),
+                find_urp(trial, segment) ? "yes" : "no", dof ? dof->frame_count() : 0, names.c_str());
+  }
+  for (const auto& [segment, names] : landmarks) {
+    if (segment.empty() || find_dof(trial, segment) || find_urp(trial, segment)) continue;
+    std::string list;
+    for (const auto& name : names) list += " " + name;
+    std::printf("  landmarks of segment %s (no URP/DOF record):%s\n", segment.c_str(), list.c_str());
+  }
+  if (!landmarks_of("").empty()) {
+    std::string list;
+    for (const auto& name : landmarks_of("")) list += " " + name;
+    std::printf("  landmarks without a segment (use --assign LANDMARK=SEGMENT):%s\n", list.c_str());
+  }
+}
+
+std::vector<std::string> split_segments(const std::vector<std::string>& options) {
+  std::vector<std::string> result;
+  for (const auto& option : options) {
+    std::size_t begin = 0;
+    while (begin <= option.size()) {
+      const std::size_t comma = std::min(option.find(',', begin), option.size());
+      if (comma > begin) result.push_back(option.substr(begin, comma - begin));
+      begin = comma + 1;
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
+  pgd->require_subcommand(1);
+
+  struct Options {
+    std::string file;
+    std::string output;
+    std::vector<std::string> segments;
+    std::size_t frame = 0;
+    std::string landmarks = "all";
+    std::string assign;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  const auto add_assign = [o](CLI::App* command) {
+    command->add_option("--assign", o->assign,
+                        "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  };
+
+  CLI::App* info = pgd->add_subcommand(
+      "info", "Segments, frame count, sampling interval, duration and the landmarks of each segment.\n"
+              "Example: vakhum pgd info vakhum_example-walking.pgd --json");
+  info->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  info->add_flag("--json", o->json, "Machine-readable output");
+  add_assign(info);
+  info->callback([o, &run] { run = [o] { print_info(o->file, parse_landmark_assignment(o->assign), o->json); }; });
+
+  CLI::App* pose_command = pgd->add_subcommand(
+      "pose",
+      "R_n and d_n of Eq. 5 (reference posture -> frame n) of a segment at a frame, or of every frame\n"
+      "of the selected segments into a CSV (columns frame,time,segment,r11..r33,dx,dy,dz).\n"
+      "Examples: vakhum pgd pose trial.pgd --segment RTH --frame 174 --json\n"
+      "          vakhum pgd pose trial.pgd --segment RTH,LTH -o poses.csv");
+  pose_command->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  pose_command->add_option("-s,--segment", o->segments, "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all)");
+  pose_command->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(CLI::PositiveNumber);
+  pose_command->add_option("-o,--output", o->output, "CSV of every frame (when --frame is not given)");
+  pose_command->add_flag("--json", o->json,
+                 R"(With --frame: {"segment":...,"frame":...,"rotation":[[..],[..],[..]],"translation":[..]})");
+  pose_command->callback([o, &globals, &run] {
+    run = [o, &globals] {
+      const Trial trial = read_pgd(o->file);
+      std::vector<std::string> segments = split_segments(o->segments);
+      if (o->frame > 0) {
+        if (segments.size() != 1) throw CLI::ValidationError("--frame needs exactly one --segment");
+        const RigidTransform pose = segment_motion(trial, segments[0], o->frame - 1);
+        if (o->json) {
+          nlohmann::json out = {{"segment", segments[0]},
+                                {"frame", o->frame},
+                                {"rotation", matrix_json(pose.rotation)},
+                                {"translation", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}};
+          std::cout << out.dump() << '\n';
+          return;
+        }
+        const std::string sub = std::string(segment_subscript(segments[0])) + std::to_string(o->frame);
+        std::printf("segment %s (%s), frame %zu: Eq. 5, reference posture -> frame\n", segments[0].c_str(),
+                    std::string(segment_name(segments[0])).c_str(), o->frame);
+        std::printf("R_%s =\n", sub.c_str());
+        for (int i = 0; i < 3; ++i) {
+          std::printf("  % .9f % .9f % .9f\n", pose.rotation(i, 0), pose.rotation(i, 1), pose.rotation(i, 2));
+        }
+        std::printf("d_%s = % .6f % .6f % .6f mm\n", sub.c_str(), pose.translation.x(), pose.translation.y(),
+                    pose.translation.z());
+        return;
+      }
+      if (o->output.empty()) throw CLI::ValidationError("give --frame N, or -o OUT.csv for every frame");
+      if (segments.empty()) {
+        for (const auto& segment : trial_segments(trial)) {
+          if (find_dof(trial, segment) != nullptr) segments.push_back(segment);
+        }
+      }
+      write_pose_table_csv(trial, segments, o->output, progress_reporter(globals, "pgd pose"));
+      if (o->json) {
+        std::cout << nlohmann::json{{"output", o->output}, {"segments", segments}}.dump() << '\n';
+      }
+    };
+  });
+
+  CLI::App* simulate = pgd->add_subcommand(
+      "simulate",
+      "Every landmark of every segment at every frame (Eq. 1 then Eq. 4), as a CSV with the columns\n"
+      "frame,time,segment,landmark,x,y,z (mm, global frame).\n"
+      "Example: vakhum pgd simulate trial.pgd --landmarks subset -o trial_landmarks.csv");
+  simulate->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  simulate->add_option("--landmarks", o->landmarks,
+                       "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
+      ->check(CLI::IsMember({"all", "subset"}));
+  simulate->add_option("-o,--output", o->output, "Output CSV")->required();
+  simulate->add_flag("--json", o->json, "Print a summary as JSON");
+  add_assign(simulate);
+  simulate->callback([o, &globals, &run] {
+    run = [o, &globals] {
+      const Trial trial = read_pgd(o->file);
+      const auto option = o->landmarks == "subset" ? SegmentLandmarks::subset : SegmentLandmarks::all;
+      const SimulationSummary summary = write_landmark_trajectories_csv(
+          trial, option, parse_landmark_assignment(o->assign), o->output, progress_reporter(globals, "pgd simulate"));
+      for (const auto& name : summary.unmoved) note(globals, "note: landmark " + name + ": its segment has no DOF record");
+      for (const auto& name : summary.unassigned) {
+        note(globals, "note: landmark " + name + " belongs to no known segment (use --assign " + name + "=SEGMENT)");
+      }
+      if (o->json) {
+        std::cout << nlohmann::json{{"output", o->output},         {"segments", summary.segments},
+                                    {"frames", summary.frames},    {"rows", summary.rows},
+                                    {"unmoved", summary.unmoved},  {"unassigned", summary.unassigned}}
+                         .dump()
+                  << '\n';
+      } else {
+        note(globals, "wrote " + std::to_string(summary.rows) + " rows (" + std::to_string(summary.frames) +
+                          " frames, " + std::to_string(summary.segments.size()) + " segments) to " + o->output);
+      }
+    };
+  });
+
+  CLI::App* format = pgd->add_subcommand(
+      "format", "Reads a PGD file and writes it back in canonical form (every unknown record kept).\n"
+                "Example: vakhum pgd format raw.pgd -o clean.pgd");
+  format->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  format->add_option("-o,--output", o->output, "Output PGD file")->required();
+  format->callback([o, &run] { run = [o] { write_pgd(read_pgd(o->file), o->output); }; });
+}
+
+}  // namespace vakhum::cli

@@ -1,0 +1,22 @@
+#pragma once
+// Number formatting for text outputs. Fixed notation, '.' as the decimal
+// point whatever the locale.
+
+#include <string>
+
+namespace vakhum {
+
+/// Appends `value` in fixed notation with exactly `decimals` decimals
+/// (the CSV outputs: 6 decimals for mm, 9 for matrix entries).
+void append_fixed(std::string& out, double value, int decimals);
+
+/// Fixed notation with at least `min_decimals` decimals and as many more as
+/// are needed for the text to read back as exactly `value`. The canonical
+/// form of numbers in PGD and landmark files: 0.01 with min 3 -> "0.010",
+/// 1.057835 with min 6 -> "1.057835", 1/3 -> "0.3333333333333333".
+std::string format_exact(double value, int min_decimals);
+
+/// Shortest text that reads back as exactly `value` ("132.053", "-0.5").
+std::string format_shortest(double value);
+
+}  // namespace vakhum

@@ -1,0 +1,41 @@
+#pragma once
+// Line and field scanning for the text formats (PGD, landmark tables).
+// Works on a string_view of the whole file: no copies, no allocation.
+// Accepts LF, CRLF and lone CR line endings; fields are separated by runs
+// of spaces and/or tabs.
+
+#include <cstddef>
+#include <string_view>
+
+namespace vakhum {
+
+class LineScanner {
+ public:
+  explicit LineScanner(std::string_view text) : text_(text) {}
+
+  /// Sets `line` to the next line without its ending; false at the end.
+  bool next(std::string_view& line);
+  /// 1-based number of the line last returned by next().
+  std::size_t line_number() const { return line_number_; }
+
+ private:
+  std::string_view text_;
+  std::size_t position_ = 0;
+  std::size_t line_number_ = 0;
+};
+
+/// Removes leading and trailing spaces and tabs.
+std::string_view trim(std::string_view text);
+
+/// Splits at runs of spaces and tabs. Stores at most `capacity` fields in `fields` and
+/// returns how many fields the line has (which may exceed `capacity`).
+std::size_t split_fields(std::string_view line, std::string_view* fields, std::size_t capacity);
+
+/// Parses a whole token as a finite decimal number ("12", "-3.5", "1e-3",
+/// "+2.0"). False for anything else, NaN and infinities included.
+bool parse_number(std::string_view token, double& value);
+
+/// Parses a whole token as a non-negative integer.
+bool parse_count(std::string_view token, std::size_t& value);
+
+}  // namespace vakhum

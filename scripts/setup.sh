@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages vakhum needs to build and test.
+# Idempotent: when every package is already installed it does nothing.
+#   scripts/setup.sh          build and test dependencies
+#   scripts/setup.sh --bench  also the peers the benchmarks compare against
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # small fixed-size linear algebra (rotations, frames)
+  libcli11-dev           # command-line parsing of the `vakhum` CLI
+  nlohmann-json3-dev     # --json output
+  libgtest-dev libgmock-dev  # unit tests
+  python3                # CLI tests compare against small Python checks
+)
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(libbenchmark-dev python3-numpy python3-scipy)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

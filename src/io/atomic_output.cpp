@@ -1,0 +1,78 @@
+#include "vakhum/io/atomic_output.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <system_error>
+
+namespace vakhum {
+
+static std::string system_message() { return std::strerror(errno); }
+
+AtomicOutput::AtomicOutput(std::filesystem::path destination) : destination_(std::move(destination)) {
+  std::random_device random;
+  const auto suffix = std::to_string(random()) + ".tmp";
+  temporary_ = destination_;
+  temporary_ += "." + suffix;
+  file_ = std::fopen(temporary_.c_str(), "wbx");
+  if (file_ == nullptr) {
+    throw std::runtime_error(destination_.string() + ": cannot create output file: " + system_message());
+  }
+  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+}
+
+AtomicOutput::~AtomicOutput() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
+  }
+}
+
+void AtomicOutput::write(std::string_view bytes) {
+  if (file_ == nullptr) throw std::logic_error("AtomicOutput::write after commit");
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    throw std::runtime_error(destination_.string() + ": write failed: " + system_message());
+  }
+}
+
+void AtomicOutput::commit() {
+  if (file_ == nullptr) throw std::logic_error("AtomicOutput::commit called twice");
+  const bool flushed = std::fflush(file_) == 0;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  std::error_code error;
+  if (!flushed || !closed) {
+    std::filesystem::remove(temporary_, error);
+    throw std::runtime_error(destination_.string() + ": write failed: " + system_message());
+  }
+  std::filesystem::rename(temporary_, destination_, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary_, ignored);
+    throw std::runtime_error(destination_.string() + ": cannot rename output into place: " + error.message());
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes) {
+  AtomicOutput out(destination);
+  out.write(bytes);
+  out.commit();
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0) throw std::runtime_error(path.string() + ": cannot determine file size");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.seekg(0, std::ios::beg);
+  in.read(bytes.data(), size);
+  if (!in) throw std::runtime_error(path.string() + ": read failed");
+  return bytes;
+}
+
+}  // namespace vakhum

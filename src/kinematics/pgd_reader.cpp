@@ -1,0 +1,231 @@
+// PGD reader: the grammar of docs/pgd-format.md.
+#include <map>
+#include <optional>
+
+#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/io/text_scanner.h"
+#include "vakhum/kinematics/pgd.h"
+
+namespace vakhum {
+namespace {
+
+enum class Section { cal, urp, popurp, dof, other };
+
+struct Tag {
+  Section section;
+  std::string code;  // landmark or segment code
+};
+
+Tag classify(std::string_view tag) {
+  if (tag.size() > 6 && tag.substr(0, 6) == "POPURP") return {Section::popurp, std::string(tag.substr(6))};
+  if (tag.size() > 3) {
+    const auto head = tag.substr(0, 3);
+    const std::string code(tag.substr(3));
+    if (head == "CAL") return {Section::cal, code};
+    if (head == "URP") return {Section::urp, code};
+    if (head == "DOF") return {Section::dof, code};
+  }
+  return {Section::other, std::string(tag)};
+}
+
+class PgdParser {
+ public:
+  PgdParser(std::string_view text, const std::string& name) : text_(text), scanner_(text), name_(name) {}
+
+  Trial parse() {
+    Trial trial;
+    std::string_view line;
+    bool have_line = next_content_line(line);
+    while (have_line && line.front() != '!') {
+      trial.preamble.emplace_back(line);
+      have_line = next_content_line(line);
+    }
+    while (have_line) {
+      have_line = parse_record(line, trial);
+    }
+    return trial;
+  }
+
+ private:
+  // Next non-blank line, trailing blanks removed.
+  bool next_content_line(std::string_view& line) {
+    while (scanner_.next(line)) {
+      const auto trimmed = trim(line);
+      if (!trimmed.empty()) {
+        line = line.substr(0, line.find_last_not_of(" \t") + 1);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  [[noreturn]] void fail(std::size_t line, const std::string& what) const { throw ParseError(name_, line, what); }
+
+  // Reads `count` numbers from a data line of record `record_tag`.
+  void read_numbers(std::string_view line, std::size_t count, double* out, const std::string& record_tag) {
+    std::string_view fields[8];
+    const std::size_t n = split_fields(line, fields, 8);
+    if (n != count) {
+      fail(scanner_.line_number(), "record !" + record_tag + ": expected " + std::to_string(count) +
+                                       " numbers on this line, found " + std::to_string(n) + " fields");
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!parse_number(fields[i], out[i])) {
+        fail(scanner_.line_number(), "record !" + record_tag + ": field " + std::to_string(i + 1) + " '" +
+                                         std::string(fields[i]) + "' is not a finite number");
+      }
+    }
+  }
+
+  void check_duplicate(const std::string& key, std::size_t line) {
+    const auto [it, inserted] = first_line_.emplace(key, line);
+    if (!inserted) {
+      fail(line, "duplicate record !" + key + " (first defined at line " + std::to_string(it->second) + ")");
+    }
+  }
+
+  // The data line that must follow a CAL or URP header.
+  std::string_view single_data_line(const std::string& tag, std::size_t header_line, const char* expected) {
+    std::string_view data;
+    if (!next_content_line(data) || data.front() == '!') {
+      fail(header_line, "record !" + tag + ": expected a line of " + expected + " after the header");
+    }
+    return data;
+  }
+
+  // Parses the record whose header is `line`; returns whether `line` now
+  // holds the next record's header.
+  bool parse_record(std::string_view& line, Trial& trial) {
+    const std::size_t header_line = scanner_.line_number();
+    const std::string_view after_bang = line.substr(1);
+    std::size_t tag_end = 0;
+    while (tag_end < after_bang.size() && after_bang[tag_end] != ' ' && after_bang[tag_end] != '\t' &&
+           after_bang[tag_end] != ';') {
+      ++tag_end;
+    }
+    const std::string tag(after_bang.substr(0, tag_end));
+    const std::string_view rest = after_bang.substr(tag_end);
+    if (tag.empty()) fail(header_line, "expected a record tag after '!'");
+    const Tag kind = classify(tag);
+
+    switch (kind.section) {
+      case Section::cal: {
+        check_duplicate(tag, header_line);
+        CalRecord cal{kind.code, std::string(trim(rest)), {}};
+        double xyz[3];
+        read_numbers(single_data_line(tag, header_line, "3 numbers"), 3, xyz, tag);
+        cal.position = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+        trial.records.emplace_back(std::move(cal));
+        return expect_record_end(line, tag);
+      }
+      case Section::urp:
+      case Section::popurp: {
+        check_duplicate("URP" + kind.code, header_line);
+        UrpRecord urp{kind.code, std::string(trim(rest)), kind.section == Section::popurp, {}, {}};
+        double six[6];
+        read_numbers(single_data_line(tag, header_line, "6 numbers"), 6, six, tag);
+        urp.rotation_vector = Eigen::Vector3d(six[0], six[1], six[2]);
+        urp.position = Eigen::Vector3d(six[3], six[4], six[5]);
+        trial.records.emplace_back(std::move(urp));
+        return expect_record_end(line, tag);
+      }
+      case Section::dof:
+        check_duplicate(tag, header_line);
+        return parse_dof(line, rest, kind.code, tag, header_line, trial);
+      case Section::other: {
+        RawRecord raw;
+        raw.lines.emplace_back(line);
+        bool more = next_content_line(line);
+        while (more && line.front() != '!') {
+          raw.lines.emplace_back(line);
+          more = next_content_line(line);
+        }
+        trial.records.emplace_back(std::move(raw));
+        return more;
+      }
+    }
+    return false;
+  }
+
+  // After a CAL or URP data line: the next content line must start a record.
+  bool expect_record_end(std::string_view& line, const std::string& tag) {
+    if (!next_content_line(line)) return false;
+    if (line.front() != '!') {
+      fail(scanner_.line_number(), "record !" + tag + ": unexpected extra data line (expected the next '!' record)");
+    }
+    return true;
+  }
+
+  bool parse_dof(std::string_view& line, std::string_view rest, const std::string& segment, const std::string& tag,
+                 std::size_t header_line, Trial& trial) {
+    // <fields>;count; interval; t
+    std::string_view parts[4];
+    std::size_t n_parts = 0;
+    std::string_view remaining = rest;
+    while (true) {
+      const std::size_t semicolon = remaining.find(';');
+      if (n_parts == 4) fail(header_line, "record !" + tag + ": expected 3 ';'-separated fields after the tag: ;count; interval; t");
+      parts[n_parts++] = remaining.substr(0, semicolon);
+      if (semicolon == std::string_view::npos) break;
+      remaining = remaining.substr(semicolon + 1);
+    }
+    if (n_parts != 4) {
+      fail(header_line, "record !" + tag + ": expected the header '!" + tag + " <fields>;count; interval; t'");
+    }
+    DofRecord dof;
+    dof.segment = segment;
+    dof.header_fields = std::string(trim(parts[0]));
+    std::size_t count = 0;
+    if (!parse_count(trim(parts[1]), count)) {
+      fail(header_line, "record !" + tag + ": frame count '" + std::string(trim(parts[1])) +
+                            "' is not a non-negative integer");
+    }
+    if (!parse_number(trim(parts[2]), dof.interval) || dof.interval < 0.0) {
+      fail(header_line, "record !" + tag + ": sampling interval '" + std::string(trim(parts[2])) +
+                            "' is not a non-negative number");
+    }
+    if (!parse_number(trim(parts[3]), dof.third_field)) {
+      fail(header_line, "record !" + tag + ": last header field '" + std::string(trim(parts[3])) +
+                            "' is not a number");
+    }
+    // Never trust the count beyond what the file can hold: a row is at
+    // least 12 bytes ("0 0 0 0 0 0\n").
+    const std::size_t bytes_left = text_.size();
+    dof.rows.reserve(6 * std::min(count, bytes_left / 12 + 1));
+    double six[6];
+    for (std::size_t row = 0; row < count; ++row) {
+      if (!next_content_line(line) || line.front() == '!') {
+        fail(header_line, "record !" + tag + " declares " + std::to_string(count) + " frames but only " +
+                              std::to_string(row) + " rows follow (truncated DOF block)");
+      }
+      read_numbers(line, 6, six, tag);
+      dof.rows.insert(dof.rows.end(), six, six + 6);
+    }
+    trial.records.emplace_back(std::move(dof));
+    if (!next_content_line(line)) return false;
+    if (line.front() != '!') {
+      fail(scanner_.line_number(), "record !" + tag + " declares " + std::to_string(count) +
+                                       " frames but more rows follow");
+    }
+    return true;
+  }
+
+  std::string_view text_;
+  LineScanner scanner_;
+  const std::string& name_;
+  std::map<std::string, std::size_t> first_line_;
+};
+
+}  // namespace
+
+Trial parse_pgd(std::string_view text, const std::string& source_name) {
+  return PgdParser(text, source_name).parse();
+}
+
+Trial read_pgd(const std::filesystem::path& path) {
+  const std::string text = read_file(path);
+  return parse_pgd(text, path.string());
+}
+
+}  // namespace vakhum

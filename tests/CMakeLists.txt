@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(vakhum_tests
+  geometry/rotation_vector.tests.cpp
+  geometry/rigid_transform.tests.cpp
+  kinematics/pgd.tests.cpp
+  kinematics/segment_motion.tests.cpp
+  kinematics/example_trial.tests.cpp
+)
+target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
+target_compile_definitions(vakhum_tests PRIVATE
+  VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
+  VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
+vakhum_strict_warnings(vakhum_tests)
+gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
+
+# The command line, driven as a user drives it.
+add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
