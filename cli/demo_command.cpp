@@ -11,7 +11,7 @@
 
 namespace vakhum::cli {
 
-void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
+void add_demo_command(CLI::App& app, const Globals&, Action& run) {
   struct Options {
     std::string directory = "vakhum_demo";
   };
@@ -23,8 +23,8 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       "Eq. 5 at the last frame) and writes the trial and the CSV of every landmark trajectory.\n"
       "Example: vakhum demo -o /tmp/demo");
   demo->add_option("-o,--output", o->directory, "Output folder (created if needed)")->capture_default_str();
-  demo->callback([o, &globals, &run] {
-    run = [o, &globals] {
+  demo->callback([o, &run] {
+    run = [o] {
       const Trial trial = example_trial();
       std::filesystem::create_directories(o->directory);
       const std::filesystem::path folder(o->directory);
@@ -48,16 +48,19 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       const std::filesystem::path poses = folder / (stem.string() + "_poses.csv");
       const std::filesystem::path landmarks = folder / (stem.string() + "_landmarks.csv");
       std::vector<std::string> moved;
+      std::size_t pose_count = 0;
       for (const auto& segment : trial_segments(trial)) {
-        if (find_dof(trial, segment) != nullptr) moved.push_back(segment);
+        if (const DofRecord* dof = find_dof(trial, segment)) {
+          moved.push_back(segment);
+          pose_count += dof->frame_count();
+        }
       }
       write_pose_table_csv(trial, moved, poses);
       const SimulationSummary summary =
           write_landmark_trajectories_csv(trial, SegmentLandmarks::all, {}, landmarks);
       std::printf("wrote %s, %s (%zu poses) and %s (%zu landmark positions, %zu frames)\n",
                   (folder / example_trial_name).string().c_str(), poses.string().c_str(),
-                  moved.size() * summary.frames, landmarks.string().c_str(), summary.rows, summary.frames);
-      (void)globals;
+                  pose_count, landmarks.string().c_str(), summary.rows, summary.frames);
     };
   });
 }

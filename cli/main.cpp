@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
       "4 input that parses but cannot be used (missing segment or landmark, degenerate geometry).\n"
       "Run `vakhum COMMAND --help` for each command's options.");
   app.require_subcommand(1);
+  app.fallthrough();  // --quiet is accepted after the command too
   Globals globals;
   app.add_flag("-q,--quiet", globals.quiet, "No progress or notes on stderr");
   app.set_version_flag("--version", "vakhum 0.1.0");

@@ -104,6 +104,7 @@ std::vector<std::string> split_segments(const std::vector<std::string>& options)
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
   pgd->require_subcommand(1);
+  pgd->fallthrough();
 
   struct Options {
     std::string file;
@@ -148,7 +149,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
         if (segments.size() != 1) throw CLI::ValidationError("--frame needs exactly one --segment");
         const RigidTransform pose = segment_motion(trial, segments[0], o->frame - 1);
         if (o->json) {
-          nlohmann::json out = {{"segment", segments[0]},
+          nlohmann::ordered_json out = {{"segment", segments[0]},
                                 {"frame", o->frame},
                                 {"rotation", matrix_json(pose.rotation)},
                                 {"translation", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}};

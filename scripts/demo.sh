@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The main job on the embedded default: installs what is missing, builds,
+# and runs `vakhum demo` (motion simulation of the bundled example trial).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+scripts/build.sh >/dev/null
+build/vakhum demo "$@"
