@@ -7,6 +7,7 @@ add_executable(vakhum_tests
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
   kinematics/example_trial.tests.cpp
+  kinematics/segment_codes.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_tests PRIVATE
