@@ -10,11 +10,13 @@ packages=(
   libeigen3-dev          # small fixed-size linear algebra (rotations, frames)
   libcli11-dev           # command-line parsing of the `vakhum` CLI
   nlohmann-json3-dev     # --json output
+  zlib1g-dev             # gzip-compressed VRML (.wrl.gz)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
+  python3-meshio         # independent STL reader the conformance tests compare with
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libbenchmark-dev python3-numpy python3-scipy)
+  packages+=(libbenchmark-dev python3-numpy python3-scipy python3-vtk9 libmeshoptimizer-dev)
 fi
 
 missing=()
