@@ -51,6 +51,12 @@ add_library(vakhum
   src/kinematics/segment_motion.cpp
   src/kinematics/example_trial.cpp
   src/kinematics/simulation.cpp
+  src/landmarks/landmark_table.cpp
+  src/landmarks/landmark_table_reader.cpp
+  src/landmarks/landmark_table_writer.cpp
+  src/landmarks/anatomical_frame.cpp
+  src/landmarks/reframe.cpp
+  src/landmarks/reorder.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

@@ -7,6 +7,9 @@ add_executable(vakhum_tests
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
   kinematics/example_trial.tests.cpp
+  landmarks/landmark_table.tests.cpp
+  landmarks/anatomical_frame.tests.cpp
+  landmarks/reorder.tests.cpp
   kinematics/segment_codes.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)

@@ -1,0 +1,180 @@
+#include "vakhum/landmarks/landmark_table.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "guide_tables.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/landmarks/landmark_table_io.h"
+
+namespace vakhum {
+namespace {
+
+#define SKIP_WITHOUT_SEED() \
+  if (!testing::seed_available()) GTEST_SKIP() << "seed not found: " << testing::seed_file()
+
+const std::string canonical =
+    "N\tName\tB\tS\tX\tY\tZ\n"
+    "1\tIS2\t1\t1\t-88.5\t-67.6\t257.4\n"
+    "9\tMSA\t1\t0\t-78.2\t-73.2\t220.65\n"
+    "23\tRAC\t2\t2\t-168.261\t56.86219\t150.5486\n"
+    "31\tRMI\t3\t0\t0.3333333333333333\t-2e-07\t123456.789012345\n";
+
+const LandmarkRow& row_number(const LandmarkTable& table, int number) {
+  for (const LandmarkRow& row : table.rows) {
+    if (row.number == number) return row;
+  }
+  throw std::logic_error("no row N=" + std::to_string(number));
+}
+
+TEST(LandmarkTable, canonical_table_round_trips_byte_for_byte) {
+  const LandmarkTable table = parse_landmark_table(canonical, "canonical.tsv");
+  EXPECT_TRUE(table.has_status);
+  ASSERT_EQ(table.rows.size(), 4u);
+  EXPECT_EQ(table.rows[2].name, "RAC");
+  EXPECT_EQ(table.rows[2].body, 2);
+  EXPECT_EQ(table.rows[2].status, 2);
+  EXPECT_EQ(table.rows[3].position, Eigen::Vector3d(1.0 / 3.0, -2e-7, 123456.789012345));
+  EXPECT_EQ(format_landmark_table(table), canonical);
+}
+
+TEST(LandmarkTable, columns_may_come_in_any_order_and_the_writer_sorts_by_number) {
+  const LandmarkTable table =
+      parse_landmark_table("X Y Z Acr B N\r\n1 2 3 RAS 1 5\r\n\r\n4 5 6 LAS 1 2 7 8 9 RPS 1 3\r\n", "any.tsv");
+  EXPECT_FALSE(table.has_status);
+  ASSERT_EQ(table.rows.size(), 3u);
+  EXPECT_EQ(table.rows[0].number, 2);
+  EXPECT_EQ(table.rows[0].name, "LAS");
+  EXPECT_EQ(table.rows[2].position, Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(table.rows[2].status, no_status);
+  EXPECT_EQ(format_landmark_table(table),
+            "N\tName\tB\tX\tY\tZ\n2\tLAS\t1\t4\t5\t6\n3\tRPS\t1\t7\t8\t9\n5\tRAS\t1\t1\t2\t3\n");
+}
+
+TEST(LandmarkTable, printed_tables_4_6_7_8_read_with_every_row) {
+  SKIP_WITHOUT_SEED();
+  const LandmarkTable table4 = testing::printed_table(4);
+  const LandmarkTable table6 = testing::printed_table(6);
+  const LandmarkTable table7 = testing::printed_table(7);
+  const LandmarkTable table8 = testing::printed_table(8);
+  EXPECT_TRUE(table4.has_status);
+  EXPECT_FALSE(table6.has_status);
+  EXPECT_FALSE(table7.has_status);
+  EXPECT_TRUE(table8.has_status);
+  ASSERT_EQ(table4.rows.size(), 77u);
+  ASSERT_EQ(table6.rows.size(), 78u);
+  ASSERT_EQ(table7.rows.size(), 78u);
+  ASSERT_EQ(table8.rows.size(), 77u);
+  for (const LandmarkTable* table : {&table4, &table6, &table7, &table8}) {
+    for (std::size_t i = 0; i < table->rows.size(); ++i) EXPECT_EQ(table->rows[i].number, static_cast<int>(i) + 1);
+  }
+  // Rows 31 and 62 follow the header names on Table 4's first line.
+  const LandmarkRow& r31 = row_number(table4, 31);
+  EXPECT_EQ(r31.name, "RMI");
+  EXPECT_EQ(r31.body, 3);
+  EXPECT_EQ(r31.status, 0);
+  EXPECT_EQ(r31.position, Eigen::Vector3d(318.6, 5.15, 104.5));
+  EXPECT_EQ(row_number(table4, 62).name, "LLM");
+  EXPECT_EQ(row_number(table4, 23).status, 2);
+  EXPECT_EQ(row_number(table4, 77).position, Eigen::Vector3d(41.79497, 17.78458, 98.25528));
+  // Table 7: row 61 is on a line that starts with empty cells.
+  const LandmarkRow& r61 = row_number(table7, 61);
+  EXPECT_EQ(r61.name, "LMM");
+  EXPECT_EQ(r61.body, 7);
+  EXPECT_EQ(r61.position, Eigen::Vector3d(0, 7.840805, 30.49553));
+  EXPECT_EQ(row_number(table6, 78).name, "LP4");
+  EXPECT_EQ(row_number(table8, 62).position, Eigen::Vector3d(0, -7.83955, -30.4956));
+}
+
+TEST(LandmarkTable, printed_tables_written_and_read_back_keep_every_field) {
+  SKIP_WITHOUT_SEED();
+  for (int number : {4, 6, 7, 8}) {
+    const LandmarkTable printed = testing::printed_table(number);
+    const std::string text = format_landmark_table(printed);
+    const LandmarkTable back = parse_landmark_table(text, "back.tsv");
+    ASSERT_EQ(back.rows.size(), printed.rows.size());
+    EXPECT_EQ(back.has_status, printed.has_status);
+    for (std::size_t i = 0; i < back.rows.size(); ++i) {
+      EXPECT_EQ(back.rows[i].number, printed.rows[i].number);
+      EXPECT_EQ(back.rows[i].name, printed.rows[i].name);
+      EXPECT_EQ(back.rows[i].body, printed.rows[i].body);
+      EXPECT_EQ(back.rows[i].status, printed.rows[i].status);
+      EXPECT_EQ(back.rows[i].position, printed.rows[i].position);
+    }
+    EXPECT_EQ(format_landmark_table(back), text);
+  }
+}
+
+TEST(LandmarkTable, write_is_atomic_and_read_names_a_missing_file) {
+  const auto folder = std::filesystem::temp_directory_path() / "vakhum_landmark_table_test";
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  const LandmarkTable table = parse_landmark_table(canonical, "canonical.tsv");
+  write_landmark_table(table, folder / "out.tsv");
+  EXPECT_EQ(format_landmark_table(read_landmark_table(folder / "out.tsv")), canonical);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 1);
+  EXPECT_THROW(read_landmark_table(folder / "missing.tsv"), std::runtime_error);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(LandmarkTable, find_landmark_tells_own_rows_from_a_neighbours) {
+  SKIP_WITHOUT_SEED();
+  const LandmarkTable table4 = testing::printed_table(4);
+  // The shank (body 3) holds two RMI rows: 31 (its malleoli) and 34 (the
+  // thigh's epicondyles, after the status-2 rows 32 and 33).
+  EXPECT_EQ(find_landmark(table4, "RMI", 3)->number, 31);
+  EXPECT_EQ(find_landmark(table4, "RME", 3, true)->number, 32);
+  EXPECT_EQ(find_landmark(table4, "RAC", 2, true)->number, 23);
+  EXPECT_EQ(find_landmark(table4, "RAC", 2), nullptr);
+  EXPECT_EQ(find_landmark(table4, "RAC", 1)->number, 12);
+  EXPECT_EQ(table_bodies(table4), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
+}
+
+struct Malformed {
+  const char* name;
+  std::string text;
+  std::size_t line;
+  const char* message_part;
+};
+
+class MalformedLandmarkTable : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(MalformedLandmarkTable, gets_a_parse_error_with_file_line_and_expectation) {
+  const Malformed& m = GetParam();
+  try {
+    parse_landmark_table(m.text, "bad.tsv");
+    FAIL() << m.name << ": expected a ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(error.file(), "bad.tsv");
+    EXPECT_EQ(error.line(), m.line) << error.what();
+    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    LandmarkTable, MalformedLandmarkTable,
+    ::testing::Values(
+        Malformed{"empty", "\n\t\t\n", 0, "expected a header line"},
+        Malformed{"no_header", "1\tRAS\t1\t0\t0\t0\n", 1, "column N is missing"},
+        Malformed{"header_without_z", "N\tName\tB\tX\tY\n1\tRAS\t1\t0\t0\n", 1, "column Z is missing"},
+        Malformed{"no_rows", "N\tName\tB\tX\tY\tZ\n\n", 0, "no landmark rows"},
+        Malformed{"short_group", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n2\tLAS\t1\t0\t0\n", 3,
+                  "whole groups of 6 fields"},
+        Malformed{"group_on_header_line", "N\tB\tS\tAcr\tX\tY\tZ\t31\t3\t0\tRMI\t1\t2\n", 1, "whole groups of 7"},
+        Malformed{"nan", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\tnan\t0\n", 2, "'nan' is not a finite number"},
+        Malformed{"infinity", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\tinf\t0\t0\n", 2, "'inf' is not a finite number"},
+        Malformed{"text_coordinate", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t1.2.3\t0\n", 2, "column Y"},
+        Malformed{"duplicate_number", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n\n1\tLAS\t1\t0\t0\t0\n", 4,
+                  "duplicate landmark number N=1 (first at line 2)"},
+        Malformed{"duplicate_in_one_line", "N\tName\tB\tX\tY\tZ\n7\tRAS\t1\t0\t0\t0\t7\tLAS\t1\t0\t0\t0\n", 2,
+                  "duplicate landmark number N=7"},
+        Malformed{"zero_number", "N\tName\tB\tX\tY\tZ\n0\tRAS\t1\t0\t0\t0\n", 2, "column N"},
+        Malformed{"fractional_body", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1.5\t0\t0\t0\n", 2, "column B"},
+        Malformed{"bad_status", "N\tName\tB\tS\tX\tY\tZ\n1\tRAS\t1\t3\t0\t0\t0\n", 2, "status '3'"},
+        Malformed{"numeric_name", "N\tName\tB\tX\tY\tZ\n1\t12.5\t1\t0\t0\t0\n", 2, "expected a landmark acronym"},
+        Malformed{"repeated_column", "N\tName\tB\tB\tX\tY\tZ\n", 1, "header column 'B' appears twice"}),
+    [](const auto& test) { return std::string(test.param.name); });
+
+}  // namespace
+}  // namespace vakhum
