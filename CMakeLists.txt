@@ -71,6 +71,7 @@ add_executable(vakhum_cli
   cli/rotation_command.cpp
   cli/pgd_command.cpp
   cli/demo_command.cpp
+  cli/landmarks_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -21,6 +21,7 @@ struct Globals {
 using Action = std::function<void()>;
 void add_rotation_command(CLI::App& app, const Globals& globals, Action& run);
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run);
+void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run);
 
 /// A note on stderr unless --quiet.
