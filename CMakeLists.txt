@@ -38,6 +38,12 @@ add_library(vakhum
   src/geometry/quaternion.cpp
   src/geometry/axis_rotation.cpp
   src/geometry/rigid_transform.cpp
+  src/geometry/point_triangle_distance.cpp
+  src/geometry/triangle_intersection.cpp
+  src/geometry/aabb_tree.cpp
+  src/surface/mesh_topology.cpp
+  src/surface/mesh_checks.cpp
+  src/surface/mesh_distance.cpp
   src/io/parse_error.cpp
   src/io/atomic_output.cpp
   src/io/text_scanner.cpp
@@ -71,6 +77,7 @@ add_executable(vakhum_cli
   cli/rotation_command.cpp
   cli/pgd_command.cpp
   cli/demo_command.cpp
+  cli/mesh_info_command.cpp
   cli/landmarks_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)

@@ -8,8 +8,8 @@ void add_mesh_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* mesh = app.add_subcommand("mesh", "Bone surface models: STL, SURF, VRML, OBJ, PLY (guide chapter III)");
   mesh->require_subcommand(1);
   mesh->fallthrough();
-  (void)globals;
-  (void)run;
+  add_mesh_info_command(*mesh, globals, run);
+  add_mesh_distance_command(*mesh, globals, run);
 }
 
 }  // namespace vakhum::cli

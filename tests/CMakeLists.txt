@@ -4,6 +4,11 @@ include(GoogleTest)
 add_executable(vakhum_tests
   geometry/rotation_vector.tests.cpp
   geometry/rigid_transform.tests.cpp
+  geometry/point_triangle_distance.tests.cpp
+  geometry/triangle_intersection.tests.cpp
+  geometry/aabb_tree.tests.cpp
+  surface/mesh_checks.tests.cpp
+  surface/mesh_distance.tests.cpp
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
   kinematics/example_trial.tests.cpp

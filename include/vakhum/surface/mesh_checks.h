@@ -40,8 +40,8 @@ struct MeshReport {
   std::size_t component_count = 0;
   std::size_t boundary_edge_count = 0;      ///< edges of exactly one facet
   std::size_t non_manifold_edge_count = 0;  ///< edges of more than two facets
-  /// Vertices whose facets form more than one fan through shared edges (two
-  /// cones touching at their tips), counted on manifold edges only.
+  /// Vertices whose facets form more than one fan, facets of a fan being
+  /// joined through edges at the vertex (two cones touching at their tips).
   std::size_t non_manifold_vertex_count = 0;
   std::size_t degenerate_triangle_count = 0;  ///< see MeshCheckOptions::degenerate_ratio
   std::size_t duplicate_triangle_count = 0;   ///< facets with the same three vertices as an earlier one
@@ -71,8 +71,8 @@ struct MeshReport {
 
 /// Measures and checks a mesh. O(F log F): edges by sorting, self-
 /// intersections through an AabbTree (candidate pairs whose boxes overlap).
-/// Throws InputError (io/parse_error.h) if a facet refers to a vertex out
-/// of range.
+/// Throws std::invalid_argument (check_tri_mesh, tri_mesh.h) if a facet
+/// refers to a vertex out of range or a coordinate is not finite.
 MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options = {});
 
 }  // namespace vakhum

@@ -32,7 +32,7 @@ namespace vakhum {
 struct DistanceOptions {
   /// Area samples per surface (about: each facet gets at least one, and n_i
   /// is rounded). Used when spacing is 0.
-  std::size_t samples = 1000000;
+  std::size_t samples = 800000;
   /// If > 0: one sample per spacing^2 mm^2 of area, instead of `samples`.
   double spacing = 0.0;
   /// Worker threads over the samples; 0: std::thread::hardware_concurrency.
@@ -61,8 +61,9 @@ struct SurfaceDistance {
 };
 
 /// Distances between two surfaces, both directions. Throws InputError
-/// (io/parse_error.h) if either mesh has no area or a facet refers to a
-/// vertex out of range.
+/// (io/parse_error.h) if either mesh has no area, std::invalid_argument
+/// (check_tri_mesh, tri_mesh.h) if a facet refers to a vertex out of range
+/// or a coordinate is not finite.
 SurfaceDistance surface_distance(const TriMesh& a, const TriMesh& b, const DistanceOptions& options = {});
 
 /// One direction only: the samples of `from` against the surface `to`.

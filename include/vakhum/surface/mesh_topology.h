@@ -11,11 +11,6 @@
 
 namespace vakhum {
 
-/// Throws InputError (io/parse_error.h) naming the first facet that refers
-/// to a vertex out of range: "triangle 12: corner 2 is vertex 99, the mesh
-/// has 50 vertices".
-void require_valid_indices(const TriMesh& mesh);
-
 /// The undirected edges of a mesh, each with the facets that use it.
 /// Built by sorting the 3 #F directed edges: O(F log F).
 struct MeshEdges {
@@ -33,7 +28,7 @@ struct MeshEdges {
 };
 
 /// The edges of `mesh`. A facet corner pair with equal indices (a facet that
-/// repeats a vertex) makes no edge. Indices must be valid.
+/// repeats a vertex) makes no edge. Indices must be valid (check_tri_mesh).
 MeshEdges mesh_edges(const TriMesh& mesh);
 
 struct MeshComponents {
@@ -42,12 +37,12 @@ struct MeshComponents {
 };
 
 /// Facets connected through shared vertices (union-find over vertices).
-/// Indices must be valid.
+/// Indices must be valid (check_tri_mesh).
 MeshComponents connected_components(const TriMesh& mesh);
 
 /// The number of vertices whose facets form more than one fan, a fan being
 /// the facets around the vertex that are joined through edges containing it
-/// (two cones tip to tip share a vertex, not an edge). Indices must be valid.
+/// (two cones tip to tip share a vertex, not an edge). Indices must be valid (check_tri_mesh).
 std::size_t non_manifold_vertex_count(const TriMesh& mesh, const MeshEdges& edges);
 
 }  // namespace vakhum

@@ -1,0 +1,118 @@
+// check_mesh: measures (guide chapter III, bone surface models) and the
+// defects a solid's boundary must not have. Volume by the divergence
+// theorem (the signed volumes of the tetrahedra from a fixed point to each
+// facet); self-intersections as candidate pairs from an AabbTree, each
+// tested exactly with Möller's triangle-triangle test (triangle_
+// intersection.h).
+#include "vakhum/surface/mesh_checks.h"
+
+#include <algorithm>
+
+#include "vakhum/geometry/aabb_tree.h"
+#include "vakhum/geometry/triangle_intersection.h"
+#include "vakhum/surface/mesh_topology.h"
+
+namespace vakhum {
+namespace {
+
+bool is_degenerate(const TriMesh& mesh, const std::array<std::uint32_t, 3>& t, double ratio) {
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return true;
+  const Eigen::Vector3d& a = mesh.vertices[t[0]];
+  const Eigen::Vector3d& b = mesh.vertices[t[1]];
+  const Eigen::Vector3d& c = mesh.vertices[t[2]];
+  const double longest2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  // |(b - a) x (c - a)| = 2 area = height * longest edge.
+  return (b - a).cross(c - a).norm() <= ratio * longest2;
+}
+
+std::size_t duplicate_count(const TriMesh& mesh) {
+  std::vector<std::array<std::uint32_t, 3>> sorted = mesh.triangles;
+  for (auto& t : sorted) std::sort(t.begin(), t.end());
+  std::sort(sorted.begin(), sorted.end());
+  return static_cast<std::size_t>(sorted.size() - static_cast<std::size_t>(std::distance(
+                                                      sorted.begin(), std::unique(sorted.begin(), sorted.end()))));
+}
+
+// Facets i and j, neither degenerate nor sharing an edge, meet.
+bool facets_intersect(const TriMesh& mesh, const std::array<std::uint32_t, 3>& ti,
+                      const std::array<std::uint32_t, 3>& tj) {
+  const auto& v = mesh.vertices;
+  for (int k = 0; k < 3; ++k) {
+    for (int m = 0; m < 3; ++m) {
+      if (ti[k] != tj[m]) continue;
+      // One shared corner p = ti[k] = tj[m]: the other two corners of each.
+      return triangles_sharing_corner_intersect(v[ti[k]], v[ti[(k + 1) % 3]], v[ti[(k + 2) % 3]],
+                                                v[tj[(m + 1) % 3]], v[tj[(m + 2) % 3]]);
+    }
+  }
+  return triangles_intersect(v[ti[0]], v[ti[1]], v[ti[2]], v[tj[0]], v[tj[1]], v[tj[2]]);
+}
+
+std::size_t shared_corner_count(const std::array<std::uint32_t, 3>& a, const std::array<std::uint32_t, 3>& b) {
+  std::size_t shared = 0;
+  for (const std::uint32_t x : a) shared += static_cast<std::size_t>(std::count(b.begin(), b.end(), x));
+  return shared;
+}
+
+}  // namespace
+
+MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
+  check_tri_mesh(mesh, "check_mesh");
+  MeshReport report;
+  report.vertex_count = mesh.vertices.size();
+  report.triangle_count = mesh.triangles.size();
+
+  // 1. Box, unused vertices.
+  for (const Eigen::Vector3d& p : mesh.vertices) report.bounding_box.extend(p);
+  std::vector<bool> used(mesh.vertices.size(), false);
+  for (const auto& t : mesh.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
+  report.unused_vertex_count = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
+
+  // 2. Area, volume (about the box centre), degenerate facets.
+  const Eigen::Vector3d origin =
+      mesh.vertices.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(report.bounding_box.center());
+  std::vector<bool> degenerate(mesh.triangles.size(), false);
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
+    const Eigen::Vector3d a = mesh.vertices[t[0]] - origin;
+    const Eigen::Vector3d b = mesh.vertices[t[1]] - origin;
+    const Eigen::Vector3d c = mesh.vertices[t[2]] - origin;
+    report.area += 0.5 * (b - a).cross(c - a).norm();
+    report.signed_volume += a.dot(b.cross(c)) / 6.0;
+    degenerate[i] = is_degenerate(mesh, t, options.degenerate_ratio);
+  }
+  report.degenerate_triangle_count = static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
+  report.duplicate_triangle_count = duplicate_count(mesh);
+
+  // 3. Edges: boundary, non-manifold, orientation; vertex fans; components.
+  const MeshEdges edges = mesh_edges(mesh);
+  for (const MeshEdges::Edge& edge : edges.edges) {
+    if (edge.count == 1) ++report.boundary_edge_count;
+    if (edge.count > 2) ++report.non_manifold_edge_count;
+    if (edge.count == 2 && edges.uses[edge.first].forward == edges.uses[edge.first + 1].forward) {
+      ++report.misoriented_edge_count;
+    }
+  }
+  report.non_manifold_vertex_count = non_manifold_vertex_count(mesh, edges);
+  report.component_count = connected_components(mesh).count;
+
+  // 4. Self-intersections: candidate pairs whose boxes overlap, then the
+  // exact test; neighbours through an edge and degenerate facets are skipped.
+  const AabbTree tree(mesh.vertices, mesh.triangles);
+  tree.for_each_overlapping_pair([&](std::uint32_t i, std::uint32_t j) {
+    if (degenerate[i] || degenerate[j]) return true;
+    const auto& ti = mesh.triangles[i];
+    const auto& tj = mesh.triangles[j];
+    if (shared_corner_count(ti, tj) >= 2) return true;
+    if (!facets_intersect(mesh, ti, tj)) return true;
+    ++report.self_intersection_count;
+    if (options.max_self_intersections > 0 && report.self_intersection_count >= options.max_self_intersections) {
+      report.self_intersections_capped = true;
+      return false;
+    }
+    return true;
+  });
+  return report;
+}
+
+}  // namespace vakhum
