@@ -15,6 +15,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Strict warnings for every target of ours.
 function(vakhum_strict_warnings target)
@@ -63,13 +64,21 @@ add_library(vakhum
   src/landmarks/anatomical_frame.cpp
   src/landmarks/reframe.cpp
   src/landmarks/reorder.cpp
+  src/surface/surf_reader.cpp
+  src/surface/surf_writer.cpp
+  src/surface/triangulate_polygon.cpp
+  src/surface/vrml_lexer.cpp
+  src/surface/vrml_scene.cpp
+  src/surface/vrml_primitives.cpp
+  src/surface/vrml_reader.cpp
+  src/surface/vrml_writer.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
 target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(vakhum PUBLIC Eigen3::Eigen)
+target_link_libraries(vakhum PUBLIC Eigen3::Eigen ZLIB::ZLIB)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli

@@ -16,6 +16,8 @@ add_executable(vakhum_tests
   landmarks/anatomical_frame.tests.cpp
   landmarks/reorder.tests.cpp
   kinematics/segment_codes.tests.cpp
+  surface/surf.tests.cpp
+  surface/vrml.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_tests PRIVATE
@@ -23,6 +25,17 @@ target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
 vakhum_strict_warnings(vakhum_tests)
 gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
+
+# Files from other projects (../shared/reference, see its SOURCES.md); the
+# tests skip themselves when it is absent.
+add_executable(vakhum_conformance_tests
+  conformance/surf_vrml_conformance.tests.cpp
+)
+target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
+target_compile_definitions(vakhum_conformance_tests PRIVATE
+  VAKHUM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
+vakhum_strict_warnings(vakhum_conformance_tests)
+gtest_discover_tests(vakhum_conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
 
 # The command line, driven as a user drives it.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>

@@ -1,0 +1,40 @@
+#pragma once
+// A fresh directory under the system's temporary directory, removed with
+// everything in it when the test ends.
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <string_view>
+
+#include "vakhum/io/atomic_output.h"
+
+namespace vakhum {
+
+class ScratchDirectory {
+ public:
+  ScratchDirectory() {
+    std::random_device random;
+    path_ = std::filesystem::temp_directory_path() / ("vakhum-test-" + std::to_string(random()) + std::to_string(random()));
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+  /// Writes `bytes` to the file `name` in the directory; returns its path.
+  std::filesystem::path write(const std::string& name, std::string_view bytes) const {
+    write_file_atomically(path_ / name, bytes);
+    return path_ / name;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace vakhum
