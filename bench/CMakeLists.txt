@@ -1,0 +1,12 @@
+# Google Benchmark kernels of the PGD kinematics (issue "Speed").
+# Built only with -DVAKHUM_BUILD_BENCH=ON; see bench/README.md.
+find_package(benchmark REQUIRED)
+
+add_executable(vakhum_bench pgd_kernels.cpp ct_kernels.cpp mesh_distance_bench.cpp stl_bench.cpp)
+target_link_libraries(vakhum_bench PRIVATE vakhum::vakhum benchmark::benchmark)
+vakhum_strict_warnings(vakhum_bench)
+
+# One timed STL read or write with its peak RSS, for bench/stl_bench.py.
+add_executable(stl_read_bench stl_read_bench.cpp)
+target_link_libraries(stl_read_bench PRIVATE vakhum::vakhum)
+vakhum_strict_warnings(stl_read_bench)
