@@ -30,6 +30,7 @@ gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
 # tests skip themselves when it is absent.
 add_executable(vakhum_conformance_tests
   conformance/surf_vrml_conformance.tests.cpp
+  conformance/mesh_checks_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
