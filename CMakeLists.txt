@@ -64,6 +64,12 @@ add_library(vakhum
   src/landmarks/anatomical_frame.cpp
   src/landmarks/reframe.cpp
   src/landmarks/reorder.cpp
+  src/surface/tri_mesh.cpp
+  src/surface/stl_reader.cpp
+  src/surface/stl_writer.cpp
+  src/surface/obj.cpp
+  src/surface/ply.cpp
+  src/surface/mesh_io.cpp
   src/surface/surf_reader.cpp
   src/surface/surf_writer.cpp
   src/surface/triangulate_polygon.cpp

@@ -18,6 +18,9 @@ add_executable(vakhum_tests
   kinematics/segment_codes.tests.cpp
   surface/surf.tests.cpp
   surface/vrml.tests.cpp
+  surface/stl.tests.cpp
+  surface/obj_ply.tests.cpp
+  surface/mesh_io.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_tests PRIVATE
@@ -30,6 +33,7 @@ gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
 # tests skip themselves when it is absent.
 add_executable(vakhum_conformance_tests
   conformance/surf_vrml_conformance.tests.cpp
+  conformance/stl_conformance.tests.cpp
   conformance/mesh_checks_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)

@@ -35,4 +35,11 @@ struct TriMesh {
   std::string amira_parameters;
 };
 
+/// Throws std::invalid_argument, the message beginning with `context` (the
+/// output's name), if a triangle corner is not an index into `vertices`, a
+/// coordinate is NaN or infinite, or `triangle_patch` is neither empty nor
+/// one index into `patches` per triangle. Every writer calls it before it
+/// creates its output, so that a bad mesh writes nothing.
+void check_tri_mesh(const TriMesh& mesh, const std::string& context);
+
 }  // namespace vakhum

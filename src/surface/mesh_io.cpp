@@ -1,0 +1,96 @@
+// Format dispatch for the surface readers and writers (guide chapter III:
+// STL, SURF, VRML; also OBJ and PLY).
+//
+// An existing file's content decides first, because extensions lie (a .stl
+// that is a VRML export, a .wrl that is gzip-compressed): gzip magic or
+// "#VRML" -> VRML, "# HyperSurface" -> SURF, "ply" -> PLY, the binary STL
+// size rule or a first word "solid" -> STL. OBJ has no signature: it is
+// taken from the extension only.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "vakhum/io/byte_order.h"
+#include "vakhum/surface/mesh_io.h"
+#include "vakhum/surface/obj.h"
+#include "vakhum/surface/ply.h"
+#include "vakhum/surface/stl.h"
+#include "vakhum/surface/surf.h"
+#include "vakhum/surface/vrml.h"
+
+namespace vakhum {
+namespace {
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
+
+// The first bytes of the file, or nothing if it cannot be read (the reader
+// then reports the reason).
+std::string head_of(const std::filesystem::path& path, std::size_t bytes) {
+  std::string head(bytes, '\0');
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return {};
+  head.resize(std::fread(head.data(), 1, bytes, file));
+  std::fclose(file);
+  return head;
+}
+
+}  // namespace
+
+MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
+  const std::string extension = lower(path.extension().string());
+  if (extension == ".stl") return MeshFormat::stl;
+  if (extension == ".surf") return MeshFormat::surf;
+  if (extension == ".wrl" || extension == ".vrml") return MeshFormat::vrml;
+  if (extension == ".gz" && lower(path.stem().extension().string()) == ".wrl") return MeshFormat::vrml;
+  if (extension == ".obj") return MeshFormat::obj;
+  if (extension == ".ply") return MeshFormat::ply;
+  throw std::invalid_argument(path.string() + ": unknown surface format '" + extension +
+                              "': expected .stl, .surf, .wrl, .wrl.gz, .obj or .ply");
+}
+
+MeshFormat detect_mesh_format(const std::filesystem::path& path) {
+  const std::string head = head_of(path, 84);
+  if (starts_with(head, "\x1f\x8b") || starts_with(head, "#VRML")) return MeshFormat::vrml;
+  if (starts_with(head, "# HyperSurface")) return MeshFormat::surf;
+  if (starts_with(head, "ply\n") || starts_with(head, "ply\r\n")) return MeshFormat::ply;
+  std::error_code error;
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && head.size() == 84) {  // the binary STL size rule (stl_reader.cpp)
+    const std::uint64_t binary_size = 84 + std::uint64_t{load_le32(reinterpret_cast<const unsigned char*>(head.data()) + 80)} * 50;
+    if (size >= binary_size && size - binary_size < 50) return MeshFormat::stl;
+  }
+  const std::size_t word = head.find_first_not_of(" \t\r\n");
+  if (word != std::string::npos && lower(head.substr(word, 5)) == "solid") return MeshFormat::stl;
+  return mesh_format_from_extension(path);
+}
+
+TriMesh read_mesh(const std::filesystem::path& path) {
+  switch (detect_mesh_format(path)) {
+    case MeshFormat::stl: return read_stl(path);
+    case MeshFormat::surf: return read_surf(path);
+    case MeshFormat::vrml: return read_vrml(path);
+    case MeshFormat::obj: return read_obj(path);
+    case MeshFormat::ply: return read_ply(path);
+  }
+  throw std::logic_error("read_mesh: unhandled format");
+}
+
+void write_mesh(const TriMesh& mesh, const std::filesystem::path& path, const MeshWriteOptions& options) {
+  switch (mesh_format_from_extension(path)) {
+    case MeshFormat::stl: return write_stl(mesh, path, options.ascii ? StlEncoding::ascii : StlEncoding::binary);
+    case MeshFormat::surf: return write_surf(mesh, path, options.ascii ? SurfEncoding::ascii : SurfEncoding::binary);
+    case MeshFormat::vrml: return write_vrml(mesh, path);
+    case MeshFormat::obj: return write_obj(mesh, path);
+    case MeshFormat::ply: return write_ply(mesh, path, options.ascii ? PlyEncoding::ascii : PlyEncoding::binary_little_endian);
+  }
+  throw std::logic_error("write_mesh: unhandled format");
+}
+
+}  // namespace vakhum

@@ -1,0 +1,204 @@
+#include "vakhum/surface/stl.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstring>
+
+#include "scratch_directory.h"
+#include "vakhum/io/byte_order.h"
+#include "vakhum/io/parse_error.h"
+
+namespace vakhum {
+namespace {
+
+// A tetrahedron, outward winding, float32-exact corners. Its vertices are
+// numbered in the order the facets first use them, as a welding reader
+// numbers them, so that a read-back mesh compares equal as a whole.
+TriMesh tetrahedron() {
+  TriMesh mesh;
+  mesh.vertices = {{0, 0, 0}, {0, 0.1f, 0}, {1.5, 0, 0}, {0, 0, 2.75}};
+  mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {2, 1, 3}};
+  return mesh;
+}
+
+// A binary STL by hand: `header` (padded to 80 bytes), facets of 9 floats,
+// the count field `count` (the true count when negative), `trailing` bytes.
+std::string binary_stl(const std::string& header, const std::vector<std::array<float, 9>>& facets,
+                       long long count = -1, std::size_t trailing = 0) {
+  std::string bytes(84, '\0');
+  std::memcpy(bytes.data(), header.data(), std::min<std::size_t>(header.size(), 80));
+  store_le32(reinterpret_cast<unsigned char*>(bytes.data()) + 80,
+             static_cast<std::uint32_t>(count < 0 ? static_cast<long long>(facets.size()) : count));
+  for (const auto& facet : facets) {
+    unsigned char record[50] = {};
+    for (std::size_t k = 0; k < 9; ++k) store_le_float(record + 12 + 4 * k, facet[k]);
+    bytes.append(reinterpret_cast<const char*>(record), 50);
+  }
+  bytes.append(trailing, '\n');
+  return bytes;
+}
+
+const std::vector<std::array<float, 9>> two_facets = {{0, 0, 0, 1, 0, 0, 0, 1, 0}, {1, 0, 0, 1, 1, 0, 0, 1, 0}};
+
+TEST(Stl, binary_round_trip_is_bit_identical_and_keeps_facet_order) {
+  const ScratchDirectory dir;
+  const TriMesh mesh = tetrahedron();
+  write_stl(mesh, dir / "t.stl");
+  const TriMesh back = read_stl(dir / "t.stl");
+  EXPECT_EQ(back.vertices, mesh.vertices);
+  EXPECT_EQ(back.triangles, mesh.triangles);
+  EXPECT_TRUE(back.patches.empty());
+  EXPECT_EQ(std::filesystem::file_size(dir / "t.stl"), 84u + 50u * 4u);
+}
+
+TEST(Stl, ascii_round_trip_gives_back_every_double_and_float) {
+  const ScratchDirectory dir;
+  TriMesh mesh = tetrahedron();
+  mesh.vertices[1] = {1.0 / 3.0, -2e-7, 123456.789012345};  // not float32-exact
+  mesh.vertices[2] = {double(0.1f), 1e-300, -0.0};
+  write_stl(mesh, dir / "t.stl", StlEncoding::ascii);
+  const TriMesh back = read_stl(dir / "t.stl");
+  EXPECT_EQ(back.vertices, mesh.vertices);
+  EXPECT_EQ(back.triangles, mesh.triangles);
+  ASSERT_EQ(back.patches.size(), 1u);
+  EXPECT_EQ(back.triangle_patch, (std::vector<std::uint32_t>{0, 0, 0, 0}));
+}
+
+TEST(Stl, ascii_writes_one_solid_per_run_of_a_patch_and_reads_them_back) {
+  const ScratchDirectory dir;
+  TriMesh mesh = tetrahedron();
+  mesh.patches = {MeshPatch{"femur", "", "", 0}, MeshPatch{"月球", "", "", 0}};
+  mesh.triangle_patch = {0, 1, 1, 0};
+  write_stl(mesh, dir / "t.stl", StlEncoding::ascii);
+  const TriMesh back = read_stl(dir / "t.stl");
+  EXPECT_EQ(back.triangles, mesh.triangles);
+  ASSERT_EQ(back.patches.size(), 3u);  // femur, 月球, femur again: the order is kept
+  EXPECT_EQ(back.patches[0].name, "femur");
+  EXPECT_EQ(back.patches[1].name, "月球");
+  EXPECT_EQ(back.patches[2].name, "femur");
+  EXPECT_EQ(back.triangle_patch, (std::vector<std::uint32_t>{0, 1, 1, 2}));
+}
+
+TEST(Stl, binary_normals_are_unit_from_the_winding_and_zero_for_a_degenerate_facet) {
+  const ScratchDirectory dir;
+  TriMesh mesh = tetrahedron();
+  mesh.triangles.push_back({1, 1, 2});
+  write_stl(mesh, dir / "t.stl");
+  const std::string bytes = read_file(dir / "t.stl");
+  EXPECT_NE(bytes.substr(0, 5), "solid");  // a naive reader would take it for ASCII
+  const auto normal = [&](std::size_t facet) {
+    const auto* p = reinterpret_cast<const unsigned char*>(bytes.data()) + 84 + 50 * facet;
+    return Eigen::Vector3d(load_le_float(p), load_le_float(p + 4), load_le_float(p + 8));
+  };
+  EXPECT_EQ(normal(0), Eigen::Vector3d(0, 0, -1));  // the base, under the apex at z = 2.75
+  EXPECT_EQ(normal(1), Eigen::Vector3d(0, -1, 0));
+  EXPECT_NEAR(normal(3).norm(), 1.0, 1e-6);
+  EXPECT_GT(normal(3).dot(Eigen::Vector3d(1, 1, 1)), 0.0);  // outward
+  EXPECT_EQ(normal(4), Eigen::Vector3d::Zero());
+}
+
+TEST(Stl, vertices_are_welded_by_exact_position_with_minus_zero_as_zero) {
+  const ScratchDirectory dir;
+  const auto path = dir.write("w.stl", binary_stl("weld", {{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                           {-0.0f, 0, 0, 0, 1, 0, 1, 0, 1e-7f}}));
+  const TriMesh mesh = read_stl(path);
+  ASSERT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {0, 2, 3}}));
+  EXPECT_EQ(mesh.vertices[3], Eigen::Vector3d(1, 0, double(1e-7f)));
+}
+
+TEST(Stl, binary_is_told_by_its_size_even_when_the_header_begins_with_solid) {
+  const ScratchDirectory dir;
+  const TriMesh mesh = read_stl(dir.write("s.stl", binary_stl("solid looks like ASCII", two_facets)));
+  EXPECT_EQ(mesh.triangles.size(), 2u);
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+  // Up to 49 trailing bytes (a newline, padding) are accepted.
+  EXPECT_EQ(read_stl(dir.write("t.stl", binary_stl("solid x", two_facets, -1, 1))).triangles.size(), 2u);
+  EXPECT_EQ(read_stl(dir.write("u.stl", binary_stl("", two_facets, -1, 49))).triangles.size(), 2u);
+  EXPECT_EQ(read_stl(dir.write("e.stl", binary_stl("", {}))).triangles.size(), 0u);
+}
+
+TEST(Stl, ascii_takes_mixed_case_crlf_several_solids_and_utf8_names) {
+  const ScratchDirectory dir;
+  const std::string text =
+      "  solid 月球 moon\r\n"
+      "facet normal 0 0 1\r\n outer loop\r\n  vertex 0 0 0\r\n  vertex 1 0 0\r\n  vertex 0 1 0\r\n endloop\r\nendfacet\r\n"
+      "endsolid 月球\r\n"
+      "SOLID Second\n"
+      "FACET NORMAL nan nan nan\n OUTER LOOP\n VERTEX 1 0 0\n VERTEX +1.0e0 1 0\n VERTEX 0 1 0\n ENDLOOP\n ENDFACET\n"
+      "ENDSOLID";
+  const TriMesh mesh = read_stl(dir.write("a.stl", text));
+  ASSERT_EQ(mesh.patches.size(), 2u);
+  EXPECT_EQ(mesh.patches[0].name, "月球 moon");
+  EXPECT_EQ(mesh.patches[1].name, "Second");
+  EXPECT_EQ(mesh.vertices.size(), 4u);
+  EXPECT_EQ(mesh.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {1, 3, 2}}));
+  EXPECT_EQ(mesh.triangle_patch, (std::vector<std::uint32_t>{0, 1}));
+}
+
+TEST(Stl, a_failed_write_leaves_nothing_behind) {
+  const ScratchDirectory dir;
+  TriMesh mesh = tetrahedron();
+  mesh.triangles.push_back({0, 1, 4});
+  EXPECT_THROW(write_stl(mesh, dir / "bad.stl"), std::invalid_argument);
+  EXPECT_THROW(write_stl(mesh, dir / "bad.stl", StlEncoding::ascii), std::invalid_argument);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / ""), {}), 0);
+  EXPECT_THROW(read_stl(dir / "missing.stl"), std::runtime_error);
+}
+
+struct Malformed {
+  const char* name;
+  std::string bytes;
+  std::size_t line;  // 0 for binary and whole-file errors
+  const char* message_part;
+};
+
+class MalformedStl : public ::testing::TestWithParam<Malformed> {};
+
+TEST_P(MalformedStl, gets_an_error_with_file_place_and_expectation) {
+  const Malformed& m = GetParam();
+  const ScratchDirectory dir;
+  const auto path = dir.write("bad.stl", m.bytes);
+  try {
+    read_stl(path);
+    FAIL() << m.name << ": expected a ParseError";
+  } catch (const ParseError& error) {
+    EXPECT_EQ(error.file(), path.string());
+    EXPECT_EQ(error.line(), m.line) << error.what();
+    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
+  }
+}
+
+const std::string one_facet =
+    "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+
+INSTANTIATE_TEST_SUITE_P(
+    Stl, MalformedStl,
+    ::testing::Values(
+        Malformed{"empty_file", "", 0, "empty file"},
+        Malformed{"count_claims_more_facets", binary_stl("header", two_facets, 3), 0,
+                  "byte 80: as a binary STL, the count field at byte 80 says 3 facets, which need 234 bytes, but the file has 184"},
+        Malformed{"count_claims_billions", binary_stl("header", two_facets, 4000000000LL), 0, "says 4000000000 facets"},
+        Malformed{"too_short", "abc", 0, "too short for a binary STL"},
+        Malformed{"truncated_binary_with_solid_header", binary_stl("solid x\n", two_facets, 5), 2,
+                  "read as ASCII because it begins with 'solid'; as a binary STL, the count field"},
+        Malformed{"nan_in_binary", binary_stl("h", {{0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0}}), 0,
+                  "byte 124: facet 1, corner 3: coordinate is NaN or infinite"},
+        Malformed{"infinity_in_binary", binary_stl("h", {two_facets[0], {0, 0, 0, 1, 0, HUGE_VALF, 0, 0, 0}}), 0,
+                  "byte 166: facet 2, corner 2"},
+        Malformed{"infinity_in_ascii", one_facet + "facet normal 0 0 1\nouter loop\nvertex inf 0 0\n", 11,
+                  "vertex coordinate 'inf' is not a finite number"},
+        Malformed{"nan_in_ascii", "solid\nfacet normal 0 0 1 outer loop vertex 0 NaN 0", 2, "'NaN' is not a finite number"},
+        Malformed{"truncated_ascii_facet", one_facet + "facet normal 0 0 1\nouter loop\nvertex 1 2 3\nvertex 1 2", 12,
+                  "expected a vertex coordinate, found the end of the file"},
+        Malformed{"missing_endsolid", one_facet, 9, "expected 'facet' or 'endsolid', found the end of the file"},
+        Malformed{"four_corners", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n", 7,
+                  "expected 'endloop', found 'vertex'"},
+        Malformed{"not_a_number", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0x1 0\n", 4, "'0x1' is not a finite number"},
+        Malformed{"text_after_endsolid", one_facet + "endsolid t\ngarbage\n", 10, "expected 'solid' or the end of the file, found 'garbage'"}),
+    [](const auto& test) { return std::string(test.param.name); });
+
+}  // namespace
+}  // namespace vakhum
