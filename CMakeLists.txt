@@ -16,6 +16,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(GDCM REQUIRED)  # DICOM CT datasets (guide chapter II)
+find_package(PNG REQUIRED)   # CT slice images
 
 # Strict warnings for every target of ours.
 function(vakhum_strict_warnings target)
@@ -78,6 +80,26 @@ add_library(vakhum
   src/surface/vrml_primitives.cpp
   src/surface/vrml_reader.cpp
   src/surface/vrml_writer.cpp
+  src/imaging/volume.cpp
+  src/imaging/dicom_header.cpp
+  src/imaging/dicom_scan.cpp
+  src/imaging/ct_dataset.cpp
+  src/imaging/dicom_pixels.cpp
+  src/imaging/parallel_for.cpp
+  src/imaging/volume_stacking.cpp
+  src/imaging/volume_sampler.cpp
+  src/imaging/volume_resampling.cpp
+  src/imaging/reslice.cpp
+  src/imaging/window_level.cpp
+  src/imaging/png_writer.cpp
+  src/imaging/gzip_codec.cpp
+  src/imaging/nrrd_reader.cpp
+  src/imaging/nrrd_writer.cpp
+  src/imaging/nifti_reader.cpp
+  src/imaging/nifti_writer.cpp
+  src/imaging/slice_overlay.cpp
+  src/imaging/contour_output.cpp
+  src/surface/plane_section.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -85,6 +107,7 @@ target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen ZLIB::ZLIB)
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli
@@ -94,6 +117,7 @@ add_executable(vakhum_cli
   cli/demo_command.cpp
   cli/mesh_info_command.cpp
   cli/landmarks_command.cpp
+  cli/ct_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -23,6 +23,7 @@ void add_rotation_command(CLI::App& app, const Globals& globals, Action& run);
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run);
+void add_ct_commands(CLI::App& app, const Globals& globals, Action& run);
 
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);

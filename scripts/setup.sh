@@ -10,10 +10,14 @@ packages=(
   libeigen3-dev          # small fixed-size linear algebra (rotations, frames)
   libcli11-dev           # command-line parsing of the `vakhum` CLI
   nlohmann-json3-dev     # --json output
-  zlib1g-dev             # gzip-compressed VRML (.wrl.gz)
+  zlib1g-dev             # gzip-compressed VRML (.wrl.gz), .nii.gz
+  libgdcm-dev            # DICOM reading and decoding of the CT datasets (guide chapter II)
+  libpng-dev             # CT slice images (vakhum ct slice)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
   python3-meshio         # independent STL reader the conformance tests compare with
+  python3-pydicom        # independent DICOM decoder the CT conformance tests compare with
+  python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-scipy python3-vtk9 libmeshoptimizer-dev)

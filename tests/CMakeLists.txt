@@ -21,8 +21,14 @@ add_executable(vakhum_tests
   surface/stl.tests.cpp
   surface/obj_ply.tests.cpp
   surface/mesh_io.tests.cpp
+  surface/plane_section.tests.cpp
+  imaging/ct_dataset.tests.cpp
+  imaging/dicom_pixels.tests.cpp
+  imaging/reslice.tests.cpp
+  imaging/volume_io.tests.cpp
 )
-target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
+target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
+                                           gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
 target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
@@ -35,6 +41,7 @@ add_executable(vakhum_conformance_tests
   conformance/surf_vrml_conformance.tests.cpp
   conformance/stl_conformance.tests.cpp
   conformance/mesh_checks_conformance.tests.cpp
+  conformance/dicom_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE

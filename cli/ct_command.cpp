@@ -1,0 +1,330 @@
+// vakhum ct info|slice|export: the CT datasets of guide chapter II from the
+// command line ("no software for visualising medical imaging datasets is
+// available from the VAKHUM database").
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "vakhum/imaging/contour_output.h"
+#include "vakhum/imaging/ct_dataset.h"
+#include "vakhum/imaging/dicom_scan.h"
+#include "vakhum/imaging/nifti.h"
+#include "vakhum/imaging/nrrd.h"
+#include "vakhum/imaging/png_writer.h"
+#include "vakhum/imaging/reslice.h"
+#include "vakhum/imaging/slice_overlay.h"
+#include "vakhum/imaging/volume_resampling.h"
+#include "vakhum/imaging/volume_stacking.h"
+#include "vakhum/imaging/window_level.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/io/text_scanner.h"
+#include "vakhum/surface/mesh_io.h"
+
+namespace vakhum::cli {
+namespace {
+
+std::vector<CtDataset> scan_datasets(const Globals& globals, const std::string& folder, std::size_t threads) {
+  const DicomScan scan = scan_dicom(folder, threads, progress_reporter(globals, "scanning " + folder));
+  for (const auto& problem : scan.problems) note(globals, "note: " + problem);
+  auto datasets = group_ct_datasets(scan.slices);
+  if (datasets.empty()) {
+    throw InputError(folder + ": no DICOM CT image found (" + std::to_string(scan.files) + " file(s) looked at)");
+  }
+  return datasets;
+}
+
+void note_problems(const Globals& globals, const CtDataset& dataset) {
+  for (const auto& problem : dataset.problems) note(globals, "note: " + problem);
+  for (const auto& series : dataset.series) {
+    for (const auto& problem : series.problems) note(globals, "note: " + problem);
+  }
+}
+
+// Scans `folder` and loads dataset number `choice` (1-based).
+Volume load_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads) {
+  const auto datasets = scan_datasets(globals, folder, threads);
+  if (choice < 1 || choice > datasets.size()) {
+    throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
+                                                " (see `vakhum ct info`)");
+  }
+  if (datasets.size() > 1) {
+    note(globals, "note: " + folder + " holds " + std::to_string(datasets.size()) + " datasets; using dataset " +
+                      std::to_string(choice) + " (--dataset)");
+  }
+  const CtDataset& dataset = datasets[choice - 1];
+  note_problems(globals, dataset);
+  std::vector<std::string> problems;
+  Volume volume = load_volume(dataset, problems, threads, progress_reporter(globals, "loading " + folder));
+  for (const auto& problem : problems) note(globals, "note: " + problem);
+  return volume;
+}
+
+std::vector<double> parse_numbers(const std::string& text, const char* option) {
+  std::vector<double> numbers;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    double value = 0;
+    if (!parse_number(trim(std::string_view(text).substr(begin, comma - begin)), value)) {
+      throw CLI::ValidationError(option, "'" + text + "': expected comma-separated numbers");
+    }
+    numbers.push_back(value);
+    begin = comma + 1;
+  }
+  return numbers;
+}
+
+std::string fixed(double value, int decimals) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void print_info(const Globals& globals, const std::string& folder, bool json, std::size_t threads) {
+  const DicomScan scan = scan_dicom(folder, threads, progress_reporter(globals, "scanning " + folder));
+  const auto datasets = group_ct_datasets(scan.slices);
+  if (json) {
+    nlohmann::json out = {{"folder", folder}, {"files", scan.files}, {"images", scan.slices.size()},
+                          {"problems", scan.problems}, {"datasets", nlohmann::json::array()}};
+    for (const auto& d : datasets) {
+      nlohmann::json series_list = nlohmann::json::array();
+      for (const auto& s : d.series) {
+        const DicomSlice& first = s.slices.front();
+        series_list.push_back({{"series_uid", s.series_uid},
+                               {"series_number", s.series_number},
+                               {"description", s.description},
+                               {"slices", s.slices.size()},
+                               {"thickness", s.thickness},
+                               {"spacing", s.spacing},
+                               {"pixel_spacing", {first.row_spacing, first.column_spacing}},
+                               {"size", {first.columns, first.rows}},
+                               {"z_range", {s.positions.front(), s.positions.back()}},
+                               {"tilt_degrees", s.tilt_degrees},
+                               {"transfer_syntax", first.transfer_syntax},
+                               {"problems", s.problems}});
+      }
+      const auto stack = stack_slices(d);
+      out["datasets"].push_back({{"study_uid", d.study_uid},
+                                 {"frame_of_reference_uid", d.frame_of_reference_uid},
+                                 {"z_range", {d.first_position, d.last_position}},
+                                 {"coverage", d.coverage()},
+                                 {"stacked_slices", stack.size()},
+                                 {"sequences", series_list},
+                                 {"problems", d.problems}});
+    }
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  std::printf("%s: %zu file(s), %zu image(s), %zu dataset(s)\n", folder.c_str(), scan.files, scan.slices.size(),
+              datasets.size());
+  for (const auto& problem : scan.problems) std::printf("  problem: %s\n", problem.c_str());
+  for (std::size_t i = 0; i < datasets.size(); ++i) {
+    const CtDataset& d = datasets[i];
+    std::printf("dataset %zu: study %s, frame of reference %s\n", i + 1, d.study_uid.c_str(),
+                d.frame_of_reference_uid.empty() ? "(none)" : d.frame_of_reference_uid.c_str());
+    std::printf("  z %s to %s mm, coverage %s mm (Table 1: at most 1000), %zu slices stacked\n",
+                fixed(d.first_position, 2).c_str(), fixed(d.last_position, 2).c_str(), fixed(d.coverage(), 2).c_str(),
+                stack_slices(d).size());
+    std::printf("  %-7s %-24s %6s %9s %8s %13s %9s  %s\n", "series", "description", "slices", "thick mm", "step mm",
+                "pixel mm", "size", "z range mm");
+    for (const auto& s : d.series) {
+      const DicomSlice& first = s.slices.front();
+      const std::string size = std::to_string(first.columns) + "x" + std::to_string(first.rows);
+      const std::string pixel = fixed(first.column_spacing, 3) + "x" + fixed(first.row_spacing, 3);
+      std::printf("  %-7d %-24.24s %6zu %9s %8s %13s %9s  %s .. %s\n", s.series_number, s.description.c_str(),
+                  s.slices.size(), fixed(s.thickness, 2).c_str(), fixed(s.spacing, 2).c_str(), pixel.c_str(),
+                  size.c_str(), fixed(s.positions.front(), 2).c_str(), fixed(s.positions.back(), 2).c_str());
+    }
+    for (const auto& problem : d.problems) std::printf("  problem: %s\n", problem.c_str());
+    for (const auto& s : d.series) {
+      for (const auto& problem : s.problems) std::printf("  problem: %s\n", problem.c_str());
+    }
+  }
+}
+
+struct SliceOptions {
+  std::string folder, output, plane = "frontal", window = "bone", hu16, svg, csv, slab_mode = "mip";
+  std::vector<std::string> overlays;
+  double at = 0, pixel = 0, slab = 0;
+  bool at_given = false;
+  std::size_t dataset = 1, threads = 0;
+};
+
+// The plane the options ask for; a bad plane is a command-line error.
+SlicePlane slice_plane(const SliceOptions& o, const Volume& volume) {
+  if (o.plane == "axial" || o.plane == "frontal" || o.plane == "coronal" || o.plane == "sagittal") {
+    const PlaneKind kind = parse_plane_kind(o.plane);
+    return standard_plane(volume, kind, o.at_given ? o.at : centre_coordinate(volume, kind));
+  }
+  const auto n = parse_numbers(o.plane, "--plane");
+  try {
+    if (n.size() == 6) {
+      const Eigen::Vector3d normal(n[3], n[4], n[5]);
+      return oblique_plane(volume, Eigen::Vector3d(n[0], n[1], n[2]) + normal.normalized() * o.at, normal);
+    }
+    if (n.size() == 9) {
+      SlicePlane plane = plane_through(volume, {n[0], n[1], n[2]}, {n[3], n[4], n[5]}, {n[6], n[7], n[8]});
+      plane.point += plane.normal() * o.at;
+      return plane;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--plane", "'" + o.plane + "': " + e.what());
+  }
+  throw CLI::ValidationError("--plane", "'" + o.plane + "': expected axial, frontal, sagittal, px,py,pz,nx,ny,nz "
+                                        "or three points ax,ay,az,bx,by,bz,cx,cy,cz");
+}
+
+void run_slice(const Globals& globals, const SliceOptions& o) {
+  Window window;
+  try {
+    window = parse_window(o.window);  // refused before anything is loaded
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--window", e.what());
+  }
+  const SlabMode mode = o.slab_mode == "mean" ? SlabMode::mean : SlabMode::mip;
+  const Volume volume = load_dataset(globals, o.folder, o.dataset, o.threads);
+  const SlicePlane plane = slice_plane(o, volume);
+  const SliceImage image = reslice(volume, plane, {o.pixel, o.slab, mode});
+  const auto grey = apply_window(image.hu, window);
+  std::vector<SliceContour> contours;
+  for (std::size_t i = 0; i < o.overlays.size(); ++i) {
+    const TriMesh mesh = read_mesh(o.overlays[i]);
+    auto found = slice_contours(image, mesh, std::filesystem::path(o.overlays[i]).filename().string(), overlay_colour(i));
+    if (found.empty()) note(globals, "note: " + o.overlays[i] + " does not cross the slice plane");
+    contours.insert(contours.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
+  }
+  if (o.overlays.empty()) {
+    write_png_grey8(o.output, image.width, image.height, grey);
+  } else {
+    write_png_rgb8(o.output, image.width, image.height, draw_contours(image.width, image.height, grey, contours));
+  }
+  if (!o.hu16.empty()) write_png_hu16(o.hu16, image.width, image.height, image.hu);
+  if (!o.svg.empty()) {
+    const auto relative = std::filesystem::path(o.output).lexically_relative(std::filesystem::path(o.svg).parent_path());
+    write_contours_svg(o.svg, image, contours, relative.empty() ? o.output : relative.string());
+  }
+  if (!o.csv.empty()) write_contours_csv(o.csv, contours);
+  const Eigen::Vector3d n = image.u.cross(image.v);
+  note(globals, o.output + ": " + std::to_string(image.width) + " x " + std::to_string(image.height) + " pixels of " +
+                    fixed(image.pixel, 3) + " mm; pixel (0,0) at (" + fixed(image.origin.x(), 2) + ", " +
+                    fixed(image.origin.y(), 2) + ", " + fixed(image.origin.z(), 2) + ") mm, normal (" +
+                    fixed(n.x(), 3) + ", " + fixed(n.y(), 3) + ", " + fixed(n.z(), 3) + ")");
+}
+
+struct ExportOptions {
+  std::string folder, output, spacing;
+  std::size_t dataset = 1, threads = 0;
+};
+
+void run_export(const Globals& globals, const ExportOptions& o) {
+  const std::string name = o.output;
+  const bool nifti = name.ends_with(".nii") || name.ends_with(".nii.gz");
+  if (!nifti && !name.ends_with(".nrrd")) {
+    throw CLI::ValidationError("-o", "'" + name + "': the name must end in .nrrd, .nii or .nii.gz");
+  }
+  Eigen::Vector3d spacing = Eigen::Vector3d::Zero();
+  if (!o.spacing.empty()) {
+    const auto n = parse_numbers(o.spacing, "--spacing");
+    if (n.size() == 1) spacing.setConstant(n[0]);
+    else if (n.size() == 3) spacing = Eigen::Vector3d(n[0], n[1], n[2]);
+    else throw CLI::ValidationError("--spacing", "'" + o.spacing + "': expected MM or X,Y,Z");
+    if (!(spacing.minCoeff() > 0)) throw CLI::ValidationError("--spacing", "spacing must be positive");
+  }
+  Volume volume = load_dataset(globals, o.folder, o.dataset, o.threads);
+  if (o.spacing.empty() && volume.slices > 1 && uniform_slice_spacing(volume) == 0.0) {
+    double finest = volume.slice_offsets.back();
+    for (std::size_t k = 1; k < volume.slices; ++k) finest = std::min(finest, volume.slice_offsets[k] - volume.slice_offsets[k - 1]);
+    spacing = Eigen::Vector3d(volume.column_spacing, volume.row_spacing, finest);
+    note(globals, "note: the slices are not evenly spaced; resampled along the normal every " + fixed(finest, 3) +
+                      " mm (set --spacing to choose)");
+  }
+  if (spacing.minCoeff() > 0) volume = resample_volume(volume, spacing);
+  if (nifti) {
+    write_nifti(volume, name);
+  } else {
+    write_nrrd(volume, name);
+  }
+  note(globals, name + ": " + std::to_string(volume.columns) + " x " + std::to_string(volume.rows) + " x " +
+                    std::to_string(volume.slices) + " voxels");
+}
+
+}  // namespace
+
+void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM: sequences stacked in the CT frame (guide chapter II)");
+  ct->require_subcommand(1);
+  ct->fallthrough();
+  const auto add_common = [](CLI::App* command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
+    command->add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
+                                          "the Part-10 header)")
+        ->required()
+        ->check(CLI::ExistingPath);
+    if (dataset != nullptr) {
+      command->add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
+          ->check(CLI::PositiveNumber);
+    }
+    command->add_option("--threads", threads, "Threads for reading files (default: all cores)");
+  };
+
+  struct InfoOptions {
+    std::string folder;
+    bool json = false;
+    std::size_t threads = 0;
+  };
+  auto info_options = std::make_shared<InfoOptions>();
+  CLI::App* info = ct->add_subcommand(
+      "info", "Datasets, sequences (series) and their slice count, thickness, step, pixel spacing, z range and\n"
+              "coverage (guide Table 1), with every problem found: files that are not images, duplicate\n"
+              "positions, gaps, mixed orientations or grids, gantry tilt, coverage beyond 1000 mm.\n"
+              "Example: vakhum ct info subject006/dicom --json");
+  add_common(info, info_options->folder, nullptr, info_options->threads);
+  info->add_flag("--json", info_options->json, "Machine-readable output");
+  info->callback([info_options, &globals, &run] {
+    run = [info_options, &globals] { print_info(globals, info_options->folder, info_options->json, info_options->threads); };
+  });
+
+  auto s = std::make_shared<SliceOptions>();
+  CLI::App* slice = ct->add_subcommand(
+      "slice", "A slice of the stacked dataset as a PNG, interpolated trilinearly across the true slice\n"
+               "positions (guide Figure 1), with bone contours overlaid: the models are in the CT frame (§3.2).\n"
+               "Frontal: head up, patient's right on the left; sagittal: head up, anterior on the left.\n"
+               "Example: vakhum ct slice dicom/ --plane frontal --at -120 --window bone --pixel 0.5 \\\n"
+               "           --overlay femur_r.stl --svg femur.svg -o frontal.png");
+  add_common(slice, s->folder, &s->dataset, s->threads);
+  slice->add_option("--plane", s->plane,
+                    "axial, frontal (coronal), sagittal, a point and normal px,py,pz,nx,ny,nz, or three points "
+                    "ax,ay,az,bx,by,bz,cx,cy,cz (mm, CT frame); default frontal");
+  slice->add_option("--at", s->at,
+                    "mm, CT frame: z for axial, y for frontal, x for sagittal (default: the volume's centre); for an "
+                    "oblique plane, a shift along its normal")
+      ->each([s](const std::string&) { s->at_given = true; });
+  slice->add_option("-o,--output", s->output, "8-bit PNG (RGB when --overlay is given)")->required();
+  slice->add_option("--window", s->window, "Window: " + window_preset_names() + ", or CENTRE,WIDTH in HU (default bone)");
+  slice->add_option("--pixel", s->pixel, "Pixel size of the slice, mm (default: the finer in-plane spacing)")
+      ->check(CLI::PositiveNumber);
+  slice->add_option("--slab", s->slab, "Thick slab along the normal, mm (default 0: a thin slice)")
+      ->check(CLI::NonNegativeNumber);
+  slice->add_option("--slab-mode", s->slab_mode, "mip (maximum, default) or mean over the slab")
+      ->check(CLI::IsMember({"mip", "mean"}));
+  slice->add_option("--overlay", s->overlays, "Bone mesh(es) in the CT frame (STL, SURF, VRML, OBJ, PLY) whose "
+                                              "section is drawn, one colour each")
+      ->check(CLI::ExistingFile);
+  slice->add_option("--hu16", s->hu16, "Also a 16-bit PNG of the HU values (stored as HU + 32768)");
+  slice->add_option("--svg", s->svg, "Also the contours as SVG over the PNG (pixel coordinates)");
+  slice->add_option("--csv", s->csv, "Also the contours as CSV: mesh,contour,closed,point,x,y,z,column,row");
+  slice->callback([s, &globals, &run] { run = [s, &globals] { run_slice(globals, *s); }; });
+
+  auto e = std::make_shared<ExportOptions>();
+  CLI::App* export_command = ct->add_subcommand(
+      "export", "The stacked dataset as NRRD (3D Slicer) or NIfTI-1 (.nii, .nii.gz), geometry in the CT frame.\n"
+                "Unevenly spaced slices (1 mm and 3 mm sequences) are resampled along the normal at the finest\n"
+                "step unless --spacing says otherwise.\n"
+                "Example: vakhum ct export dicom/ -o subject006.nrrd --spacing 1");
+  add_common(export_command, e->folder, &e->dataset, e->threads);
+  export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
+  export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
+  export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
+}
+
+}  // namespace vakhum::cli

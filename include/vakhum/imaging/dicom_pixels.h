@@ -1,0 +1,21 @@
+#pragma once
+// Decoding the pixel data of one slice into Hounsfield units, with GDCM:
+// native (uncompressed) little and big endian, RLE, JPEG lossless and lossy,
+// JPEG-LS and JPEG 2000 as far as the installed GDCM decodes them. The
+// Modality LUT (PS3.3 C.11.1.1.2) gives HU = RescaleSlope * stored + RescaleIntercept.
+
+#include <cstdint>
+#include <vector>
+
+#include "vakhum/imaging/dicom_header.h"
+
+namespace vakhum {
+
+/// Decodes `slice` into `hu`, slice.rows * slice.columns int16 HU in row-major
+/// order (rounded to the nearest HU, clamped to int16). `buffer` is scratch
+/// space, reused from one call to the next. Throws ParseError naming the file
+/// for pixel data that cannot be decoded (the transfer syntax is named),
+/// damaged data, or an image whose size differs from its header.
+void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<char>& buffer);
+
+}  // namespace vakhum

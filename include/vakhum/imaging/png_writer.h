@@ -1,0 +1,29 @@
+#pragma once
+// PNG output with libpng: 8-bit grey (a windowed slice), 8-bit RGB (a slice
+// with contours drawn on it) and 16-bit grey (the HU values, losslessly).
+// Every file is written atomically (io/atomic_output.h).
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace vakhum {
+
+/// The 16-bit PNG stores HU + hu_png_offset, so that every int16 HU fits.
+inline constexpr int hu_png_offset = 32768;
+
+/// `grey`: width * height bytes, row-major.
+void write_png_grey8(const std::filesystem::path& path, std::size_t width, std::size_t height,
+                     const std::vector<std::uint8_t>& grey);
+
+/// `rgb`: width * height * 3 bytes, row-major.
+void write_png_rgb8(const std::filesystem::path& path, std::size_t width, std::size_t height,
+                    const std::vector<std::uint8_t>& rgb);
+
+/// `hu`: width * height values, rounded to the nearest HU and clamped to int16,
+/// stored as HU + hu_png_offset; a tEXt "Comment" chunk says so.
+void write_png_hu16(const std::filesystem::path& path, std::size_t width, std::size_t height,
+                    const std::vector<float>& hu);
+
+}  // namespace vakhum

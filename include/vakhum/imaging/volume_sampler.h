@@ -1,0 +1,40 @@
+#pragma once
+// Trilinear interpolation in a Volume whose slices are not evenly spaced
+// (guide Figure 1: "the frontal slice has been interpolated from the stack
+// of horizontal slices"). In-plane the weights come from the column and row
+// spacing; across slices from the true slice offsets, so a point between a
+// 1 mm and a 3 mm slice is weighted by its distance to each.
+
+#include <Eigen/Core>
+#include <cstddef>
+
+#include "vakhum/imaging/volume.h"
+
+namespace vakhum {
+
+class VolumeSampler {
+ public:
+  /// Keeps a reference: `volume` must outlive the sampler.
+  explicit VolumeSampler(const Volume& volume);
+
+  /// (column, row, offset along the normal in mm) of a CT-frame point.
+  Eigen::Vector3d continuous_index(const Eigen::Vector3d& point) const;
+
+  /// HU at continuous (column, row) and `offset` mm along the normal; NaN
+  /// outside the volume (beyond the centres of the outer voxels). `slice_hint`
+  /// is the slice found by the previous call; passing it back makes a run
+  /// of nearby samples O(1) each.
+  float at_index(double column, double row, double offset, std::size_t& slice_hint) const;
+
+  /// HU at a CT-frame point; NaN outside.
+  float at(const Eigen::Vector3d& point, std::size_t& slice_hint) const {
+    const Eigen::Vector3d c = continuous_index(point);
+    return at_index(c.x(), c.y(), c.z(), slice_hint);
+  }
+
+ private:
+  const Volume& volume_;
+  double last_column_, last_row_, last_offset_;
+};
+
+}  // namespace vakhum

@@ -1,0 +1,235 @@
+// DICOM image headers (PS3.3 C.7.6.2 Image Plane, C.7.6.3 Image Pixel,
+// C.11.1 Modality LUT), read with GDCM up to, and without, the Pixel Data.
+#include "vakhum/imaging/dicom_header.h"
+
+#include <gdcmReader.h>
+#include <gdcmStringFilter.h>
+#include <gdcmTrace.h>
+#include <gdcmTransferSyntax.h>
+#include <gdcmUIDs.h>
+
+#include <array>
+#include <charconv>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "vakhum/io/byte_order.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/io/text_scanner.h"
+
+namespace vakhum {
+namespace {
+
+const gdcm::Tag pixel_data_tag(0x7fe0, 0x0010);
+
+// GDCM reports to std::cerr by default; our messages say it better.
+void silence_gdcm() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::ErrorOff();
+    gdcm::Trace::DebugOff();
+  });
+}
+
+class HeaderFields {
+ public:
+  HeaderFields(const gdcm::File& file, std::string name) : file_(file), name_(std::move(name)) { filter_.SetFile(file); }
+
+  bool has(std::uint16_t group, std::uint16_t element) const {
+    return file_.GetDataSet().FindDataElement(gdcm::Tag(group, element));
+  }
+  std::string text(std::uint16_t group, std::uint16_t element) const {
+    if (!has(group, element)) return {};
+    return std::string(trim(strip_padding(filter_.ToString(gdcm::Tag(group, element)))));
+  }
+  /// The backslash-separated numbers of a DS/IS/US element; `count` of them expected.
+  std::vector<double> numbers(std::uint16_t group, std::uint16_t element, std::size_t count, const char* what) const {
+    const std::string value = text(group, element);
+    std::vector<double> result;
+    std::size_t begin = 0;
+    while (begin <= value.size() && !value.empty()) {
+      const std::size_t end = std::min(value.find('\\', begin), value.size());
+      double number = 0;
+      if (!parse_number(trim(std::string_view(value).substr(begin, end - begin)), number)) {
+        throw ParseError(name_, 0, std::string(what) + ": expected " + std::to_string(count) + " numbers, found '" +
+                                       value + "'");
+      }
+      result.push_back(number);
+      begin = end + 1;
+    }
+    if (result.size() != count) {
+      throw ParseError(name_, 0, std::string(what) + ": expected " + std::to_string(count) + " numbers, found " +
+                                     std::to_string(result.size()) + (value.empty() ? "" : " ('" + value + "')"));
+    }
+    return result;
+  }
+  double number_or(std::uint16_t group, std::uint16_t element, double fallback, const char* what) const {
+    if (text(group, element).empty()) return fallback;
+    return numbers(group, element, 1, what)[0];
+  }
+
+ private:
+  static std::string_view strip_padding(const std::string& value) {
+    std::string_view view(value);
+    while (!view.empty() && view.back() == '\0') view.remove_suffix(1);
+    return view;
+  }
+  const gdcm::File& file_;
+  std::string name_;
+  gdcm::StringFilter filter_;
+};
+
+// The Pixel Data element header just before `value_offset`: its value length,
+// or nullopt when the bytes there are not a Pixel Data header (no pixel data).
+std::optional<std::uint32_t> pixel_data_length(const std::filesystem::path& file, std::uint64_t value_offset) {
+  if (value_offset < 8) return std::nullopt;
+  std::array<unsigned char, 12> bytes{};
+  const std::uint64_t start = value_offset >= 12 ? value_offset - 12 : 0;
+  const std::size_t count = static_cast<std::size_t>(value_offset - start);
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(start));
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count))) return std::nullopt;
+  const unsigned char* end = bytes.data() + count;
+  const unsigned char* implicit = end - 8;  // tag, VL(4)
+  if (load_le16(implicit) == 0x7fe0 && load_le16(implicit + 2) == 0x0010) return load_le32(implicit + 4);
+  if (count < 12) return std::nullopt;
+  const unsigned char* explicit_header = end - 12;  // tag, VR(2), reserved(2), VL(4)
+  if (load_le16(explicit_header) == 0x7fe0 && load_le16(explicit_header + 2) == 0x0010) {
+    return load_le32(explicit_header + 8);
+  }
+  if (load_be16(explicit_header) == 0x7fe0 && load_be16(explicit_header + 2) == 0x0010) {
+    return load_be32(explicit_header + 8);
+  }
+  return std::nullopt;
+}
+
+int integer_or_zero(const HeaderFields& fields, std::uint16_t group, std::uint16_t element, const char* what) {
+  return static_cast<int>(fields.number_or(group, element, 0.0, what));
+}
+
+}  // namespace
+
+std::string transfer_syntax_name(const std::string& uid) {
+  gdcm::UIDs uids;
+  if (!uids.SetFromUID(uid.c_str()) || uids.GetName() == nullptr) return uid;
+  return uids.GetName();
+}
+
+DicomSlice read_dicom_header(const std::filesystem::path& file) {
+  silence_gdcm();
+  const std::string name = file.string();
+  gdcm::Reader reader;
+  reader.SetFileName(file.c_str());
+  if (!reader.ReadUpToTag(pixel_data_tag, {pixel_data_tag})) {
+    throw ParseError(name, 0, "not a DICOM file (neither a Part-10 file nor a bare data set)");
+  }
+  const gdcm::File& dicom = reader.GetFile();
+  const HeaderFields fields(dicom, name);
+  DicomSlice slice;
+  slice.file = file;
+  slice.transfer_syntax = dicom.GetHeader().GetDataSetTransferSyntax().GetString() ?
+                              dicom.GetHeader().GetDataSetTransferSyntax().GetString() : "";
+  while (!slice.transfer_syntax.empty() && (slice.transfer_syntax.back() == '\0' || slice.transfer_syntax.back() == ' ')) {
+    slice.transfer_syntax.pop_back();
+  }
+
+  // Image Pixel module: a single-frame grey-level image.
+  const std::string sop_class = fields.text(0x0008, 0x0016);
+  const std::uint64_t offset = reader.GetStreamCurrentPosition();
+  const auto length = pixel_data_length(file, offset);
+  if (!fields.has(0x0028, 0x0010) || !fields.has(0x0028, 0x0011) || !length) {
+    throw ParseError(name, 0, "not an image: no Rows, Columns or Pixel Data" +
+                                  (sop_class.empty() ? std::string() : " (SOP Class " + sop_class + ")"));
+  }
+  slice.rows = static_cast<std::uint32_t>(fields.numbers(0x0028, 0x0010, 1, "Rows (0028,0010)")[0]);
+  slice.columns = static_cast<std::uint32_t>(fields.numbers(0x0028, 0x0011, 1, "Columns (0028,0011)")[0]);
+  slice.bits_allocated = static_cast<std::uint16_t>(fields.number_or(0x0028, 0x0100, 0, "BitsAllocated (0028,0100)"));
+  slice.pixel_representation =
+      static_cast<std::uint16_t>(fields.number_or(0x0028, 0x0103, 0, "PixelRepresentation (0028,0103)"));
+  const double samples = fields.number_or(0x0028, 0x0002, 1, "SamplesPerPixel (0028,0002)");
+  const double frames = fields.number_or(0x0028, 0x0008, 1, "NumberOfFrames (0028,0008)");
+  if (slice.rows == 0 || slice.columns == 0 || slice.rows > 65535 || slice.columns > 65535) {
+    throw ParseError(name, 0, "Rows and Columns must be 1 to 65535, found " + std::to_string(slice.rows) + " x " +
+                                  std::to_string(slice.columns));
+  }
+  if (samples != 1) throw ParseError(name, 0, "not a grey-level image: SamplesPerPixel is " + fields.text(0x0028, 0x0002));
+  if (frames != 1) throw ParseError(name, 0, "multi-frame images are not supported: NumberOfFrames is " + fields.text(0x0028, 0x0008));
+  if (slice.bits_allocated != 8 && slice.bits_allocated != 16) {
+    throw ParseError(name, 0, "BitsAllocated must be 8 or 16, found " + std::to_string(slice.bits_allocated));
+  }
+
+  // Native pixel data must all be there; encapsulated data are checked when decoded.
+  // A compressed slice may not claim more than 1000 times its file size:
+  // no allocation is sized by a header alone.
+  const gdcm::TransferSyntax syntax = dicom.GetHeader().GetDataSetTransferSyntax();
+  const std::uint64_t decoded_bytes = std::uint64_t{slice.rows} * slice.columns * (slice.bits_allocated / 8);
+  const std::uint64_t size = std::filesystem::file_size(file);
+  slice.pixel_offset = offset;
+  if (syntax.IsEncapsulated() || syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
+    if (decoded_bytes > 1000 * size) {
+      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": " + std::to_string(slice.rows) + " x " +
+                                    std::to_string(slice.columns) + " pixels cannot come out of a " +
+                                    std::to_string(size) + "-byte file");
+    }
+  } else {
+    slice.pixel_bytes = decoded_bytes;
+    const std::uint64_t present = size > offset ? size - offset : 0;
+    if (*length != 0xffffffffu && *length < slice.pixel_bytes) {
+      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": Pixel Data holds " + std::to_string(*length) +
+                                    " bytes, " + std::to_string(slice.pixel_bytes) + " expected for " +
+                                    std::to_string(slice.rows) + " x " + std::to_string(slice.columns) + " pixels");
+    }
+    if (present < slice.pixel_bytes) {
+      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": pixel data cut short: " +
+                                    std::to_string(slice.pixel_bytes) + " bytes expected, " + std::to_string(present) +
+                                    " present");
+    }
+  }
+
+  // Identification.
+  slice.study_uid = fields.text(0x0020, 0x000d);
+  slice.series_uid = fields.text(0x0020, 0x000e);
+  slice.frame_of_reference_uid = fields.text(0x0020, 0x0052);
+  slice.sop_instance_uid = fields.text(0x0008, 0x0018);
+  slice.modality = fields.text(0x0008, 0x0060);
+  slice.series_description = fields.text(0x0008, 0x103e);
+  slice.series_number = integer_or_zero(fields, 0x0020, 0x0011, "SeriesNumber (0020,0011)");
+  slice.instance_number = integer_or_zero(fields, 0x0020, 0x0013, "InstanceNumber (0020,0013)");
+
+  // Image Plane module: the geometry in the CT frame.
+  if (!fields.has(0x0020, 0x0032) || !fields.has(0x0020, 0x0037)) {
+    throw ParseError(name, 0, "no ImagePositionPatient (0020,0032) or ImageOrientationPatient (0020,0037): "
+                              "the slice cannot be placed in the CT frame");
+  }
+  const auto ipp = fields.numbers(0x0020, 0x0032, 3, "ImagePositionPatient (0020,0032)");
+  const auto iop = fields.numbers(0x0020, 0x0037, 6, "ImageOrientationPatient (0020,0037)");
+  slice.position = Eigen::Vector3d(ipp[0], ipp[1], ipp[2]);
+  slice.row_direction = Eigen::Vector3d(iop[0], iop[1], iop[2]);
+  slice.column_direction = Eigen::Vector3d(iop[3], iop[4], iop[5]);
+  if (std::abs(slice.row_direction.norm() - 1) > 1e-3 || std::abs(slice.column_direction.norm() - 1) > 1e-3 ||
+      std::abs(slice.row_direction.dot(slice.column_direction)) > 1e-3) {
+    throw ParseError(name, 0, "ImageOrientationPatient (0020,0037) is not two orthogonal unit vectors: '" +
+                                  fields.text(0x0020, 0x0037) + "'");
+  }
+  slice.row_direction.normalize();
+  slice.column_direction = (slice.column_direction - slice.row_direction * slice.row_direction.dot(slice.column_direction)).normalized();
+  const auto spacing = fields.numbers(0x0028, 0x0030, 2, "PixelSpacing (0028,0030)");
+  if (!(spacing[0] > 0) || !(spacing[1] > 0)) {
+    throw ParseError(name, 0, "PixelSpacing (0028,0030) must be positive, found '" + fields.text(0x0028, 0x0030) + "'");
+  }
+  slice.row_spacing = spacing[0];
+  slice.column_spacing = spacing[1];
+  slice.slice_thickness = fields.number_or(0x0018, 0x0050, 0.0, "SliceThickness (0018,0050)");
+  slice.gantry_tilt = fields.number_or(0x0018, 0x1120, 0.0, "GantryDetectorTilt (0018,1120)");
+
+  // Modality LUT: stored value -> HU.
+  slice.rescale_slope = fields.number_or(0x0028, 0x1053, 1.0, "RescaleSlope (0028,1053)");
+  slice.rescale_intercept = fields.number_or(0x0028, 0x1052, 0.0, "RescaleIntercept (0028,1052)");
+  if (slice.rescale_slope == 0) throw ParseError(name, 0, "RescaleSlope (0028,1053) is 0");
+  return slice;
+}
+
+}  // namespace vakhum

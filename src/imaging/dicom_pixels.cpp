@@ -1,0 +1,84 @@
+// Pixel decoding with GDCM and the Modality LUT (DICOM PS3.3 C.11.1.1.2).
+#include "vakhum/imaging/dicom_pixels.h"
+
+#include <gdcmImageReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "vakhum/io/parse_error.h"
+
+namespace vakhum {
+namespace {
+
+std::int16_t clamp_hu(double value) {
+  return static_cast<std::int16_t>(std::clamp(std::lround(value), -32768L, 32767L));
+}
+
+// Stored values (BitsStored bits ending at HighBit) of one pixel format -> HU.
+template <typename Stored>
+void rescale(const char* data, std::size_t count, const gdcm::PixelFormat& format, const DicomSlice& slice,
+             std::int16_t* hu) {
+  const unsigned stored_bits = format.GetBitsStored();
+  const unsigned shift = format.GetHighBit() + 1u - stored_bits;
+  const bool is_signed = format.GetPixelRepresentation() == 1;
+  const bool full_width = stored_bits == 8 * sizeof(Stored) && shift == 0;
+  const std::uint32_t mask = stored_bits >= 32 ? 0xffffffffu : (1u << stored_bits) - 1u;
+  const double slope = slice.rescale_slope, intercept = slice.rescale_intercept;
+  const bool integral = slope == 1.0 && intercept == std::floor(intercept) && std::abs(intercept) < 65536;
+  const long offset = static_cast<long>(intercept);
+  for (std::size_t i = 0; i < count; ++i) {
+    Stored raw;
+    std::memcpy(&raw, data + i * sizeof(Stored), sizeof(Stored));
+    long value;
+    if (full_width) {
+      value = is_signed ? static_cast<long>(static_cast<std::make_signed_t<Stored>>(raw)) : static_cast<long>(raw);
+    } else {
+      const std::uint32_t bits = (static_cast<std::uint32_t>(raw) >> shift) & mask;
+      value = static_cast<long>(bits);
+      if (is_signed && (bits >> (stored_bits - 1)) != 0) value -= static_cast<long>(mask) + 1;
+    }
+    hu[i] = integral ? static_cast<std::int16_t>(std::clamp(value + offset, -32768L, 32767L))
+                     : clamp_hu(slope * static_cast<double>(value) + intercept);
+  }
+}
+
+}  // namespace
+
+void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<char>& buffer) {
+  const std::string name = slice.file.string();
+  const std::string syntax = transfer_syntax_name(slice.transfer_syntax) +
+                             (slice.transfer_syntax.empty() ? "" : " (" + slice.transfer_syntax + ")");
+  gdcm::ImageReader reader;
+  reader.SetFileName(slice.file.c_str());
+  if (!reader.Read()) {
+    throw ParseError(name, 0, "GDCM cannot read the image (transfer syntax " + syntax + ")");
+  }
+  const gdcm::Image& image = reader.GetImage();
+  if (image.GetDimension(0) != slice.columns || image.GetDimension(1) != slice.rows ||
+      (image.GetNumberOfDimensions() > 2 && image.GetDimension(2) != 1)) {
+    throw ParseError(name, 0, "the decoded image is " + std::to_string(image.GetDimension(0)) + " x " +
+                                  std::to_string(image.GetDimension(1)) + ", its header says " +
+                                  std::to_string(slice.columns) + " x " + std::to_string(slice.rows));
+  }
+  const gdcm::PixelFormat& format = image.GetPixelFormat();
+  const std::size_t count = std::size_t{slice.rows} * slice.columns;
+  const unsigned bytes = format.GetBitsAllocated() / 8u;
+  if (format.GetSamplesPerPixel() != 1 || (bytes != 1 && bytes != 2) || image.GetBufferLength() != count * bytes) {
+    throw ParseError(name, 0, "decoded pixel format " + std::string(format.GetScalarTypeAsString()) +
+                                  " is not single-sample 8 or 16 bits");
+  }
+  buffer.resize(count * bytes);
+  if (!image.GetBuffer(buffer.data())) {
+    throw ParseError(name, 0, "cannot decode the pixel data: transfer syntax " + syntax +
+                                  " is not supported by GDCM, or the data are damaged or cut short");
+  }
+  if (bytes == 2) {
+    rescale<std::uint16_t>(buffer.data(), count, format, slice, hu);
+  } else {
+    rescale<std::uint8_t>(buffer.data(), count, format, slice, hu);
+  }
+}
+
+}  // namespace vakhum

@@ -1,0 +1,54 @@
+// Trilinear interpolation on a rectilinear grid with non-uniform slice
+// offsets (guide Figure 1).
+#include "vakhum/imaging/volume_sampler.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace vakhum {
+
+VolumeSampler::VolumeSampler(const Volume& volume)
+    : volume_(volume),
+      last_column_(static_cast<double>(volume.columns) - 1),
+      last_row_(static_cast<double>(volume.rows) - 1),
+      last_offset_(volume.slice_offsets.empty() ? 0.0 : volume.slice_offsets.back()) {}
+
+Eigen::Vector3d VolumeSampler::continuous_index(const Eigen::Vector3d& point) const {
+  const Eigen::Vector3d local = volume_.direction.transpose() * (point - volume_.origin);
+  return {local.x() / volume_.column_spacing, local.y() / volume_.row_spacing, local.z()};
+}
+
+float VolumeSampler::at_index(double column, double row, double offset, std::size_t& slice_hint) const {
+  constexpr double tolerance = 1e-6;
+  if (!(column >= -tolerance && column <= last_column_ + tolerance && row >= -tolerance &&
+        row <= last_row_ + tolerance && offset >= -tolerance && offset <= last_offset_ + tolerance)) {
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+  const auto& z = volume_.slice_offsets;
+  const std::size_t nz = z.size();
+  // Slice k with z[k] <= offset < z[k+1]: walk from the hint.
+  std::size_t k = std::min(slice_hint, nz - 1);
+  while (k > 0 && z[k] > offset) --k;
+  while (k + 1 < nz && z[k + 1] <= offset) ++k;
+  slice_hint = k;
+  const std::size_t k1 = std::min(k + 1, nz - 1);
+  const double wz = k1 == k ? 0.0 : std::clamp((offset - z[k]) / (z[k1] - z[k]), 0.0, 1.0);
+
+  const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
+  const auto i = static_cast<std::size_t>(c), j = static_cast<std::size_t>(r);
+  const std::size_t i1 = std::min(i + 1, volume_.columns - 1), j1 = std::min(j + 1, volume_.rows - 1);
+  const double wx = c - static_cast<double>(i), wy = r - static_cast<double>(j);
+  const std::int16_t* v = volume_.voxels.data();
+  const std::size_t nx = volume_.columns, plane = volume_.columns * volume_.rows;
+  const auto bilinear = [&](std::size_t slice) {
+    const std::int16_t* s = v + slice * plane;
+    const double top = s[j * nx + i] + wx * (s[j * nx + i1] - s[j * nx + i]);
+    const double bottom = s[j1 * nx + i] + wx * (s[j1 * nx + i1] - s[j1 * nx + i]);
+    return top + wy * (bottom - top);
+  };
+  const double low = bilinear(k);
+  if (wz == 0.0) return static_cast<float>(low);
+  return static_cast<float>(low + wz * (bilinear(k1) - low));
+}
+
+}  // namespace vakhum
