@@ -20,7 +20,9 @@ AtomicOutput::AtomicOutput(std::filesystem::path destination) : destination_(std
   if (file_ == nullptr) {
     throw std::runtime_error(destination_.string() + ": cannot create output file: " + system_message());
   }
-  std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
+  // Small writes are buffered; large ones (the CSV writers' blocks) go
+  // straight to the file without a copy.
+  std::setvbuf(file_, nullptr, _IOFBF, 64 << 10);
 }
 
 AtomicOutput::~AtomicOutput() {

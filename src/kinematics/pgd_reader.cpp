@@ -1,8 +1,10 @@
 // PGD reader: the grammar of docs/pgd-format.md.
+#include <charconv>
+#include <cmath>
 #include <map>
 #include <optional>
 
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/mapped_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/kinematics/pgd.h"
@@ -76,6 +78,39 @@ class PgdParser {
                                          std::string(fields[i]) + "' is not a finite number");
       }
     }
+  }
+
+  // The fast path of DOF blocks (most of a PGD file's bytes): one pass over
+  // a line "  n n n n n n<end>" from byte `position`. On success stores the
+  // numbers, moves `position` past the line end and returns true; returns
+  // false, leaving `position`, for anything else.
+  bool scan_plain_row(std::size_t& position, double six[6]) const {
+    const char* p = text_.data() + position;
+    const char* const end = text_.data() + text_.size();
+    const auto skip_blanks = [&] {
+      while (p != end && (*p == ' ' || *p == '\t')) ++p;
+    };
+    skip_blanks();
+    for (int i = 0; i < 6; ++i) {
+      if (p != end && *p == '+') ++p;
+      const auto [next, error] = std::from_chars(p, end, six[i]);
+      if (error != std::errc() || !std::isfinite(six[i])) return false;
+      p = next;
+      if (p != end && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') return false;
+      skip_blanks();
+    }
+    if (p != end) {
+      if (*p == '\r') {
+        ++p;
+        if (p != end && *p == '\n') ++p;
+      } else if (*p == '\n') {
+        ++p;
+      } else {
+        return false;
+      }
+    }
+    position = static_cast<std::size_t>(p - text_.data());
+    return true;
   }
 
   void check_duplicate(const std::string& key, std::size_t line) {
@@ -193,15 +228,29 @@ class PgdParser {
     // least 12 bytes ("0 0 0 0 0 0\n").
     const std::size_t bytes_left = text_.size();
     dof.rows.reserve(6 * std::min(count, bytes_left / 12 + 1));
+    advise_huge_pages(dof.rows.data(), dof.rows.capacity() * sizeof(double));
     double six[6];
+    std::size_t position = scanner_.position();
+    std::size_t line_number = scanner_.line_number();
     for (std::size_t row = 0; row < count; ++row) {
-      if (!next_content_line(line) || line.front() == '!') {
-        fail(header_line, "record !" + tag + " declares " + std::to_string(count) + " frames but only " +
-                              std::to_string(row) + " rows follow (truncated DOF block)");
+      if (!scan_plain_row(position, six)) {
+        // Anything but a plain row of 6 numbers (a blank line, the next
+        // record, a bad field) goes through the general path, which either
+        // reads it or names the problem.
+        scanner_.resume_at(position, line_number);
+        if (!next_content_line(line) || line.front() == '!') {
+          fail(header_line, "record !" + tag + " declares " + std::to_string(count) + " frames but only " +
+                                std::to_string(row) + " rows follow (truncated DOF block)");
+        }
+        read_numbers(line, 6, six, tag);
+        position = scanner_.position();
+        line_number = scanner_.line_number();
+      } else {
+        ++line_number;
       }
-      read_numbers(line, 6, six, tag);
-      dof.rows.insert(dof.rows.end(), six, six + 6);
+      for (const double value : six) dof.rows.push_back(value);
     }
+    scanner_.resume_at(position, line_number);
     trial.records.emplace_back(std::move(dof));
     if (!next_content_line(line)) return false;
     if (line.front() != '!') {
@@ -224,8 +273,8 @@ Trial parse_pgd(std::string_view text, const std::string& source_name) {
 }
 
 Trial read_pgd(const std::filesystem::path& path) {
-  const std::string text = read_file(path);
-  return parse_pgd(text, path.string());
+  const MappedFile file(path);
+  return parse_pgd(file.text(), path.string());
 }
 
 }  // namespace vakhum

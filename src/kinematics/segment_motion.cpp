@@ -6,7 +6,7 @@
 
 namespace vakhum {
 
-static const DofRecord& dof_of(const Trial& trial, std::string_view segment) {
+const DofRecord& segment_dof(const Trial& trial, std::string_view segment) {
   const DofRecord* dof = find_dof(trial, segment);
   if (dof == nullptr) {
     throw InputError("segment " + std::string(segment) + " (" + std::string(segment_name(segment)) +
@@ -16,7 +16,7 @@ static const DofRecord& dof_of(const Trial& trial, std::string_view segment) {
 }
 
 RigidTransform segment_motion(const Trial& trial, std::string_view segment, std::size_t frame) {
-  const DofRecord& dof = dof_of(trial, segment);
+  const DofRecord& dof = segment_dof(trial, segment);
   if (frame >= dof.frame_count()) {
     throw InputError("segment " + std::string(segment) + ": frame " + std::to_string(frame + 1) +
                      " is out of range; the trial has frames 1 to " + std::to_string(dof.frame_count()));
@@ -25,7 +25,7 @@ RigidTransform segment_motion(const Trial& trial, std::string_view segment, std:
 }
 
 std::vector<RigidTransform> segment_motions(const Trial& trial, std::string_view segment) {
-  const DofRecord& dof = dof_of(trial, segment);
+  const DofRecord& dof = segment_dof(trial, segment);
   const RigidTransform technical_to_global_reference = reference_pose(trial, segment);
   std::vector<RigidTransform> reference_to_frame(dof.frame_count());
   for (std::size_t n = 0; n < dof.frame_count(); ++n) {

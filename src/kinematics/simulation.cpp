@@ -1,6 +1,8 @@
 #include "vakhum/kinematics/simulation.h"
 
 #include <algorithm>
+#include <charconv>
+#include <thread>
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
@@ -11,22 +13,61 @@
 namespace vakhum {
 namespace {
 
-constexpr std::size_t flush_threshold = 1 << 20;
-
-void flush_if_full(std::string& buffer, AtomicOutput& out, const ProgressCallback& progress, std::size_t done,
-                   std::size_t total) {
-  if (buffer.size() >= flush_threshold) {
-    out.write(buffer);
-    buffer.clear();
-    if (progress) progress(done, total);
+// Writes a CSV of `frames` frames: `format_block(begin, end, text)` appends
+// the rows of frames [begin, end). Blocks are formatted on every core, then
+// written in order, so the output is the same as a sequential run.
+void write_blocks(AtomicOutput& out, std::size_t frames,
+                  const std::function<void(std::size_t, std::size_t, std::string&)>& format_block,
+                  const ProgressCallback& progress) {
+  constexpr std::size_t block_frames = 512;
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
+  std::vector<std::string> buffers(threads);
+  for (std::size_t wave = 0; wave < frames; wave += threads * block_frames) {
+    const auto run = [&](std::size_t t) {
+      buffers[t].clear();
+      const std::size_t begin = std::min(frames, wave + t * block_frames);
+      format_block(begin, std::min(frames, begin + block_frames), buffers[t]);
+    };
+    std::vector<std::thread> workers;
+    for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
+    run(0);
+    for (auto& worker : workers) worker.join();
+    for (const auto& buffer : buffers) out.write(buffer);
+    if (progress) progress(std::min(frames, wave + threads * block_frames), frames);
   }
+  if (progress) progress(frames, frames);
 }
 
-void append_frame_time(std::string& line, std::size_t frame, double interval) {
-  line += std::to_string(frame + 1);
-  line += ',';
-  append_fixed(line, static_cast<double>(frame) * interval, 6);
+// "frame,time" of 0-based frame n: frames count from 1, time from 0.
+void append_frame_time(std::string& text, std::size_t frame, double interval) {
+  char buffer[24 + max_fixed_chars];
+  char* p = std::to_chars(buffer, buffer + 24, frame + 1).ptr;
+  *p++ = ',';
+  text.append(buffer, write_fixed(p, static_cast<double>(frame) * interval, 6));
 }
+
+// Appends ",v1,v2,...,vk\n": the numbers of a row, built in one buffer.
+void append_numbers(std::string& text, const double* values, const int* decimals, int count) {
+  char buffer[16 * (max_fixed_chars + 1)];
+  char* p = buffer;
+  for (int i = 0; i < count; ++i) {
+    *p++ = ',';
+    p = write_fixed(p, values[i], decimals[i]);
+  }
+  *p++ = '\n';
+  text.append(buffer, p);
+}
+
+// What both tables need of a segment: its DOF rows and its URP (Eq. 5).
+struct MovingSegment {
+  std::string code;
+  const DofRecord* dof;
+  RigidTransform technical_to_global_reference;
+
+  RigidTransform reference_to_frame(std::size_t n) const {
+    return relative_motion(technical_to_global(dof->rows.data() + 6 * n), technical_to_global_reference);  // Eq. 5
+  }
+};
 
 }  // namespace
 
@@ -39,58 +80,51 @@ LandmarkSet landmarks_at_frame(const Trial& trial, std::string_view segment, std
 
 void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& segments,
                           const std::filesystem::path& path, const ProgressCallback& progress) {
-  std::vector<std::vector<RigidTransform>> motions;
-  std::vector<double> intervals;
+  std::vector<MovingSegment> moving;
   std::size_t frames = 0;
   for (const auto& segment : segments) {
-    motions.push_back(segment_motions(trial, segment));
-    intervals.push_back(find_dof(trial, segment)->interval);
-    frames = std::max(frames, motions.back().size());
+    moving.push_back({segment, &segment_dof(trial, segment), reference_pose(trial, segment)});
+    frames = std::max(frames, moving.back().dof->frame_count());
   }
   AtomicOutput out(path);
-  std::string buffer = "frame,time,segment,r11,r12,r13,r21,r22,r23,r31,r32,r33,dx,dy,dz\n";
-  for (std::size_t n = 0; n < frames; ++n) {
-    for (std::size_t s = 0; s < segments.size(); ++s) {
-      if (n >= motions[s].size()) continue;
-      const RigidTransform& pose = motions[s][n];
-      append_frame_time(buffer, n, intervals[s]);
-      buffer += ',';
-      buffer += segments[s];
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          buffer += ',';
-          append_fixed(buffer, pose.rotation(i, j), 9);
-        }
+  out.write("frame,time,segment,r11,r12,r13,r21,r22,r23,r31,r32,r33,dx,dy,dz\n");
+  write_blocks(out, frames, [&](std::size_t begin, std::size_t end, std::string& text) {
+    for (std::size_t n = begin; n < end; ++n) {
+      for (const MovingSegment& segment : moving) {
+        if (n >= segment.dof->frame_count()) continue;
+        const RigidTransform pose = segment.reference_to_frame(n);
+        static constexpr int decimals[12] = {9, 9, 9, 9, 9, 9, 9, 9, 9, 6, 6, 6};  // r: 9, d (mm): 6
+        const double values[12] = {pose.rotation(0, 0), pose.rotation(0, 1), pose.rotation(0, 2),
+                                   pose.rotation(1, 0), pose.rotation(1, 1), pose.rotation(1, 2),
+                                   pose.rotation(2, 0), pose.rotation(2, 1), pose.rotation(2, 2),
+                                   pose.translation.x(), pose.translation.y(), pose.translation.z()};
+        append_frame_time(text, n, segment.dof->interval);
+        text += ',';
+        text += segment.code;
+        append_numbers(text, values, decimals, 12);
       }
-      for (int i = 0; i < 3; ++i) {
-        buffer += ',';
-        append_fixed(buffer, pose.translation[i], 6);
-      }
-      buffer += '\n';
     }
-    flush_if_full(buffer, out, progress, n + 1, frames);
-  }
-  out.write(buffer);
+  }, progress);
   out.commit();
-  if (progress) progress(frames, frames);
 }
 
 SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLandmarks option,
                                                   const LandmarkAssignment& overrides,
-                                                  const std::filesystem::path& path, const ProgressCallback& progress) {
+                                                  const std::filesystem::path& path,
+                                                  const ProgressCallback& progress) {
   SimulationSummary summary;
-  std::vector<LandmarkSet> reference;  // Eq. 1, per moved segment
-  std::vector<std::vector<RigidTransform>> motions;
-  std::vector<double> intervals;
+  std::vector<MovingSegment> moving;
+  std::vector<LandmarkSet> reference;  // Eq. 1, per moving segment
   for (const auto& segment : trial_segments(trial)) {
-    if (find_dof(trial, segment) == nullptr) continue;
+    const DofRecord* dof = find_dof(trial, segment);
+    if (dof == nullptr) continue;
     LandmarkSet set = reference_posture(trial, segment, option, overrides);
     if (set.names.empty()) continue;
     summary.segments.push_back(segment);
+    moving.push_back({segment, dof, reference_pose(trial, segment)});
     reference.push_back(std::move(set));
-    motions.push_back(segment_motions(trial, segment));
-    intervals.push_back(find_dof(trial, segment)->interval);
-    summary.frames = std::max(summary.frames, motions.back().size());
+    summary.frames = std::max(summary.frames, dof->frame_count());
+    summary.rows += dof->frame_count() * reference.back().names.size();
   }
   for (const CalRecord* cal : calibration_landmarks(trial)) {
     const std::string segment = segment_of_landmark(cal->landmark, overrides);
@@ -102,32 +136,27 @@ SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLan
   }
 
   AtomicOutput out(path);
-  std::string buffer = "frame,time,segment,landmark,x,y,z\n";
-  for (std::size_t n = 0; n < summary.frames; ++n) {
-    for (std::size_t s = 0; s < summary.segments.size(); ++s) {
-      if (n >= motions[s].size()) continue;
-      const RigidTransform& reference_to_frame = motions[s][n];
-      const LandmarkSet& set = reference[s];
-      for (Eigen::Index k = 0; k < set.points.cols(); ++k) {
-        const Eigen::Vector3d p = reference_to_frame(set.points.col(k));  // Eq. 4
-        append_frame_time(buffer, n, intervals[s]);
-        buffer += ',';
-        buffer += summary.segments[s];
-        buffer += ',';
-        buffer += set.names[static_cast<std::size_t>(k)];
-        for (int i = 0; i < 3; ++i) {
-          buffer += ',';
-          append_fixed(buffer, p[i], 6);
+  out.write("frame,time,segment,landmark,x,y,z\n");
+  write_blocks(out, summary.frames, [&](std::size_t begin, std::size_t end, std::string& text) {
+    for (std::size_t n = begin; n < end; ++n) {
+      for (std::size_t s = 0; s < moving.size(); ++s) {
+        if (n >= moving[s].dof->frame_count()) continue;
+        const RigidTransform reference_to_frame = moving[s].reference_to_frame(n);
+        const LandmarkSet& set = reference[s];
+        for (Eigen::Index k = 0; k < set.points.cols(); ++k) {
+          const Eigen::Vector3d p = reference_to_frame(set.points.col(k));  // Eq. 4
+          static constexpr int decimals[3] = {6, 6, 6};
+          append_frame_time(text, n, moving[s].dof->interval);
+          text += ',';
+          text += moving[s].code;
+          text += ',';
+          text += set.names[static_cast<std::size_t>(k)];
+          append_numbers(text, p.data(), decimals, 3);
         }
-        buffer += '\n';
-        ++summary.rows;
       }
     }
-    flush_if_full(buffer, out, progress, n + 1, summary.frames);
-  }
-  out.write(buffer);
+  }, progress);
   out.commit();
-  if (progress) progress(summary.frames, summary.frames);
   return summary;
 }
 

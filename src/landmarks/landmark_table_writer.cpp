@@ -24,7 +24,7 @@ std::string format_landmark_table(const LandmarkTable& table) {
     }
     for (int k = 0; k < 3; ++k) {
       out += '\t';
-      out += format_shortest(row->position[k]);
+      out += format_rounded(row->position[k], 6);  // 1 nm: below any palpation precision
     }
     out += '\n';
   }

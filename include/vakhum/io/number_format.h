@@ -2,13 +2,21 @@
 // Number formatting for text outputs. Fixed notation, '.' as the decimal
 // point whatever the locale.
 
+#include <cstddef>
 #include <string>
 
 namespace vakhum {
 
 /// Appends `value` in fixed notation with exactly `decimals` decimals
-/// (the CSV outputs: 6 decimals for mm, 9 for matrix entries).
+/// (the CSV outputs: 6 decimals for mm, 9 for matrix entries). Correctly
+/// rounded, as std::to_chars; a value that rounds to zero has no sign.
 void append_fixed(std::string& out, double value, int decimals);
+
+/// The same text written at `destination`, which must have room for
+/// max_fixed_chars bytes; returns the end of the text. For tight loops that
+/// build a row in a local buffer.
+inline constexpr std::size_t max_fixed_chars = 400;
+char* write_fixed(char* destination, double value, int decimals);
 
 /// Fixed notation with at least `min_decimals` decimals and as many more as
 /// are needed for the text to read back as exactly `value`. The canonical
@@ -18,5 +26,10 @@ std::string format_exact(double value, int min_decimals);
 
 /// Shortest text that reads back as exactly `value` ("132.053", "-0.5").
 std::string format_shortest(double value);
+
+/// Fixed notation rounded to `max_decimals`, trailing zeros dropped:
+/// (132.053, 6) -> "132.053", (-5.99e-16, 6) -> "0", (2.0, 6) -> "2".
+/// For computed coordinates, whose last bits are rounding noise.
+std::string format_rounded(double value, int max_decimals);
 
 }  // namespace vakhum

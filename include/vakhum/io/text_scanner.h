@@ -17,6 +17,14 @@ class LineScanner {
   bool next(std::string_view& line);
   /// 1-based number of the line last returned by next().
   std::size_t line_number() const { return line_number_; }
+  /// Byte offset of the start of the next line.
+  std::size_t position() const { return position_; }
+  /// Continues at byte `position`, which starts line `line_number` + 1
+  /// (for readers that scan a block of lines by hand).
+  void resume_at(std::size_t position, std::size_t line_number) {
+    position_ = position;
+    line_number_ = line_number;
+  }
 
  private:
   std::string_view text_;

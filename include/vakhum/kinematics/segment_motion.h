@@ -16,6 +16,9 @@ namespace vakhum {
 /// segment if it lacks URP or DOF, or the frame is out of range.
 RigidTransform segment_motion(const Trial& trial, std::string_view segment, std::size_t frame);
 
+/// The DOF record of a segment; InputError naming the segment if it has none.
+const DofRecord& segment_dof(const Trial& trial, std::string_view segment);
+
 /// Eq. 5 at every frame of the segment's DOF record.
 std::vector<RigidTransform> segment_motions(const Trial& trial, std::string_view segment);
 

@@ -3,7 +3,9 @@
 //
 // Canonical form (what format_landmark_table writes): tab-separated, a
 // header line "N<TAB>Name<TAB>B[<TAB>S]<TAB>X<TAB>Y<TAB>Z", then one row per
-// landmark sorted by N, numbers in their shortest exact form, LF endings.
+// landmark sorted by N, coordinates rounded to 1e-6 mm with trailing zeros
+// dropped (so computed values print without rounding noise: 0, not
+// -5.99e-16), LF endings. A table with at most 6 decimals round-trips.
 //
 // The reader also accepts the tables as the guide prints them (Tables 4, 6,
 // 7, 8): 2 or 3 groups of columns side by side on a line, the header names
