@@ -195,7 +195,10 @@ class AsciiStlParser {
   TriMesh parse() {
     TriMesh mesh;
     // About 250 bytes per facet in the usual layout, half as many vertices as facets.
-    VertexWelder<double> welder(mesh.vertices, static_cast<std::size_t>(size_ / 500) + 16);
+    const auto facets = static_cast<std::size_t>(size_ / 250) + 16;
+    mesh.triangles.reserve(facets);
+    mesh.triangle_patch.reserve(facets);
+    VertexWelder<double> welder(mesh.vertices, facets / 2);
     std::string_view token = tokens_.next();
     if (token.empty()) fail("expected 'solid', found only blanks");
     while (!token.empty()) {

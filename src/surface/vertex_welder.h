@@ -3,8 +3,10 @@
 // position one vertex index. Positions are equal when their coordinates'
 // bit patterns are (float32 for binary STL, double for ASCII STL), with
 // -0 taken as +0. An open-addressing hash table (linear probing, load
-// <= 1/2) keeps the key next to the index, so a look-up touches one cache
-// line and never the vertex array.
+// <= 1/2). For float32 keys a slot holds the whole key next to the index
+// (16 bytes), so a look-up touches one cache line and never the vertex
+// array; for double keys a slot holds a 32-bit tag of the hash and the
+// index (8 bytes, not 32), and a tag match is confirmed on the vertex.
 
 #include <sys/mman.h>
 
@@ -80,10 +82,24 @@ class VertexWelder {
     bool operator==(const Key&) const = default;
   };
   static constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
-  struct Slot {
+  static constexpr bool full_key = sizeof(Scalar) == 4;
+  struct FullSlot {
     Key key{};
     std::uint32_t index = empty;
   };
+  struct TagSlot {
+    std::uint32_t tag = 0;
+    std::uint32_t index = empty;
+  };
+  using Slot = std::conditional_t<full_key, FullSlot, TagSlot>;
+
+  static std::uint32_t tag_of(std::size_t key_hash) { return static_cast<std::uint32_t>(key_hash >> 16); }
+
+  Key key_of_vertex(std::uint32_t index) const {
+    const Eigen::Vector3d& v = vertices_[index];
+    const Scalar p[3] = {static_cast<Scalar>(v.x()), static_cast<Scalar>(v.y()), static_cast<Scalar>(v.z())};
+    return key_of(p);
+  }
 
   std::uint32_t insert(const Key& key, std::size_t key_hash, const Scalar p[3]) {
     const std::size_t mask = slots_.size() - 1;
@@ -91,11 +107,19 @@ class VertexWelder {
       Slot& slot = slots_[i];
       if (slot.index == empty) {
         const std::uint32_t index = append(p);
-        slot = Slot{key, index};
+        if constexpr (full_key) {
+          slot = Slot{key, index};
+        } else {
+          slot = Slot{tag_of(key_hash), index};
+        }
         if (2 * vertices_.size() > slots_.size()) grow();
         return index;
       }
-      if (slot.key == key) return slot.index;
+      if constexpr (full_key) {
+        if (slot.key == key) return slot.index;
+      } else {
+        if (slot.tag == tag_of(key_hash) && key_of_vertex(slot.index) == key) return slot.index;
+      }
     }
   }
 
@@ -129,7 +153,12 @@ class VertexWelder {
     const std::size_t mask = slots_.size() - 1;
     for (const Slot& slot : old) {
       if (slot.index == empty) continue;
-      std::size_t i = hash(slot.key) & mask;
+      std::size_t i;
+      if constexpr (full_key) {
+        i = hash(slot.key) & mask;
+      } else {
+        i = hash(key_of_vertex(slot.index)) & mask;
+      }
       while (slots_[i].index != empty) i = (i + 1) & mask;
       slots_[i] = slot;
     }
