@@ -81,6 +81,7 @@ add_library(vakhum
   src/surface/vrml_reader.cpp
   src/surface/vrml_writer.cpp
   src/imaging/volume.cpp
+  src/imaging/voxel_allocator.cpp
   src/imaging/dicom_header.cpp
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp

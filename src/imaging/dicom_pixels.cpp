@@ -16,6 +16,18 @@ std::int16_t clamp_hu(double value) {
   return static_cast<std::int16_t>(std::clamp(std::lround(value), -32768L, 32767L));
 }
 
+// The common case, stored values that fill their bytes with an integral
+// rescale (CT: slope 1, intercept -1024): one add and clamp per pixel.
+template <typename Stored, typename Value>
+void add_offset(const char* data, std::size_t count, int offset, std::int16_t* hu) {
+  for (std::size_t i = 0; i < count; ++i) {
+    Stored raw;
+    std::memcpy(&raw, data + i * sizeof(Stored), sizeof(Stored));
+    const int value = static_cast<int>(static_cast<Value>(raw)) + offset;
+    hu[i] = static_cast<std::int16_t>(std::clamp(value, -32768, 32767));
+  }
+}
+
 // Stored values (BitsStored bits ending at HighBit) of one pixel format -> HU.
 template <typename Stored>
 void rescale(const char* data, std::size_t count, const gdcm::PixelFormat& format, const DicomSlice& slice,
@@ -28,6 +40,14 @@ void rescale(const char* data, std::size_t count, const gdcm::PixelFormat& forma
   const double slope = slice.rescale_slope, intercept = slice.rescale_intercept;
   const bool integral = slope == 1.0 && intercept == std::floor(intercept) && std::abs(intercept) < 65536;
   const long offset = static_cast<long>(intercept);
+  if (full_width && integral) {
+    if (is_signed) {
+      add_offset<Stored, std::make_signed_t<Stored>>(data, count, static_cast<int>(offset), hu);
+    } else {
+      add_offset<Stored, Stored>(data, count, static_cast<int>(offset), hu);
+    }
+    return;
+  }
   for (std::size_t i = 0; i < count; ++i) {
     Stored raw;
     std::memcpy(&raw, data + i * sizeof(Stored), sizeof(Stored));
@@ -69,15 +89,18 @@ void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<
     throw ParseError(name, 0, "decoded pixel format " + std::string(format.GetScalarTypeAsString()) +
                                   " is not single-sample 8 or 16 bits");
   }
-  buffer.resize(count * bytes);
-  if (!image.GetBuffer(buffer.data())) {
+  // 16-bit data are decoded straight into `hu` and rescaled in place; 8-bit
+  // data go through `buffer`.
+  if (bytes == 1) buffer.resize(count);
+  char* decoded = bytes == 2 ? reinterpret_cast<char*>(hu) : buffer.data();
+  if (!image.GetBuffer(decoded)) {
     throw ParseError(name, 0, "cannot decode the pixel data: transfer syntax " + syntax +
                                   " is not supported by GDCM, or the data are damaged or cut short");
   }
   if (bytes == 2) {
-    rescale<std::uint16_t>(buffer.data(), count, format, slice, hu);
+    rescale<std::uint16_t>(decoded, count, format, slice, hu);
   } else {
-    rescale<std::uint8_t>(buffer.data(), count, format, slice, hu);
+    rescale<std::uint8_t>(decoded, count, format, slice, hu);
   }
 }
 

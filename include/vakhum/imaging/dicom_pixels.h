@@ -12,10 +12,11 @@
 namespace vakhum {
 
 /// Decodes `slice` into `hu`, slice.rows * slice.columns int16 HU in row-major
-/// order (rounded to the nearest HU, clamped to int16). `buffer` is scratch
-/// space, reused from one call to the next. Throws ParseError naming the file
-/// for pixel data that cannot be decoded (the transfer syntax is named),
-/// damaged data, or an image whose size differs from its header.
+/// order (rounded to the nearest HU, clamped to int16). 16-bit data are
+/// decoded in place in `hu`; `buffer` is scratch space for 8-bit data,
+/// reused from one call to the next. Throws ParseError naming the file for
+/// pixel data that cannot be decoded (the transfer syntax is named), damaged
+/// data, or an image whose size differs from its header.
 void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<char>& buffer);
 
 }  // namespace vakhum

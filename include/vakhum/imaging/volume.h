@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "vakhum/imaging/voxel_allocator.h"
+
 namespace vakhum {
 
 struct Volume {
@@ -41,7 +43,8 @@ struct Volume {
   /// slice_offsets[0] == 0, strictly increasing.
   std::vector<double> slice_offsets;
   /// #columns * #rows * #slices HU, index column + columns * (row + rows * slice).
-  std::vector<std::int16_t> voxels;
+  /// (A std::vector whose resize() leaves new voxels unset: voxel_allocator.h.)
+  std::vector<std::int16_t, VoxelAllocator<std::int16_t>> voxels;
 };
 
 /// The HU given to samples outside the volume: air.
