@@ -66,6 +66,8 @@ add_library(vakhum
   src/landmarks/anatomical_frame.cpp
   src/landmarks/reframe.cpp
   src/landmarks/reorder.cpp
+  src/surface/decimate.cpp
+  src/surface/model_resolution.cpp
   src/surface/tri_mesh.cpp
   src/surface/stl_reader.cpp
   src/surface/stl_writer.cpp
@@ -117,6 +119,7 @@ add_executable(vakhum_cli
   cli/pgd_command.cpp
   cli/demo_command.cpp
   cli/mesh_info_command.cpp
+  cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp
   cli/ct_command.cpp
 )

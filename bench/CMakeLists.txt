@@ -10,3 +10,9 @@ vakhum_strict_warnings(vakhum_bench)
 add_executable(stl_read_bench stl_read_bench.cpp)
 target_link_libraries(stl_read_bench PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(stl_read_bench)
+
+# The meshoptimizer peer (meshopt_simplify) of bench/decimate_bench.py.
+find_package(meshoptimizer REQUIRED)
+add_executable(meshopt_decimate meshopt_decimate.cpp)
+target_link_libraries(meshopt_decimate PRIVATE vakhum::vakhum meshoptimizer::meshoptimizer)
+vakhum_strict_warnings(meshopt_decimate)

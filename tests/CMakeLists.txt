@@ -21,6 +21,8 @@ add_executable(vakhum_tests
   surface/stl.tests.cpp
   surface/obj_ply.tests.cpp
   surface/mesh_io.tests.cpp
+  surface/decimate.tests.cpp
+  surface/model_resolution.tests.cpp
   surface/plane_section.tests.cpp
   imaging/ct_dataset.tests.cpp
   imaging/dicom_pixels.tests.cpp
@@ -41,6 +43,7 @@ add_executable(vakhum_conformance_tests
   conformance/surf_vrml_conformance.tests.cpp
   conformance/stl_conformance.tests.cpp
   conformance/mesh_checks_conformance.tests.cpp
+  conformance/decimate_conformance.tests.cpp
   conformance/dicom_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)

@@ -1,0 +1,174 @@
+// vakhum mesh convert | decimate: a bone surface model into another format,
+// and down to fewer facets (decimate, Table 2 resolutions of §3.3).
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include "commands.h"
+#include "vakhum/surface/decimate.h"
+#include "vakhum/surface/mesh_io.h"
+#include "vakhum/surface/model_resolution.h"
+
+namespace vakhum::cli {
+namespace {
+
+struct Options {
+  std::string input;
+  std::string output;
+  bool ascii = false;
+  bool json = false;
+  std::optional<std::size_t> facets;
+  std::string resolution;
+  std::string bone;
+};
+
+// The facets asked for: --facets, or Table 2 for --resolution and --bone (the
+// bone taken from the input's file name when --bone is not given).
+struct Target {
+  std::size_t facets = 0;
+  std::string source;  // "--facets" or "Table 2, medium, Femur"
+};
+
+std::optional<Target> requested_target(const Options& o) {
+  if (o.facets) return Target{*o.facets, "--facets"};
+  if (o.resolution.empty()) return std::nullopt;
+  try {
+    const ModelResolution resolution = parse_model_resolution(o.resolution);
+    std::string bone = o.bone;
+    if (bone.empty()) {
+      bone = std::filesystem::path(o.input).stem().string();
+      try {
+        find_bone_resolutions(bone);
+      } catch (const std::invalid_argument&) {
+        throw std::invalid_argument("--resolution needs --bone: the file name \"" + bone +
+                                    "\" names no bone of Table 2");
+      }
+    }
+    const std::size_t facets = model_resolution_facets(bone, resolution);
+    return Target{facets, "Table 2, " + std::string(to_string(resolution)) + ", " +
+                              std::string(find_bone_resolutions(bone).bone)};
+  } catch (const std::invalid_argument& error) {
+    throw CLI::ValidationError(error.what());
+  }
+}
+
+void convert(const Options& o, const Globals& globals) {
+  const std::optional<Target> target = requested_target(o);
+  const TriMesh input = read_mesh(o.input);
+  const auto start = std::chrono::steady_clock::now();
+  DecimateResult result;
+  if (target) {
+    DecimateOptions options;
+    options.target_facets = target->facets;
+    // About 2 s and more of work (some 250,000 collapses a second).
+    if (input.triangles.size() > target->facets + 500000) options.progress = progress_reporter(globals, "mesh decimate");
+    result = decimate(input, options);
+  } else {
+    result.mesh = input;
+    result.input_facets = result.target_facets = input.triangles.size();
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  write_mesh(result.mesh, o.output, MeshWriteOptions{o.ascii});
+
+  const std::size_t facets = result.mesh.triangles.size();
+  if (target && target->facets >= result.input_facets) {
+    note(globals, o.input + ": " + std::to_string(result.input_facets) + " facets, not more than the target " +
+                      std::to_string(target->facets) + ": copied unchanged");
+  } else if (target && !result.target_reached) {
+    note(globals, o.input + ": stopped at " + std::to_string(facets) + " facets, above the target " +
+                      std::to_string(target->facets) +
+                      ": the topology (a closed surface keeps at least 4 facets per component, more with handles) "
+                      "or the guards against flipped and thin facets allow no further collapse");
+  }
+  if (o.json) {
+    nlohmann::json out = {{"input", o.input},
+                          {"output", o.output},
+                          {"input_facets", result.input_facets},
+                          {"facets", facets},
+                          {"vertices", result.mesh.vertices.size()},
+                          {"target_facets", nullptr},
+                          {"target", nullptr},
+                          {"target_reached", result.target_reached},
+                          {"seconds", seconds}};
+    if (target) {
+      out["target_facets"] = target->facets;
+      out["target"] = target->source;
+    }
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  if (target) {
+    std::printf("%s: %zu -> %zu facets (target %zu, %s) in %.3f s\n  written to %s\n", o.input.c_str(),
+                result.input_facets, facets, target->facets, target->source.c_str(), seconds, o.output.c_str());
+  } else {
+    std::printf("%s: %zu facets, written to %s\n", o.input.c_str(), facets, o.output.c_str());
+  }
+}
+
+// A command with the options `convert` and `decimate` share: the input,
+// the output (positional or -o), the target and the output format.
+CLI::App* add_command(CLI::App& mesh, const std::string& name, const std::string& help,
+                      const std::string& output_flag, Options& o) {
+  CLI::App* command = mesh.add_subcommand(name, help);
+  command->add_option("input", o.input, "Surface file to read: STL, SURF, VRML, OBJ, PLY")
+      ->required()
+      ->check(CLI::ExistingFile);
+  command->add_option(output_flag, o.output,
+                      "File to write, the format from its extension (written whole or not at all)")
+      ->required();
+  CLI::Option* facets = command->add_option("--facets", o.facets, "Decimate to N facets (see `mesh decimate --help`)")
+                            ->check(CLI::NonNegativeNumber);
+  CLI::Option* resolution =
+      command->add_option("--resolution", o.resolution, "Decimate to the Table 2 facet count of --bone: medium or small")
+          ->check(CLI::IsMember({"medium", "small"}, CLI::ignore_case));
+  command
+      ->add_option("--bone", o.bone,
+                   "Table 2 bone for --resolution, any case: femur, tibia, fibula, patella, talus, calcaneus, "
+                   "navicular, cuboid, cuneiform, metatarsal, pelvis (iliac, hip bone), sacrum, coccyx, l4, l5, "
+                   "fabella, sesamoid, trigone, foot, hip cup, femoral component, pin, ... "
+                   "(default: from the input's file name, femur_r.stl -> Femur)")
+      ->needs(resolution);
+  facets->excludes(resolution);
+  command->add_flag("--ascii", o.ascii, "ASCII output (STL, SURF, PLY) instead of binary");
+  command->add_flag("--json", o.json,
+                    "Machine-readable summary (keys: input_facets, facets, target_facets, target_reached, seconds)");
+  return command;
+}
+
+}  // namespace
+
+void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run) {
+  auto convert_options = std::make_shared<Options>();
+  CLI::App* convert_command = add_command(
+      mesh, "convert",
+      "Converts a surface model between STL, SURF, VRML (.wrl, .wrl.gz), OBJ and PLY, the output format\n"
+      "taken from its extension; optionally decimates it on the way (as `mesh decimate`).\n"
+      "Examples: vakhum mesh convert femur_r.stl femur_r.wrl\n"
+      "          vakhum mesh convert femur_r.stl femur_r_small.surf --resolution small --bone femur",
+      "output", *convert_options);
+  convert_command->callback([convert_options, &globals, &run] {
+    run = [convert_options, &globals] { convert(*convert_options, globals); };
+  });
+
+  auto decimate_options = std::make_shared<Options>();
+  CLI::App* decimate_command = add_command(
+      mesh, "decimate",
+      "Reduces a surface model to fewer facets (guide §3.3: the medium and small resolutions of Table 2)\n"
+      "by quadric error metric edge collapse (Garland & Heckbert 1997). A closed manifold stays closed\n"
+      "and manifold, with no flipped or degenerate facet; a closed mesh ends at the target or one below\n"
+      "(each collapse removes two facets). A target at or above the facet count copies the mesh; one the\n"
+      "topology cannot reach (below 4 facets for a closed surface) gives the closest possible, with a note.\n"
+      "Examples: vakhum mesh decimate femur_r.stl -o femur_r_medium.stl --resolution medium\n"
+      "          vakhum mesh decimate tibia_r.stl -o tibia_r_20k.stl --facets 20000 --json",
+      "-o,--output", *decimate_options);
+  decimate_command->callback([decimate_options, &globals, &run] {
+    if (!decimate_options->facets && decimate_options->resolution.empty())
+      throw CLI::ValidationError("mesh decimate needs --facets N or --resolution medium|small");
+    run = [decimate_options, &globals] { convert(*decimate_options, globals); };
+  });
+}
+
+}  // namespace vakhum::cli
