@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <map>
+#include <optional>
 #include <sstream>
 
 #include "vakhum/surface/stl.h"
@@ -73,58 +73,38 @@ struct MeshioResult {
   long long checksum = 0;
 };
 
-// One python3 run for all files: "path points triangles xmin ymin zmin xmax ymax zmax checksum".
-std::map<std::string, MeshioResult> run_meshio() {
-  std::string command = R"(/usr/bin/python3 -c "
+// meshio's reading of `path`: "points triangles xmin ymin zmin xmax ymax zmax checksum";
+// nothing when meshio cannot be imported or cannot read the file.
+std::optional<MeshioResult> run_meshio(const std::filesystem::path& path) {
+  const std::string command = R"(/usr/bin/python3 -c "
 import sys
 try:
     import meshio, numpy as np
+    m = meshio.read(sys.argv[1], file_format='stl')
 except Exception:
     sys.exit(3)
-for path in sys.argv[1:]:
-    try:
-        m = meshio.read(path, file_format='stl')
-        t = np.concatenate([c.data for c in m.cells if c.type == 'triangle']).astype(np.int64)
-        w = (np.arange(len(t)) % 1000 + 1)
-        s = int((w * (3 * t[:, 0] + 5 * t[:, 1] + 7 * t[:, 2])).sum())
-        p = m.points.astype(np.float64)
-        print(path, len(p), len(t), *['%.17g' % v for v in (*p.min(0), *p.max(0))], s)
-    except Exception:
-        pass
-")";
-  for (const Expected& e : expected_files) {
-    if (e.meshio_reads_it) command += " '" + (reference_dir / e.path).string() + "'";
-  }
-  command += " 2>/dev/null";
-  std::map<std::string, MeshioResult> results;
+t = np.concatenate([c.data for c in m.cells if c.type == 'triangle']).astype(np.int64)
+w = (np.arange(len(t)) % 1000 + 1)
+s = int((w * (3 * t[:, 0] + 5 * t[:, 1] + 7 * t[:, 2])).sum())
+p = m.points.astype(np.float64)
+print(len(p), len(t), *['%.17g' % v for v in (*p.min(0), *p.max(0))], s)
+" ')" + path.string() + "' 2>/dev/null";
   std::FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return results;
+  if (pipe == nullptr) return std::nullopt;
   std::string output;
   char buffer[4096];
   while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
   pclose(pipe);
-  std::istringstream lines(output);
-  std::string path;
+  std::istringstream fields(output);
   MeshioResult r;
-  while (lines >> path >> r.points >> r.triangles >> r.box[0] >> r.box[1] >> r.box[2] >> r.box[3] >> r.box[4] >>
-         r.box[5] >> r.checksum) {
-    results[path] = r;
+  if (!(fields >> r.points >> r.triangles >> r.box[0] >> r.box[1] >> r.box[2] >> r.box[3] >> r.box[4] >> r.box[5] >>
+        r.checksum)) {
+    return std::nullopt;
   }
-  return results;
+  return r;
 }
 
-class StlConformance : public ::testing::TestWithParam<Expected> {
- protected:
-  static void SetUpTestSuite() {
-    if (std::filesystem::exists(reference_dir)) meshio_ = new std::map<std::string, MeshioResult>(run_meshio());
-  }
-  static void TearDownTestSuite() {
-    delete meshio_;
-    meshio_ = nullptr;
-  }
-  static std::map<std::string, MeshioResult>* meshio_;
-};
-std::map<std::string, MeshioResult>* StlConformance::meshio_ = nullptr;
+class StlConformance : public ::testing::TestWithParam<Expected> {};
 
 TEST_P(StlConformance, reads_the_counts_volume_and_box_other_readers_find) {
   const Expected& e = GetParam();
@@ -138,11 +118,9 @@ TEST_P(StlConformance, reads_the_counts_volume_and_box_other_readers_find) {
   }
 
   if (!e.meshio_reads_it) return;
-  const auto found = meshio_ == nullptr ? meshio_->end() : meshio_->find(path.string());
-  if (meshio_ == nullptr || found == meshio_->end()) {
-    GTEST_SKIP() << "python3-meshio is not importable or could not read " << path;
-  }
-  const MeshioResult& r = found->second;
+  const std::optional<MeshioResult> meshio = run_meshio(path);
+  if (!meshio) GTEST_SKIP() << "python3-meshio is not importable or could not read " << path;
+  const MeshioResult& r = *meshio;
   EXPECT_EQ(mesh.vertices.size(), r.points);
   EXPECT_EQ(mesh.triangles.size(), r.triangles);
   EXPECT_EQ(triangle_checksum(mesh), r.checksum);  // same welding, same order
