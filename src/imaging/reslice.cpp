@@ -119,16 +119,15 @@ SliceImage reslice(const Volume& volume, const SlicePlane& plane, const ResliceO
   parallel_for(image.height, 0, [&](std::size_t row, std::size_t) {
     float* out = image.hu.data() + row * image.width;
     std::vector<std::uint32_t> inside(mean && layers > 1 ? image.width : 0, 0);  // samples summed, for the mean
+    std::vector<float> layer_values(layers > 1 ? image.width : 0);
     for (std::size_t layer = 0; layer < layers; ++layer) {
       const double t = (static_cast<double>(layer) - 0.5 * static_cast<double>(layers - 1)) * pixel;
       const Eigen::Vector3d row_start = start + dv * static_cast<double>(row) + dn * t;
-      std::size_t hint = 0;
+      float* values = layer == 0 ? out : layer_values.data();
+      sampler.sample_line(row_start, du, image.width, values);
       for (std::size_t column = 0; column < image.width; ++column) {
-        const Eigen::Vector3d c = row_start + du * static_cast<double>(column);
-        const float value = sampler.at_index(c.x(), c.y(), c.z(), hint);
-        if (layer == 0) {
-          out[column] = value;
-        } else if (!std::isnan(value)) {
+        const float value = values[column];
+        if (layer != 0 && !std::isnan(value)) {
           out[column] = std::isnan(out[column]) ? value : mean ? out[column] + value : std::max(out[column], value);
         }
         if (!inside.empty() && !std::isnan(value)) ++inside[column];

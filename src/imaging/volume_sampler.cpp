@@ -51,4 +51,52 @@ float VolumeSampler::at_index(double column, double row, double offset, std::siz
   return static_cast<float>(low + wz * (bilinear(k1) - low));
 }
 
+void VolumeSampler::sample_line(const Eigen::Vector3d& start, const Eigen::Vector3d& step, std::size_t count,
+                                float* out) const {
+  std::size_t hint = 0;
+  constexpr double tolerance = 1e-6;
+  const bool along_columns = step.y() == 0 && step.z() == 0;
+  if (!along_columns || !(start.y() >= -tolerance && start.y() <= last_row_ + tolerance && start.z() >= -tolerance &&
+                          start.z() <= last_offset_ + tolerance)) {
+    for (std::size_t s = 0; s < count; ++s) {
+      const Eigen::Vector3d c = start + step * static_cast<double>(s);
+      out[s] = at_index(c.x(), c.y(), c.z(), hint);
+    }
+    return;
+  }
+  // Row and slice are fixed along the line: find them, and their weights, once.
+  const auto& z = volume_.slice_offsets;
+  std::size_t k = 0;
+  while (k + 1 < z.size() && z[k + 1] <= start.z()) ++k;
+  const std::size_t k1 = std::min(k + 1, z.size() - 1);
+  const double wz = k1 == k ? 0.0 : std::clamp((start.z() - z[k]) / (z[k1] - z[k]), 0.0, 1.0);
+  const double r = std::clamp(start.y(), 0.0, last_row_);
+  const auto j = static_cast<std::size_t>(r);
+  const std::size_t j1 = std::min(j + 1, volume_.rows - 1);
+  const double wy = r - static_cast<double>(j);
+  const std::size_t nx = volume_.columns, plane = nx * volume_.rows;
+  const std::int16_t* a = volume_.voxels.data() + k * plane + j * nx;  // (row j, slice k)
+  const std::int16_t* b = volume_.voxels.data() + k * plane + j1 * nx;
+  const std::int16_t* c = volume_.voxels.data() + k1 * plane + j * nx;
+  const std::int16_t* d = volume_.voxels.data() + k1 * plane + j1 * nx;
+  // Weights of the four rows once: value = sum of w * (row[i] + wx * (row[i1] - row[i])).
+  const auto wa = static_cast<float>((1 - wy) * (1 - wz)), wb = static_cast<float>(wy * (1 - wz));
+  const auto wc = static_cast<float>((1 - wy) * wz), wd = static_cast<float>(wy * wz);
+  for (std::size_t s = 0; s < count; ++s) {
+    const double column = start.x() + step.x() * static_cast<double>(s);
+    if (!(column >= -tolerance && column <= last_column_ + tolerance)) {
+      out[s] = std::numeric_limits<float>::quiet_NaN();
+      continue;
+    }
+    const double cc = std::clamp(column, 0.0, last_column_);
+    const auto i = static_cast<std::size_t>(cc);
+    const std::size_t i1 = std::min(i + 1, nx - 1);
+    const auto wx = static_cast<float>(cc - static_cast<double>(i));
+    const auto lerp = [&](const std::int16_t* row) {
+      return static_cast<float>(row[i]) + wx * static_cast<float>(row[i1] - row[i]);
+    };
+    out[s] = wa * lerp(a) + wb * lerp(b) + wc * lerp(c) + wd * lerp(d);
+  }
+}
+
 }  // namespace vakhum

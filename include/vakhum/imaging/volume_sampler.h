@@ -26,6 +26,12 @@ class VolumeSampler {
   /// of nearby samples O(1) each.
   float at_index(double column, double row, double offset, std::size_t& slice_hint) const;
 
+  /// `count` samples at continuous indices start + s * step, s = 0, 1, ...,
+  /// into `out` (NaN outside): at_index along a line, with the row and slice
+  /// weights computed once when the line runs along the columns (axial and
+  /// frontal slices).
+  void sample_line(const Eigen::Vector3d& start, const Eigen::Vector3d& step, std::size_t count, float* out) const;
+
   /// HU at a CT-frame point; NaN outside.
   float at(const Eigen::Vector3d& point, std::size_t& slice_hint) const {
     const Eigen::Vector3d c = continuous_index(point);
