@@ -19,7 +19,7 @@ const std::string canonical =
     "1\tIS2\t1\t1\t-88.5\t-67.6\t257.4\n"
     "9\tMSA\t1\t0\t-78.2\t-73.2\t220.65\n"
     "23\tRAC\t2\t2\t-168.261\t56.86219\t150.5486\n"
-    "31\tRMI\t3\t0\t0.3333333333333333\t-2e-07\t123456.789012345\n";
+    "31\tRMI\t3\t0\t0.333333\t-0.000002\t123456.789012\n";
 
 const LandmarkRow& row_number(const LandmarkTable& table, int number) {
   for (const LandmarkRow& row : table.rows) {
@@ -35,8 +35,14 @@ TEST(LandmarkTable, canonical_table_round_trips_byte_for_byte) {
   EXPECT_EQ(table.rows[2].name, "RAC");
   EXPECT_EQ(table.rows[2].body, 2);
   EXPECT_EQ(table.rows[2].status, 2);
-  EXPECT_EQ(table.rows[3].position, Eigen::Vector3d(1.0 / 3.0, -2e-7, 123456.789012345));
+  EXPECT_EQ(table.rows[3].position, Eigen::Vector3d(0.333333, -0.000002, 123456.789012));
   EXPECT_EQ(format_landmark_table(table), canonical);
+}
+
+TEST(LandmarkTable, writer_rounds_to_a_nanometre_so_computed_zeros_print_as_zero) {
+  LandmarkTable table;
+  table.rows.push_back({1, "RAS", 1, no_status, Eigen::Vector3d(-5.99e-16, 1.0 / 3.0, 132.053)});
+  EXPECT_EQ(format_landmark_table(table), "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0.333333\t132.053\n");
 }
 
 TEST(LandmarkTable, columns_may_come_in_any_order_and_the_writer_sorts_by_number) {
