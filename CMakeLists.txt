@@ -15,6 +15,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(GDCM REQUIRED)  # DICOM CT datasets (guide chapter II)
 find_package(PNG REQUIRED)   # CT slice images
@@ -49,6 +50,7 @@ add_library(vakhum
   src/surface/mesh_distance.cpp
   src/io/parse_error.cpp
   src/io/atomic_output.cpp
+  src/io/mapped_file.cpp
   src/io/text_scanner.cpp
   src/io/number_format.cpp
   src/kinematics/segment_codes.cpp
@@ -109,7 +111,7 @@ add_library(vakhum::vakhum ALIAS vakhum)
 target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(vakhum PUBLIC Eigen3::Eigen ZLIB::ZLIB)
+target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB)
 target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG)
 vakhum_strict_warnings(vakhum)
 
@@ -118,6 +120,7 @@ add_executable(vakhum_cli
   cli/rotation_command.cpp
   cli/pgd_command.cpp
   cli/demo_command.cpp
+  cli/mesh_command.cpp
   cli/mesh_info_command.cpp
   cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp

@@ -23,7 +23,12 @@ void add_rotation_command(CLI::App& app, const Globals& globals, Action& run);
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run);
+void add_mesh_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run);
+// The commands of the `mesh` group, each in its own file.
+void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
+void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
+void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   add_demo_command(app, globals, run);
   add_rotation_command(app, globals, run);
   add_pgd_commands(app, globals, run);
+  add_mesh_commands(app, globals, run);
   add_ct_commands(app, globals, run);
   add_landmarks_commands(app, globals, run);
 
