@@ -53,6 +53,7 @@ add_library(vakhum
   src/io/mapped_file.cpp
   src/io/text_scanner.cpp
   src/io/number_format.cpp
+  src/io/gzip.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp
@@ -62,6 +63,7 @@ add_library(vakhum
   src/kinematics/segment_motion.cpp
   src/kinematics/example_trial.cpp
   src/kinematics/simulation.cpp
+  src/kinematics/smoothing.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
   src/landmarks/landmark_table_writer.cpp
@@ -97,7 +99,6 @@ add_library(vakhum
   src/imaging/reslice.cpp
   src/imaging/window_level.cpp
   src/imaging/png_writer.cpp
-  src/imaging/gzip_codec.cpp
   src/imaging/nrrd_reader.cpp
   src/imaging/nrrd_writer.cpp
   src/imaging/nifti_reader.cpp
@@ -105,6 +106,17 @@ add_library(vakhum
   src/imaging/slice_overlay.cpp
   src/imaging/contour_output.cpp
   src/surface/plane_section.cpp
+  src/skeleton/alignment.cpp
+  src/skeleton/registration_table.cpp
+  src/skeleton/bone_names.cpp
+  src/skeleton/bone_registration.cpp
+  src/skeleton/skeleton_vrml.cpp
+  src/surface/convex_hull.cpp
+  src/skeleton/segment_mesh.cpp
+  src/skeleton/animation.cpp
+  src/skeleton/hanim_vrml.cpp
+  src/skeleton/x3d.cpp
+  src/skeleton/gltf.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -125,6 +137,8 @@ add_executable(vakhum_cli
   cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp
   cli/ct_command.cpp
+  cli/skeleton_command.cpp
+  cli/animate_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

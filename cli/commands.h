@@ -25,6 +25,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run);
 void add_mesh_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run);
+void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
@@ -33,7 +34,8 @@ void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& r
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);
 
-/// A progress reporter for long work: "label: 42%" on stderr, updated in place.
+/// A progress reporter for long work: "label: 42%" on stderr, updated in
+/// place; silent with --quiet and for work that ends within a second.
 std::function<void(std::size_t, std::size_t)> progress_reporter(const Globals& globals, std::string label);
 
 }  // namespace vakhum::cli

@@ -1,4 +1,5 @@
 // vakhum: the command line of the VAKHUM toolkit.
+#include <chrono>
 #include <iostream>
 
 #include "commands.h"
@@ -12,7 +13,10 @@ void note(const Globals& globals, const std::string& text) {
 
 std::function<void(std::size_t, std::size_t)> progress_reporter(const Globals& globals, std::string label) {
   if (globals.quiet) return {};
-  return [label = std::move(label), last = -1](std::size_t done, std::size_t total) mutable {
+  const auto start = std::chrono::steady_clock::now();
+  return [label = std::move(label), start, last = -1](std::size_t done, std::size_t total) mutable {
+    // Work that ends within a second prints nothing.
+    if (last < 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
     const int percent = total == 0 ? 100 : static_cast<int>(100 * done / total);
     if (percent == last) return;
     last = percent;
@@ -49,6 +53,7 @@ int main(int argc, char** argv) {
   add_pgd_commands(app, globals, run);
   add_mesh_commands(app, globals, run);
   add_ct_commands(app, globals, run);
+  add_skeleton_commands(app, globals, run);
   add_landmarks_commands(app, globals, run);
 
   try {

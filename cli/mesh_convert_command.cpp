@@ -63,8 +63,7 @@ void convert(const Options& o, const Globals& globals) {
   if (target) {
     DecimateOptions options;
     options.target_facets = target->facets;
-    // About 2 s and more of work (some 250,000 collapses a second).
-    if (input.triangles.size() > target->facets + 500000) options.progress = progress_reporter(globals, "mesh decimate");
+    options.progress = progress_reporter(globals, "mesh decimate");
     result = decimate(input, options);
   } else {
     result.mesh = input;

@@ -1,6 +1,5 @@
 // vakhum mesh info | distance: the measures and defects of a bone surface
 // model (check_mesh) and the distance between two (surface_distance).
-#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -135,16 +134,6 @@ void print_distance(const std::string& file_a, const std::string& file_b, const 
   std::printf("  mean and RMS are area-weighted over the samples of each surface; see `vakhum mesh distance --help`\n");
 }
 
-// The progress reporter, silent for the first second (short runs print nothing).
-std::function<void(std::size_t, std::size_t)> delayed_progress(const Globals& globals, const std::string& label) {
-  auto report = progress_reporter(globals, label);
-  if (!report) return {};
-  const auto start = std::chrono::steady_clock::now();
-  return [report, start](std::size_t done, std::size_t total) {
-    if (std::chrono::steady_clock::now() - start > std::chrono::seconds(1)) report(done, total);
-  };
-}
-
 }  // namespace
 
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run) {
@@ -208,7 +197,7 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
   distance->callback([o, &globals, &run] {
     run = [o, &globals] {
       DistanceOptions options = o->distance;
-      options.progress = delayed_progress(globals, "mesh distance");
+      options.progress = progress_reporter(globals, "mesh distance");
       print_distance(o->a, o->b, options, o->json);
     };
   });

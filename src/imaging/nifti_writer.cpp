@@ -2,7 +2,7 @@
 #include <Eigen/Geometry>
 #include <cstring>
 
-#include "vakhum/imaging/gzip_codec.h"
+#include "vakhum/io/gzip.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/byte_order.h"

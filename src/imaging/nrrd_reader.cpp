@@ -6,7 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "vakhum/imaging/gzip_codec.h"
+#include "vakhum/io/gzip.h"
 #include "vakhum/imaging/nrrd.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/byte_order.h"
