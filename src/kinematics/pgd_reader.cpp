@@ -1,7 +1,9 @@
 // PGD reader: the grammar of docs/pgd-format.md.
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <thread>
 #include <optional>
 
 #include "vakhum/io/mapped_file.h"
@@ -110,6 +112,55 @@ class PgdParser {
       }
     }
     position = static_cast<std::size_t>(p - text_.data());
+    return true;
+  }
+
+  // Large DOF blocks that are nothing but `count` plain rows are read on
+  // two threads: the bytes up to the next record are split at a line end
+  // and each half is read with scan_plain_row. Anything else (a blank line,
+  // a bad field, a wrong number of rows) leaves `rows` empty and returns
+  // false, and the sequential loop reads the block and names any problem.
+  bool read_plain_block_in_parallel(std::size_t& position, std::size_t count, std::vector<double>& rows) const {
+    if (count < 20000 || std::thread::hardware_concurrency() < 2) return false;
+    std::size_t end = position;  // where the next record ("!" at a line start) begins
+    while (end < text_.size()) {
+      const void* bang = std::memchr(text_.data() + end, '!', text_.size() - end);
+      if (bang == nullptr) {
+        end = text_.size();
+        break;
+      }
+      const auto at = static_cast<std::size_t>(static_cast<const char*>(bang) - text_.data());
+      if (text_[at - 1] == '\n' || text_[at - 1] == '\r') {
+        end = at;
+        break;
+      }
+      end = at + 1;
+    }
+    const std::size_t half = position + (end - position) / 2;
+    const void* newline = std::memchr(text_.data() + half, '\n', end - half);
+    if (newline == nullptr) return false;
+    const auto middle = static_cast<std::size_t>(static_cast<const char*>(newline) - text_.data()) + 1;
+
+    const auto read_rows = [this](std::size_t from, std::size_t to, std::vector<double>& out) {
+      double six[6];
+      while (from < to) {
+        if (!scan_plain_row(from, six)) return false;
+        for (const double value : six) out.push_back(value);
+      }
+      return from == to;
+    };
+    std::vector<double> second_half;
+    second_half.reserve(6 * ((end - middle) / 12 + 1));  // bytes, not the untrusted count
+    bool second_ok = false;
+    std::thread worker([&] { second_ok = read_rows(middle, end, second_half); });
+    const bool first_ok = read_rows(position, middle, rows);
+    worker.join();
+    if (!first_ok || !second_ok || rows.size() + second_half.size() != 6 * count) {
+      rows.clear();
+      return false;
+    }
+    rows.insert(rows.end(), second_half.begin(), second_half.end());
+    position = end;
     return true;
   }
 
@@ -232,7 +283,8 @@ class PgdParser {
     double six[6];
     std::size_t position = scanner_.position();
     std::size_t line_number = scanner_.line_number();
-    for (std::size_t row = 0; row < count; ++row) {
+    if (read_plain_block_in_parallel(position, count, dof.rows)) line_number += count;
+    for (std::size_t row = dof.frame_count(); row < count; ++row) {
       if (!scan_plain_row(position, six)) {
         // Anything but a plain row of 6 numbers (a blank line, the next
         // record, a bad field) goes through the general path, which either
