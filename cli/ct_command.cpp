@@ -114,6 +114,7 @@ void print_info(const Globals& globals, const std::string& folder, bool json, st
                                  {"problems", d.problems}});
     }
     std::cout << out.dump(2) << '\n';
+    if (datasets.empty()) throw InputError(folder + ": no DICOM CT image found");
     return;
   }
   std::printf("%s: %zu file(s), %zu image(s), %zu dataset(s)\n", folder.c_str(), scan.files, scan.slices.size(),
@@ -141,6 +142,7 @@ void print_info(const Globals& globals, const std::string& folder, bool json, st
       for (const auto& problem : s.problems) std::printf("  problem: %s\n", problem.c_str());
     }
   }
+  if (datasets.empty()) throw InputError(folder + ": no DICOM CT image found");
 }
 
 struct SliceOptions {

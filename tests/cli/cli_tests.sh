@@ -129,5 +129,75 @@ check "demo writes the landmark CSV" test -s "$work/demo/vakhum_example-walking_
 "$VAKHUM" pgd format "$work/demo/vakhum_example-walking.pgd" -o "$work/demo_again.pgd"
 check "demo writes the trial in canonical form" cmp -s "$work/demo_again.pgd" "$work/demo/vakhum_example-walking.pgd"
 
+# landmarks: the guide's Table 6 -> Table 7 (skipped without the seed)
+seed="$(dirname "$0")/../../../shared/seed/000_94877b2e59114233.txt"
+if [ -f "$seed" ]; then
+  # Table 6 as printed: from its header line to the line before its caption.
+  awk '/^N\tName\tB\tX\tY\tZ$/ {on=1} /Table 6\. Global Frame/ {on=0} on' "$seed" >"$work/table6.tsv"
+  check "seed Table 6 extracted" test "$(grep -c . "$work/table6.tsv")" -eq 79
+  "$VAKHUM" landmarks reframe "$work/table6.tsv" -o "$work/table7.tsv"
+  check "reframe: virtual protocol inferred, RAS at (0, 0, 132.053)" contains "$(grep -P '\tRAS\t' "$work/table7.tsv")" $'1\tRAS\t1\t0\t0\t132.053'
+  check "reframe: RFH on the thigh's y axis" contains "$(grep -P '\tRFH\t' "$work/table7.tsv")" $'17\tRFH\t2\t0\t411.658'
+  out=$("$VAKHUM" landmarks frames "$work/table6.tsv" --json)
+  check "frames --json has 9 bodies" python3 -c "
+import json,sys; f=json.loads(sys.argv[1]); f=f['frames'] if isinstance(f,dict) else f
+sys.exit(0 if len(f)==9 else 1)" "$out"
+  "$VAKHUM" landmarks reorder "$work/table7.tsv" --global "$work/table6.tsv" -o "$work/table8.tsv" 2>/dev/null
+  check "reorder: Table 8 layout with status" test "$(head -1 "$work/table8.tsv")" = $'N\tName\tB\tS\tX\tY\tZ'
+  check "reorder: 77 rows" test "$(($(wc -l <"$work/table8.tsv") - 1))" -eq 77
+  sed 's/^40\tLAS/40\tLAS\tx/' "$work/table6.tsv" >"$work/bad6.tsv"
+  "$VAKHUM" landmarks reframe "$work/bad6.tsv" -o "$work/bad7.tsv" 2>/dev/null
+  check "malformed table: exit 3, nothing written" test $? -eq 3 -a ! -e "$work/bad7.tsv"
+fi
+
+# mesh: an octahedron written as OBJ, converted, checked, decimated, measured
+cat >"$work/octahedron.obj" <<'OBJ'
+v 10 0 0
+v -10 0 0
+v 0 10 0
+v 0 -10 0
+v 0 0 10
+v 0 0 -10
+f 1 3 5
+f 3 2 5
+f 2 4 5
+f 4 1 5
+f 3 1 6
+f 2 3 6
+f 4 2 6
+f 1 4 6
+OBJ
+"$VAKHUM" --quiet mesh convert "$work/octahedron.obj" "$work/octahedron.stl"
+check "mesh convert OBJ -> binary STL (84 + 50 n bytes)" test "$(stat -c %s "$work/octahedron.stl")" -eq $((84 + 50 * 8))
+out=$("$VAKHUM" mesh info "$work/octahedron.stl" --json)
+check "mesh info --json: closed octahedron, volume 4/3 a^3" python3 -c "
+import json,sys; i=json.loads(sys.argv[1])
+ok = i['vertices']==6 and i['facets']==8 and i['closed'] and abs(abs(i['volume_mm3'])-4000/3)<1e-6
+sys.exit(0 if ok else 1)" "$out"
+for format in surf wrl ply; do
+  "$VAKHUM" --quiet mesh convert "$work/octahedron.stl" "$work/octahedron.$format"
+  out=$("$VAKHUM" mesh distance "$work/octahedron.stl" "$work/octahedron.$format" --json)
+  check "mesh convert to .$format keeps the geometry (distance 0)" python3 -c "
+import json,sys; d=json.loads(sys.argv[1]); sys.exit(0 if d['hausdorff_mm'] < 1e-9 else 1)" "$out"
+done
+printf 'solid broken\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n' >"$work/broken.stl"
+message=$("$VAKHUM" mesh convert "$work/broken.stl" "$work/broken.ply" 2>&1)
+check "truncated ASCII STL: exit 3" test $? -eq 3
+check "truncated ASCII STL: message names the file" contains "$message" "broken.stl"
+check "truncated ASCII STL: nothing written" test ! -e "$work/broken.ply"
+
+# ct: an empty folder is reported, not a crash
+mkdir -p "$work/empty"
+message=$("$VAKHUM" ct info "$work/empty" 2>&1)
+check "ct info on an empty folder: exit 4" test $? -eq 4
+check "ct info on an empty folder: says so" contains "$message" "no DICOM CT image found"
+
+for command in "mesh info" "mesh distance" "mesh convert" "mesh decimate" "ct info" "ct slice" "ct export" \
+               "landmarks frames" "landmarks reframe" "landmarks reorder"; do
+  # shellcheck disable=SC2086
+  out=$("$VAKHUM" $command --help 2>&1)
+  check "help '$command' has an example" contains "$out" "xample"
+done
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
