@@ -18,9 +18,10 @@ packages=(
   python3-meshio         # independent STL reader the conformance tests compare with
   python3-pydicom        # independent DICOM decoder the CT conformance tests compare with
   python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)
+  python3-scipy          # scipy.signal.filtfilt, the reference of the smoothing test
 )
 if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libbenchmark-dev python3-numpy python3-scipy python3-vtk9 libmeshoptimizer-dev)
+  packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
 fi
 
 missing=()
