@@ -117,6 +117,7 @@ add_library(vakhum
   src/skeleton/hanim_vrml.cpp
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
+  src/skeleton/bake.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -124,7 +125,7 @@ target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG)
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG nlohmann_json::nlohmann_json)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli

@@ -16,3 +16,8 @@ find_package(meshoptimizer REQUIRED)
 add_executable(meshopt_decimate meshopt_decimate.cpp)
 target_link_libraries(meshopt_decimate PRIVATE vakhum::vakhum meshoptimizer::meshoptimizer)
 vakhum_strict_warnings(meshopt_decimate)
+
+# One timed bake (Eq. 9 then Eq. 4 for every vertex at every frame), for bench/bake_bench.py.
+add_executable(bake_driver bake_driver.cpp)
+target_link_libraries(bake_driver PRIVATE vakhum::vakhum)
+vakhum_strict_warnings(bake_driver)

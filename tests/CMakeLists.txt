@@ -13,6 +13,7 @@ add_executable(vakhum_tests
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
   kinematics/example_trial.tests.cpp
+  kinematics/smoothing.tests.cpp
   landmarks/landmark_table.tests.cpp
   landmarks/anatomical_frame.tests.cpp
   landmarks/reorder.tests.cpp
@@ -29,6 +30,7 @@ add_executable(vakhum_tests
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
+  skeleton/bake.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs

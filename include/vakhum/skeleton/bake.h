@@ -1,0 +1,62 @@
+#pragma once
+// Baking a skeleton in motion: the position of every vertex of every bone at
+// every frame of a trial (guide §6.4: Eq. 9 has taken the bones into the
+// kinematics reference posture; Eq. 4 with Eq. 5 then moves them),
+//   p_n = R_n q + d_n,
+// q a posed vertex (PosedBone::mesh), (R_n, d_n) Eq. 5 of the bone's segment
+// at frame n. For users who need every vertex at every frame, e.g. to study
+// the distance between bones during the motion.
+//
+// The output is streamed: a block of frames is computed, written and its
+// buffer reused, so memory stays at the posed meshes plus a few frames,
+// whatever the number of frames. Two threads compute alternate blocks and
+// write them in frame order. Layouts: docs/bake-format.md.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vakhum/kinematics/simulation.h"
+#include "vakhum/kinematics/trial.h"
+#include "vakhum/skeleton/posed_bone.h"
+
+namespace vakhum {
+
+enum class BakeFormat {
+  binary_float32,  ///< one file: JSON header line, triangles, frame-major float32 LE positions
+  binary_float64,  ///< the same with float64 LE positions
+  vtk_series,      ///< a folder: a ParaView .pvd collection and one binary .vtp per frame (Float32)
+};
+
+/// "float32", "float64" or "vtk" -> the format; InputError listing them otherwise.
+BakeFormat parse_bake_format(std::string_view name);
+
+/// Magic of the binary header ("format" field), and its version.
+inline constexpr std::string_view bake_format_name = "vakhum-bake";
+inline constexpr int bake_format_version = 1;
+
+struct BakeSummary {
+  std::size_t frames = 0;      ///< frames written (the DOF frame count of the bones' segments)
+  double interval = 0.0;       ///< s between frames (the DOF interval)
+  std::size_t bones = 0;
+  std::size_t vertices = 0;    ///< per frame, all bones
+  std::size_t triangles = 0;   ///< all bones
+  std::uint64_t bytes = 0;     ///< written in all
+};
+
+/// Writes the position of every vertex of every bone at every frame to
+/// `out` (a file for the binary formats; a folder for vtk_series, holding
+/// <folder name>.pvd and frame_000001.vtp ...). Atomic: the file, or the
+/// folder, is written under a temporary name and renamed into place; on
+/// any error nothing is left behind.
+/// InputError, before anything is written, if `bones` is empty, a bone's
+/// segment has no URP or no DOF record in the trial (naming the bone and
+/// the segment), or the bones' segments disagree on frame count or interval.
+/// `progress`, if set, is called with (frames written, frames).
+BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bones, const std::filesystem::path& out,
+                          BakeFormat format, const ProgressCallback& progress = {});
+
+}  // namespace vakhum

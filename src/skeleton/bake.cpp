@@ -1,0 +1,404 @@
+// Baking bones in motion: guide §6.4 (Eq. 9 already applied, PosedBone)
+// then Eq. 4 with Eq. 5 at every frame; layouts in docs/bake-format.md.
+// VTK XML formats: "VTK File Formats", VTK User's Guide 11th ed., Kitware,
+// 2010, ch. 19 (PolyData .vtp with raw appended data, ParaView .pvd collections).
+#include "vakhum/skeleton/bake.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <condition_variable>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <stdexcept>
+#include <system_error>
+
+#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/number_format.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/segment_codes.h"
+#include "vakhum/kinematics/segment_motion.h"
+
+namespace vakhum {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "the bake formats are little-endian and are written straight from memory");
+
+/// Bytes of position data one block of frames aims at: a few MB amortise the
+/// hand-over between the threads; a large skeleton has one frame a block.
+constexpr std::size_t block_target_bytes = std::size_t{4} << 20;
+
+/// The motion (Eq. 5) of each bone's segment at every frame, checked before
+/// anything is written.
+struct BakePlan {
+  std::size_t frames = 0;
+  double interval = 0.0;
+  std::vector<const std::vector<RigidTransform>*> bone_motion;  ///< per bone, into `motions`
+  std::map<std::string, std::vector<RigidTransform>> motions;    ///< per segment
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+};
+
+BakePlan plan_bake(const Trial& trial, const std::vector<PosedBone>& bones) {
+  if (bones.empty()) throw InputError("bake: no bone to bake");
+  BakePlan plan;
+  std::string first_segment;
+  for (const PosedBone& bone : bones) {
+    auto found = plan.motions.find(bone.segment);
+    if (found == plan.motions.end()) {
+      std::vector<RigidTransform> motions;
+      try {
+        motions = segment_motions(trial, bone.segment);  // Eq. 5 at every frame
+      } catch (const InputError& error) {
+        throw InputError("bone " + bone.name + " follows segment " + bone.segment + ": " + error.what());
+      }
+      const DofRecord& dof = segment_dof(trial, bone.segment);
+      if (first_segment.empty()) {
+        first_segment = bone.segment;
+        plan.frames = dof.frame_count();
+        plan.interval = dof.interval;
+      } else if (dof.frame_count() != plan.frames || dof.interval != plan.interval) {
+        throw InputError("bone " + bone.name + " follows segment " + bone.segment + ", whose DOF record has " +
+                         std::to_string(dof.frame_count()) + " frames " + format_shortest(dof.interval) +
+                         " s apart; segment " + first_segment + " has " + std::to_string(plan.frames) + " frames " +
+                         format_shortest(plan.interval) + " s apart; a bake needs one frame count and interval");
+      }
+      found = plan.motions.emplace(bone.segment, std::move(motions)).first;
+    }
+    check_tri_mesh(bone.mesh, "bake: bone " + bone.name);
+    plan.vertices += bone.mesh.vertices.size();
+    plan.triangles += bone.mesh.triangles.size();
+  }
+  for (const PosedBone& bone : bones) plan.bone_motion.push_back(&plan.motions.at(bone.segment));
+  return plan;
+}
+
+/// Eq. 4 for one bone at one frame, p = R q + d, written as T. The sum is
+/// evaluated left to right, ((r0 qx + r1 qy) + r2 qz) + d, like a plain
+/// matrix product, so that a peer computing it in the same order gets the
+/// same bits.
+template <typename T>
+T* move_vertices(const RigidTransform& m, const std::vector<Eigen::Vector3d>& posed, T* out) {
+  const Eigen::Matrix3d& r = m.rotation;
+  const Eigen::Vector3d& d = m.translation;
+  for (const Eigen::Vector3d& q : posed) {
+    const double x = q.x(), y = q.y(), z = q.z();
+    out[0] = static_cast<T>(r(0, 0) * x + r(0, 1) * y + r(0, 2) * z + d.x());
+    out[1] = static_cast<T>(r(1, 0) * x + r(1, 1) * y + r(1, 2) * z + d.y());
+    out[2] = static_cast<T>(r(2, 0) * x + r(2, 1) * y + r(2, 2) * z + d.z());
+    out += 3;
+  }
+  return out;
+}
+
+/// All bones at `frame`, bone after bone, into `out` (3 * vertices values).
+template <typename T>
+void move_frame(const std::vector<PosedBone>& bones, const BakePlan& plan, std::size_t frame, T* out) {
+  for (std::size_t b = 0; b < bones.size(); ++b) out = move_vertices((*plan.bone_motion[b])[frame], bones[b].mesh.vertices, out);
+}
+
+template <typename T>
+std::string_view as_bytes(const std::vector<T>& values, std::size_t count) {
+  return {reinterpret_cast<const char*>(values.data()), count * sizeof(T)};
+}
+
+/// Runs compute(block, buffer) for each block of frames on two threads and
+/// write(block, buffer) for the blocks in order; a thread's buffer is
+/// reused for its next block once written. An exception in either stops both.
+template <typename T, typename Compute, typename Write>
+void stream_blocks(std::size_t blocks, std::size_t block_values, const Compute& compute, const Write& write) {
+  constexpr std::size_t threads = 2;
+  std::vector<std::vector<T>> buffers(threads);
+  std::mutex mutex;
+  std::condition_variable turn;
+  std::size_t next_to_write = 0;
+  bool failed = false;
+  parallel_for(blocks, threads, [&](std::size_t block, std::size_t thread) {
+    try {
+      std::vector<T>& buffer = buffers[thread];
+      buffer.resize(block_values);
+      compute(block, buffer);
+      std::unique_lock lock(mutex);
+      turn.wait(lock, [&] { return next_to_write == block || failed; });
+      if (failed) return;
+      write(block, buffer);  // in frame order; the other thread computes meanwhile
+      ++next_to_write;
+      lock.unlock();
+      turn.notify_all();
+    } catch (...) {
+      {
+        std::lock_guard lock(mutex);
+        failed = true;
+      }
+      turn.notify_all();
+      throw;
+    }
+  });
+}
+
+std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& plan,
+                          std::string_view dtype) {
+  nlohmann::ordered_json header;
+  header["format"] = bake_format_name;
+  header["version"] = bake_format_version;
+  header["frames"] = plan.frames;
+  header["interval"] = plan.interval;
+  header["units"] = "mm";
+  header["dtype"] = dtype;
+  header["layout"] = "frame-major: for each frame, for each bone, vertices x3";
+  header["triangles"] = "uint32le after the header: for each bone, triangles x3, 0-based indices into the bone";
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const PosedBone& bone : bones) {
+    list.push_back({{"name", bone.name},
+                    {"segment", bone.segment},
+                    {"vertices", bone.mesh.vertices.size()},
+                    {"triangles", bone.mesh.triangles.size()}});
+  }
+  header["bones"] = std::move(list);
+  std::string line = header.dump();
+  // Spaces up to a multiple of 64 bytes, '\n' included, so that the
+  // triangles (and, when there are none, the frames) start aligned.
+  line.append((64 - (line.size() + 1) % 64) % 64, ' ');
+  line += '\n';
+  return line;
+}
+
+template <typename T>
+void bake_binary(const std::vector<PosedBone>& bones, const BakePlan& plan,
+                 const std::filesystem::path& out, std::string_view dtype, BakeSummary& summary,
+                 const ProgressCallback& progress) {
+  AtomicOutput file(out);
+  const std::string header = binary_header(bones, plan, dtype);
+  file.write(header);
+  std::uint64_t bytes = header.size();
+  for (const PosedBone& bone : bones) {
+    const auto& triangles = bone.mesh.triangles;
+    file.write({reinterpret_cast<const char*>(triangles.data()), triangles.size() * sizeof(triangles[0])});
+    bytes += triangles.size() * sizeof(triangles[0]);
+  }
+
+  const std::size_t frame_values = 3 * plan.vertices;
+  const std::size_t per_block = std::max<std::size_t>(
+      1, std::min(plan.frames, block_target_bytes / std::max<std::size_t>(1, frame_values * sizeof(T))));
+  const std::size_t blocks = (plan.frames + per_block - 1) / per_block;
+  auto frames_in = [&](std::size_t block) { return std::min(per_block, plan.frames - block * per_block); };
+  stream_blocks<T>(
+      blocks, per_block * frame_values,
+      [&](std::size_t block, std::vector<T>& buffer) {
+        for (std::size_t i = 0; i < frames_in(block); ++i) {
+          move_frame(bones, plan, block * per_block + i, buffer.data() + i * frame_values);
+        }
+      },
+      [&](std::size_t block, const std::vector<T>& buffer) {
+        file.write(as_bytes(buffer, frames_in(block) * frame_values));
+        bytes += frames_in(block) * frame_values * sizeof(T);
+        if (progress) progress(block * per_block + frames_in(block), plan.frames);
+      });
+  file.commit();
+  summary.bytes = bytes;
+}
+
+// ---- VTK time series -------------------------------------------------------
+
+std::string xml_escaped(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+void append_block(std::string& out, const void* data, std::uint64_t bytes) {
+  out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);  // header_type UInt64
+  out.append(static_cast<const char*>(data), bytes);
+}
+
+/// Everything of a frame's .vtp before the points' bytes: the XML, then the
+/// appended bone ids, connectivity and offsets (the same at every frame),
+/// then the points' byte count.
+std::string vtp_prefix(const std::vector<PosedBone>& bones, const BakePlan& plan) {
+  if (plan.vertices > std::numeric_limits<std::int32_t>::max() ||
+      3 * plan.triangles > std::numeric_limits<std::int32_t>::max()) {
+    throw InputError("bake: " + std::to_string(plan.vertices) + " vertices and " + std::to_string(plan.triangles) +
+                     " triangles do not fit the Int32 arrays of a .vtp frame; use the binary format");
+  }
+  std::vector<std::int32_t> bone_of(plan.triangles), connectivity, offsets(plan.triangles);
+  connectivity.reserve(3 * plan.triangles);
+  std::size_t t = 0, first_vertex = 0;
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    for (const auto& triangle : bones[b].mesh.triangles) {
+      for (std::uint32_t corner : triangle) connectivity.push_back(static_cast<std::int32_t>(first_vertex + corner));
+      bone_of[t] = static_cast<std::int32_t>(b);
+      offsets[t] = static_cast<std::int32_t>(3 * (t + 1));
+      ++t;
+    }
+    first_vertex += bones[b].mesh.vertices.size();
+  }
+  const std::uint64_t bone_bytes = 4 * plan.triangles, connectivity_bytes = 12 * plan.triangles;
+  const std::uint64_t connectivity_offset = 8 + bone_bytes;
+  const std::uint64_t offsets_offset = connectivity_offset + 8 + connectivity_bytes;
+  const std::uint64_t points_offset = offsets_offset + 8 + bone_bytes;
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      "  <PolyData>\n"
+      "    <Piece NumberOfPoints=\"" + std::to_string(plan.vertices) +
+      "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+      std::to_string(plan.triangles) + "\">\n"
+      "      <CellData Scalars=\"bone\">\n"
+      "        <DataArray type=\"Int32\" Name=\"bone\" format=\"appended\" offset=\"0\"/>\n"
+      "      </CellData>\n"
+      "      <Points>\n"
+      "        <DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" format=\"appended\" offset=\"" +
+      std::to_string(points_offset) + "\"/>\n"
+      "      </Points>\n"
+      "      <Polys>\n"
+      "        <DataArray type=\"Int32\" Name=\"connectivity\" format=\"appended\" offset=\"" +
+      std::to_string(connectivity_offset) + "\"/>\n"
+      "        <DataArray type=\"Int32\" Name=\"offsets\" format=\"appended\" offset=\"" +
+      std::to_string(offsets_offset) + "\"/>\n"
+      "      </Polys>\n"
+      "    </Piece>\n"
+      "  </PolyData>\n"
+      "  <AppendedData encoding=\"raw\">\n   _";
+  append_block(xml, bone_of.data(), bone_bytes);
+  append_block(xml, connectivity.data(), connectivity_bytes);
+  append_block(xml, offsets.data(), bone_bytes);
+  const std::uint64_t points_bytes = 12 * plan.vertices;
+  xml.append(reinterpret_cast<const char*>(&points_bytes), sizeof points_bytes);
+  return xml;
+}
+
+std::string frame_file_name(std::size_t frame) {
+  std::string digits = std::to_string(frame + 1);
+  return "frame_" + std::string(digits.size() < 6 ? 6 - digits.size() : 0, '0') + digits + ".vtp";
+}
+
+std::string pvd_collection(const std::vector<PosedBone>& bones, const BakePlan& plan) {
+  std::string xml = "<?xml version=\"1.0\"?>\n<!-- vakhum bake: cell data \"bone\" is the index of:";
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    xml.append(" ").append(std::to_string(b)).append(" = ").append(xml_escaped(bones[b].name));
+    xml.append(" (").append(xml_escaped(bones[b].segment)).append(")");
+  }
+  xml += " -->\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  for (std::size_t n = 0; n < plan.frames; ++n) {
+    xml.append("    <DataSet timestep=\"").append(format_shortest(static_cast<double>(n) * plan.interval));
+    xml.append("\" group=\"\" part=\"0\" file=\"").append(frame_file_name(n)).append("\"/>\n");
+  }
+  xml += "  </Collection>\n</VTKFile>\n";
+  return xml;
+}
+
+/// A folder that is removed on destruction unless released.
+struct TemporaryFolder {
+  std::filesystem::path path;
+  ~TemporaryFolder() {
+    if (!path.empty()) {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  }
+};
+
+void bake_vtk(const std::vector<PosedBone>& bones, const BakePlan& plan, const std::filesystem::path& out,
+              BakeSummary& summary, const ProgressCallback& progress) {
+  const std::filesystem::path folder = out.filename().empty() ? out.parent_path() : out;
+  const std::filesystem::path collection_name = folder.filename().string() + ".pvd";
+  std::error_code error;
+  if (std::filesystem::exists(folder, error) && !std::filesystem::exists(folder / collection_name, error)) {
+    throw std::runtime_error(folder.string() + ": exists and is not an earlier VTK bake (no " +
+                             collection_name.string() + " in it); refusing to replace it");
+  }
+  std::random_device random;
+  TemporaryFolder temporary{folder.string() + "." + std::to_string(random()) + ".tmp"};
+  if (!std::filesystem::create_directory(temporary.path, error)) {
+    throw std::runtime_error(temporary.path.string() + ": cannot create folder: " + error.message());
+  }
+
+  const std::string prefix = vtp_prefix(bones, plan);
+  const std::string suffix = "\n  </AppendedData>\n</VTKFile>\n";
+  const std::size_t frame_values = 3 * plan.vertices;
+  std::atomic<std::uint64_t> bytes = 0;
+  stream_blocks<float>(
+      plan.frames, frame_values,
+      [&](std::size_t frame, std::vector<float>& buffer) {
+        move_frame(bones, plan, frame, buffer.data());
+        AtomicOutput file(temporary.path / frame_file_name(frame));
+        file.write(prefix);
+        file.write(as_bytes(buffer, frame_values));
+        file.write(suffix);
+        file.commit();
+        bytes += prefix.size() + frame_values * sizeof(float) + suffix.size();
+      },
+      [&](std::size_t frame, const std::vector<float>&) {
+        if (progress) progress(frame + 1, plan.frames);
+      });
+  const std::string collection = pvd_collection(bones, plan);
+  write_file_atomically(temporary.path / collection_name, collection);
+  bytes += collection.size();
+
+  // Into place: an earlier bake is moved aside first and removed after.
+  TemporaryFolder previous;
+  if (std::filesystem::exists(folder, error)) {
+    previous.path = folder.string() + "." + std::to_string(random()) + ".old";
+    std::filesystem::rename(folder, previous.path, error);
+    if (error) throw std::runtime_error(folder.string() + ": cannot move the earlier bake aside: " + error.message());
+  }
+  std::filesystem::rename(temporary.path, folder, error);
+  if (error) {
+    if (!previous.path.empty()) {
+      std::error_code ignored;
+      std::filesystem::rename(previous.path, folder, ignored);
+      previous.path.clear();
+    }
+    throw std::runtime_error(folder.string() + ": cannot rename the bake folder into place: " + error.message());
+  }
+  temporary.path.clear();
+  summary.bytes = bytes;
+}
+
+}  // namespace
+
+BakeFormat parse_bake_format(std::string_view name) {
+  if (name == "float32") return BakeFormat::binary_float32;
+  if (name == "float64") return BakeFormat::binary_float64;
+  if (name == "vtk") return BakeFormat::vtk_series;
+  throw InputError("bake format \"" + std::string(name) + "\": expected float32, float64 or vtk");
+}
+
+BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bones, const std::filesystem::path& out,
+                          BakeFormat format, const ProgressCallback& progress) {
+  const BakePlan plan = plan_bake(trial, bones);
+  BakeSummary summary;
+  summary.frames = plan.frames;
+  summary.interval = plan.interval;
+  summary.bones = bones.size();
+  summary.vertices = plan.vertices;
+  summary.triangles = plan.triangles;
+  switch (format) {
+    case BakeFormat::binary_float32:
+      bake_binary<float>(bones, plan, out, "float32le", summary, progress);
+      break;
+    case BakeFormat::binary_float64:
+      bake_binary<double>(bones, plan, out, "float64le", summary, progress);
+      break;
+    case BakeFormat::vtk_series:
+      bake_vtk(bones, plan, out, summary, progress);
+      break;
+  }
+  return summary;
+}
+
+}  // namespace vakhum

@@ -1,0 +1,304 @@
+#include "vakhum/skeleton/bake.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <string>
+
+#include "../imaging/python_check.h"
+#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/example_trial.h"
+#include "vakhum/kinematics/segment_motion.h"
+
+namespace vakhum {
+namespace {
+
+std::filesystem::path scratch_folder(const std::string& name) {
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_bake_" + name);
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directories(folder);
+  return folder;
+}
+
+/// A tetrahedron of size `size` around `centre`, in the reference posture.
+PosedBone tetrahedron(const std::string& name, const std::string& segment, const Eigen::Vector3d& centre,
+                      double size) {
+  PosedBone bone{name, segment, {}};
+  bone.mesh.vertices = {centre + Eigen::Vector3d(0, 0, 0) * size, centre + Eigen::Vector3d(1, 0, 0) * size,
+                        centre + Eigen::Vector3d(0, 1, 0) * size, centre + Eigen::Vector3d(0, 0, 1) * size};
+  bone.mesh.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}}};
+  return bone;
+}
+
+std::vector<PosedBone> two_bones() {
+  return {tetrahedron("femur_r", "RTH", Eigen::Vector3d(-40.0, -700.0, 90.0), 30.0),
+          tetrahedron("tibia_r", "RSH", Eigen::Vector3d(-30.0, -1000.0, 95.0), 25.0)};
+}
+
+template <typename T>
+T load(const std::string& bytes, std::size_t offset) {
+  T value;
+  std::memcpy(&value, bytes.data() + offset, sizeof value);
+  return value;
+}
+
+TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every_frame) {
+  const auto folder = scratch_folder("float64");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = two_bones();
+  std::size_t last_done = 0, last_total = 0;
+  const BakeSummary summary = bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float64,
+                                            [&](std::size_t done, std::size_t total) {
+                                              EXPECT_GE(done, last_done);
+                                              last_done = done;
+                                              last_total = total;
+                                            });
+  EXPECT_EQ(summary.frames, 174u);
+  EXPECT_EQ(summary.interval, 0.01);
+  EXPECT_EQ(summary.bones, 2u);
+  EXPECT_EQ(summary.vertices, 8u);
+  EXPECT_EQ(summary.triangles, 8u);
+  EXPECT_EQ(last_done, 174u);
+  EXPECT_EQ(last_total, 174u);
+
+  const std::string bytes = read_file(folder / "walk.bake");
+  EXPECT_EQ(summary.bytes, bytes.size());
+  const std::size_t header_end = bytes.find('\n');
+  ASSERT_NE(header_end, std::string::npos);
+  EXPECT_EQ((header_end + 1) % 64, 0u) << "the header line is padded to a multiple of 64 bytes";
+  const std::string header = bytes.substr(0, header_end);
+  for (const char* field : {"\"format\":\"vakhum-bake\"", "\"version\":1", "\"frames\":174", "\"interval\":0.01",
+                            "\"dtype\":\"float64le\"", "\"units\":\"mm\"",
+                            "\"layout\":\"frame-major: for each frame, for each bone, vertices x3\"",
+                            "{\"name\":\"femur_r\",\"segment\":\"RTH\",\"vertices\":4,\"triangles\":4}",
+                            "{\"name\":\"tibia_r\",\"segment\":\"RSH\",\"vertices\":4,\"triangles\":4}"}) {
+    EXPECT_NE(header.find(field), std::string::npos) << field << " in " << header;
+  }
+  std::size_t offset = header_end + 1;
+  for (const PosedBone& bone : bones) {
+    for (const auto& triangle : bone.mesh.triangles) {
+      for (std::uint32_t corner : triangle) {
+        EXPECT_EQ(load<std::uint32_t>(bytes, offset), corner);
+        offset += 4;
+      }
+    }
+  }
+  ASSERT_EQ(bytes.size(), offset + 174 * 8 * 3 * sizeof(double));
+  double worst = 0.0;
+  for (std::size_t n = 0; n < 174; ++n) {
+    for (const PosedBone& bone : bones) {
+      const RigidTransform motion = segment_motion(trial, bone.segment, n);  // Eq. 5
+      for (const Eigen::Vector3d& q : bone.mesh.vertices) {
+        const Eigen::Vector3d expected = motion(q);  // Eq. 4
+        for (int i = 0; i < 3; ++i) {
+          worst = std::max(worst, std::abs(load<double>(bytes, offset) - expected[i]));
+          offset += 8;
+        }
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
+  const auto folder = scratch_folder("float32");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = two_bones();
+  bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float64);
+  bake_vertices(trial, bones, folder / "walk32.bake", BakeFormat::binary_float32);
+  const std::string wide = read_file(folder / "walk.bake");
+  const std::string narrow = read_file(folder / "walk32.bake");
+  const std::size_t wide_data = wide.size() - 174 * 24 * sizeof(double);
+  const std::size_t narrow_data = narrow.size() - 174 * 24 * sizeof(float);
+  EXPECT_NE(narrow.substr(0, narrow.find('\n')).find("\"dtype\":\"float32le\""), std::string::npos);
+  for (std::size_t i = 0; i < 174 * 24; ++i) {
+    ASSERT_EQ(load<float>(narrow, narrow_data + 4 * i), static_cast<float>(load<double>(wide, wide_data + 8 * i)))
+        << "value " << i;
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, numpy_reads_the_file_with_the_snippet_of_docs_bake_format) {
+  if (!test::python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  const auto folder = scratch_folder("numpy");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = two_bones();
+  bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float32);
+  const Eigen::Vector3d expected = segment_motion(trial, "RSH", 99)(bones[1].mesh.vertices[2]);
+  // The reading code of docs/bake-format.md.
+  const std::string script = R"(import json
+import numpy as np
+
+def read_bake(path):
+    with open(path, "rb") as f:
+        header = json.loads(f.readline())
+        assert header["format"] == "vakhum-bake" and header["version"] == 1
+        dtype = np.dtype("<f4" if header["dtype"] == "float32le" else "<f8")
+        triangles = {}
+        for bone in header["bones"]:
+            triangles[bone["name"]] = np.fromfile(f, "<u4", 3 * bone["triangles"]).reshape(-1, 3)
+        offset = f.tell()
+    vertices = sum(bone["vertices"] for bone in header["bones"])
+    frames = np.memmap(path, dtype, "r", offset, (header["frames"], vertices, 3))
+    first = np.cumsum([0] + [bone["vertices"] for bone in header["bones"]])
+    positions = {bone["name"]: frames[:, first[i]:first[i + 1]] for i, bone in enumerate(header["bones"])}
+    return header, triangles, positions
+
+header, triangles, positions = read_bake(")" +
+                             (folder / "walk.bake").string() + R"(")
+print(header["frames"], triangles["tibia_r"][3].tolist(), *positions["tibia_r"][99, 2].tolist())
+)";
+  bool ok = false;
+  const std::string out = test::run_python(folder, script, ok);
+  ASSERT_TRUE(ok) << out;
+  std::istringstream values(out);
+  std::size_t frames = 0;
+  std::string triangle;
+  values >> frames;
+  std::getline(values, triangle, ']');
+  EXPECT_EQ(frames, 174u);
+  EXPECT_EQ(triangle, " [1, 2, 3");
+  for (int i = 0; i < 3; ++i) {
+    double v = 0.0;
+    values >> v;
+    EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, vtk_series_is_a_pvd_collection_of_one_vtp_per_frame_that_vtk_reads) {
+  const auto folder = scratch_folder("vtk");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = two_bones();
+  const std::filesystem::path out = folder / "walk_bake";
+  bake_vertices(trial, bones, out, BakeFormat::vtk_series);
+  ASSERT_TRUE(std::filesystem::exists(out / "walk_bake.pvd"));
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) files += entry.path().extension() == ".vtp";
+  EXPECT_EQ(files, 174u);
+  const std::string collection = read_file(out / "walk_bake.pvd");
+  EXPECT_NE(collection.find("<DataSet timestep=\"1.73\" group=\"\" part=\"0\" file=\"frame_000174.vtp\"/>"),
+            std::string::npos);
+  EXPECT_NE(collection.find("0 = femur_r (RTH) 1 = tibia_r (RSH)"), std::string::npos);
+
+  // Baking again replaces the earlier bake; nothing temporary is left.
+  bake_vertices(trial, bones, out, BakeFormat::vtk_series);
+  std::size_t entries = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) entries += entry.exists();
+  EXPECT_EQ(entries, 1u);
+
+  if (!test::python_has("vtk")) GTEST_SKIP() << "/usr/bin/python3 has no vtk";
+  const Eigen::Vector3d expected = segment_motion(trial, "RTH", 150)(bones[0].mesh.vertices[3]);
+  const std::string script = R"(import vtk
+import xml.etree.ElementTree as ET
+root = ET.parse(")" + (out / "walk_bake.pvd").string() + R"(").getroot()
+files = [d.get("file") for d in root.iter("DataSet")]
+r = vtk.vtkXMLPolyDataReader()
+r.SetFileName(")" + out.string() + R"(/" + files[150])
+r.Update()
+p = r.GetOutput()
+bone = p.GetCellData().GetArray("bone")
+print(len(files), p.GetNumberOfPoints(), p.GetNumberOfPolys(), int(bone.GetValue(7)), *p.GetPoint(3))
+)";
+  bool ok = false;
+  const std::string printed = test::run_python(folder, script, ok);
+  ASSERT_TRUE(ok) << printed;
+  std::istringstream values(printed);
+  std::size_t frames = 0, points = 0, polys = 0, bone_of_last = 0;
+  values >> frames >> points >> polys >> bone_of_last;
+  EXPECT_EQ(frames, 174u);
+  EXPECT_EQ(points, 8u);
+  EXPECT_EQ(polys, 8u);
+  EXPECT_EQ(bone_of_last, 1u);
+  for (int i = 0; i < 3; ++i) {
+    double v = 0.0;
+    values >> v;
+    EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, vtk_series_refuses_to_replace_a_folder_that_is_not_a_bake) {
+  const auto folder = scratch_folder("vtk_refuse");
+  std::filesystem::create_directory(folder / "photos");
+  write_file_atomically(folder / "photos" / "keep.txt", "mine");
+  EXPECT_THROW(bake_vertices(example_trial(), two_bones(), folder / "photos", BakeFormat::vtk_series),
+               std::runtime_error);
+  EXPECT_EQ(read_file(folder / "photos" / "keep.txt"), "mine");
+  std::filesystem::remove_all(folder);
+}
+
+struct BadBake {
+  const char* name;
+  std::vector<PosedBone> bones;
+  bool drop_left_thigh;
+  bool shorten_right_shank;
+  const char* message;
+};
+
+class BakeVerticesRefuses : public ::testing::TestWithParam<BadBake> {};
+
+TEST_P(BakeVerticesRefuses, bad_input_with_a_clear_message_and_writes_nothing) {
+  const BadBake& c = GetParam();
+  const auto folder = scratch_folder(std::string("refuse_") + c.name);
+  Trial trial = example_trial();
+  if (c.drop_left_thigh) {
+    std::erase_if(trial.records, [](const PgdRecord& r) {
+      const auto* dof = std::get_if<DofRecord>(&r);
+      return dof != nullptr && dof->segment == "LTH";
+    });
+  }
+  if (c.shorten_right_shank) {
+    for (PgdRecord& r : trial.records) {
+      if (auto* dof = std::get_if<DofRecord>(&r); dof != nullptr && dof->segment == "RSH") dof->rows.resize(6 * 100);
+    }
+  }
+  for (BakeFormat format : {BakeFormat::binary_float32, BakeFormat::vtk_series}) {
+    try {
+      bake_vertices(trial, c.bones, folder / "out", format);
+      FAIL() << "no InputError";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(c.message), std::string::npos) << error.what();
+    }
+    EXPECT_TRUE(std::filesystem::is_empty(folder)) << "nothing is written";
+  }
+  std::filesystem::remove_all(folder);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, BakeVerticesRefuses,
+    ::testing::Values(
+        BadBake{"no_bones", {}, false, false, "bake: no bone to bake"},
+        BadBake{"missing_segment",
+                {tetrahedron("femur_r", "RTH", Eigen::Vector3d::Zero(), 1.0),
+                 tetrahedron("femur_l", "LTH", Eigen::Vector3d::Zero(), 1.0)},
+                true, false,
+                "bone femur_l follows segment LTH: segment LTH (left thigh): the trial has no DOF record (!DOFLTH)"},
+        BadBake{"unknown_segment",
+                {tetrahedron("patella_r", "RPA", Eigen::Vector3d::Zero(), 1.0)},
+                false, false, "bone patella_r follows segment RPA:"},
+        BadBake{"frame_counts_differ",
+                {tetrahedron("femur_r", "RTH", Eigen::Vector3d::Zero(), 1.0),
+                 tetrahedron("tibia_r", "RSH", Eigen::Vector3d::Zero(), 1.0)},
+                false, true,
+                "bone tibia_r follows segment RSH, whose DOF record has 100 frames 0.01 s apart; segment RTH has 174 "
+                "frames 0.01 s apart"}),
+    [](const ::testing::TestParamInfo<BadBake>& param) { return std::string(param.param.name); });
+
+TEST(ParseBakeFormat, knows_the_three_names_and_lists_them_otherwise) {
+  EXPECT_EQ(parse_bake_format("float32"), BakeFormat::binary_float32);
+  EXPECT_EQ(parse_bake_format("float64"), BakeFormat::binary_float64);
+  EXPECT_EQ(parse_bake_format("vtk"), BakeFormat::vtk_series);
+  try {
+    parse_bake_format("hdf5");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "bake format \"hdf5\": expected float32, float64 or vtk");
+  }
+}
+
+}  // namespace
+}  // namespace vakhum
