@@ -7,7 +7,7 @@ patella_r, talus_r; 178,649 vertices) at full resolution plus mirrored left
 copies (x -> -x in the CT frame, triangles flipped), and the TLEM2 bones
 (femur_r, talus_r, pelvis) refined once by midpoint subdivision (each
 triangle into 4), with mirrored left femur and talus: 675,366 vertices,
-1,349,212 triangles in 13 bones. Meshes are read with meshio (points merged)
+1,350,692 triangles in 13 bones. Meshes are read with meshio (points merged)
 and written as binary PLY so that both programs see the same vertex order.
 Eq. 9 uses Table 3 subject006 (the S6 subject) for every bone: pelvis row
 for the pelvis, thigh/patella rows for femur/patella, shank/foot rows for
