@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
   add_mesh_commands(app, globals, run);
   add_ct_commands(app, globals, run);
   add_skeleton_commands(app, globals, run);
+  add_animate_command(app, globals, run);
   add_landmarks_commands(app, globals, run);
 
   try {

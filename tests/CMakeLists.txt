@@ -31,9 +31,14 @@ add_executable(vakhum_tests
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
   skeleton/bake.tests.cpp
+  skeleton/animation.tests.cpp
+  skeleton/hanim_vrml.tests.cpp
+  skeleton/x3d.tests.cpp
+  skeleton/gltf.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
+target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
 target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")

@@ -6,7 +6,11 @@
 // viewer), Switch (the whichChoice child), LOD (level 0, the finest),
 // Inline (url relative to the including file, recursion refused).
 // Geometry: IndexedFaceSet (coord, coordIndex, ccw), Box, Cone, Cylinder,
-// Sphere. Every other node is parsed and ignored.
+// Sphere. Instances of the H-Anim 1.1 PROTOs, whose bodies the
+// specification fixes, are read as those bodies: Joint and Site as a
+// Transform, Segment as a Group, Humanoid as a Transform over its
+// humanoidBody (its joints/segments/sites lists only refer to them).
+// Every other node is parsed and ignored.
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
@@ -125,9 +129,12 @@ class SceneBuilder {
              std::size_t depth) {
     if (depth > vrml_max_nesting) fail(file, node.line, "scene graph deeper than " + std::to_string(vrml_max_nesting) + " levels");
     const std::string_view type = node.type;
-    if (type == "Transform") {
+    if (type == "Transform" || type == "Joint" || type == "Site") {
       visit_children(node, "children", m * transform_matrix(node, file), path, file, depth);
-    } else if (type == "Group" || type == "Anchor" || type == "Collision" || type == "Billboard") {
+    } else if (type == "Humanoid") {
+      visit_children(node, "humanoidBody", m * transform_matrix(node, file), path, file, depth);
+    } else if (type == "Group" || type == "Anchor" || type == "Collision" || type == "Billboard" ||
+               type == "Segment") {
       visit_children(node, "children", m, path, file, depth);
     } else if (type == "Switch") {
       const double which = scalar(node, "whichChoice", -1.0, file);

@@ -1,0 +1,164 @@
+// vakhum animate: the simulations of vakhum_simulation (guide chapter VI,
+// §6.4): a PGD trial's segments or bones in motion, as H-Anim 1.1 VRML97,
+// X3D or glTF 2.0 binary (docs/animation.md).
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/smoothing.h"
+#include "vakhum/skeleton/animation.h"
+#include "vakhum/skeleton/bake.h"
+#include "vakhum/skeleton/bone_registration.h"
+#include "vakhum/skeleton/gltf.h"
+#include "vakhum/skeleton/hanim_vrml.h"
+#include "vakhum/skeleton/x3d.h"
+
+namespace vakhum::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string trial;
+  std::string registration;
+  std::string subject;
+  std::vector<std::string> meshes;
+  std::vector<std::string> assign;
+  double smooth_hz = 0.0;
+  std::string output;
+  std::string format = "wrl";
+  std::string bake;
+  std::string bake_format;
+  bool json = false;
+};
+
+// The output file: -o itself when it names a .wrl/.x3d/.glb file, else
+// DIR/HANIMsimulation/<trial>_<seg|bon>[_sm].<format> (the guide's names).
+fs::path output_path(const Options& o, bool bones) {
+  const fs::path out(o.output);
+  const std::string extension = out.extension().string();
+  const bool directory = o.output.ends_with('/') || fs::is_directory(out) || extension.empty();
+  if (!directory) {
+    if (extension != ".wrl" && extension != ".x3d" && extension != ".glb") {
+      throw CLI::ValidationError("-o " + o.output + ": expected a .wrl, .x3d or .glb file, or a folder");
+    }
+    return out;
+  }
+  const std::string name = fs::path(o.trial).stem().string() + (bones ? "_bon" : "_seg") +
+                           (o.smooth_hz > 0.0 ? "_sm" : "") + "." + o.format;
+  return out / "HANIMsimulation" / name;
+}
+
+std::string registration_subject(const RegistrationTable& table, const Options& o) {
+  if (!o.subject.empty()) return o.subject;
+  const std::vector<std::string> subjects = table_subjects(table);
+  if (subjects.size() == 1) return subjects.front();
+  std::string list;
+  for (const auto& s : subjects) list += " " + s;
+  throw CLI::ValidationError(o.registration + " has the subjects" + list + ": choose one with --subject");
+}
+
+void animate(const Options& o, const Globals& globals) {
+  const bool bones = !o.meshes.empty();
+  if (bones != !o.registration.empty()) throw CLI::ValidationError("--bones and --mesh go together");
+  if (!o.bake.empty() && !bones) throw CLI::ValidationError("--bake needs the bones: --bones REGISTRATION --mesh FILES...");
+  const fs::path output = output_path(o, bones);
+
+  Trial trial = read_pgd(o.trial);
+  if (o.smooth_hz > 0.0) trial = smooth_trial(trial, o.smooth_hz);
+  const std::string name = fs::path(o.trial).stem().string();
+  std::vector<PosedBone> posed;
+  if (bones) {
+    const RegistrationTable table = read_registration_table(o.registration);
+    const std::vector<fs::path> meshes(o.meshes.begin(), o.meshes.end());
+    posed = register_bones(table, registration_subject(table, o), meshes, parse_bone_assignment(o.assign));
+  }
+  const Animation animation = bones ? bone_animation(trial, name, posed) : segment_animation(trial, name);
+  const AnimationStyle style = bones ? AnimationStyle::bones : AnimationStyle::segments;
+
+  if (output.has_parent_path()) fs::create_directories(output.parent_path());
+  const std::string extension = output.extension().string();
+  if (extension == ".glb") {
+    write_gltf_binary(animation, style, output);
+  } else if (extension == ".x3d") {
+    write_x3d(animation, style, output);
+  } else {
+    write_hanim_vrml(animation, style, output);
+  }
+  note(globals, "wrote " + output.string() + " (" + std::to_string(animation.joints.size()) + " joints, " +
+                    std::to_string(animation.frames) + " frames, " + std::to_string(animation.duration()) + " s)");
+
+  if (!o.bake.empty()) {
+    const fs::path bake(o.bake);
+    const std::string format_name = !o.bake_format.empty() ? o.bake_format
+                                    : bake.extension() == ".pvd" || bake.extension().empty() ? "vtk"
+                                                                                              : "float32";
+    const BakeSummary summary =
+        bake_vertices(trial, posed, bake, parse_bake_format(format_name), progress_reporter(globals, "animate --bake"));
+    note(globals, "baked " + std::to_string(summary.vertices) + " vertices of " + std::to_string(summary.bones) +
+                      " bones over " + std::to_string(summary.frames) + " frames into " + bake.string());
+  }
+  if (o.json) {
+    nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+    for (std::size_t j = 0; j < animation.joints.size(); ++j) {
+      const AnimationJoint& joint = animation.joints[j];
+      joints.push_back({{"joint", joint.name},
+                        {"segment", joint.segment_name},
+                        {"pgd_segment", joint.segment_code},
+                        {"center_mm", {joint.center.x(), joint.center.y(), joint.center.z()}},
+                        {"moves", joint_moves(animation, j)},
+                        {"shapes", joint.shapes.size()}});
+    }
+    std::cout << nlohmann::ordered_json{{"output", output.string()},
+                                        {"frames", animation.frames},
+                                        {"interval", animation.interval},
+                                        {"duration", animation.duration()},
+                                        {"smoothed_hz", o.smooth_hz},
+                                        {"joints", joints},
+                                        {"bake", o.bake}}
+                     .dump(2)
+              << '\n';
+  }
+}
+
+}  // namespace
+
+void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "animate",
+      "A PGD trial in motion (guide chapter VI, §6.4) as the simulations of vakhum_simulation: the §6.1\n"
+      "segments drawn from their landmarks (\"seg\"), or bone models registered by Eq. 9 (\"bon\"), on an\n"
+      "H-Anim humanoid (HumanoidRoot > sacroiliac > hips > knees > ankles) whose every segment follows\n"
+      "Eq. 4-5. Formats by extension: .wrl H-Anim 1.1 VRML97, .x3d X3D 3.3 (H-Anim), .glb glTF 2.0 binary;\n"
+      "all in metres. Given a folder, writes FOLDER/HANIMsimulation/TRIAL_seg.wrl (or _bon, _seg_sm,\n"
+      "_bon_sm with --smooth; --format picks the extension). See docs/animation.md.\n"
+      "Examples: vakhum animate walking.pgd -o walking_seg.glb\n"
+      "          vakhum animate walking.pgd --smooth 6 -o simulation/\n"
+      "          vakhum animate walking.pgd --bones table3.txt --subject subject006 --mesh femur_r.stl tibia_r.stl -o out/");
+  command->add_option("trial", o->trial, "PGD file")->required()->check(CLI::ExistingFile);
+  command->add_option("--bones", o->registration, "Registration table (Table 3 layout or TSV) for the --mesh bones");
+  command->add_option("--subject", o->subject, "Subject of the registration table (needed when it has several)");
+  command->add_option("--mesh", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY) in their CT frame")
+      ->check(CLI::ExistingFile);
+  command->add_option("--assign", o->assign, "Segment of a bone file whose name says nothing: FILE=SEGMENT");
+  command->add_option("--smooth", o->smooth_hz,
+                      "Low-pass the kinematics first (order-2 Butterworth forward and backward) at HZ; 6 is usual")
+      ->check(CLI::PositiveNumber);
+  command->add_option("-o,--output", o->output, "Output .wrl, .x3d or .glb file, or a folder")->required();
+  command->add_option("--format", o->format, "Extension when -o is a folder")->check(CLI::IsMember({"wrl", "x3d", "glb"}));
+  command->add_option("--bake", o->bake,
+                      "Also stream every bone vertex at every frame (of the smoothed trial with --smooth) into\n"
+                      "OUT.bin (docs/bake-format.md) or a VTK time series");
+  command->add_option("--bake-format", o->bake_format,
+                      "float32 or float64 (one binary file), vtk (a folder with a .pvd and a .vtp per frame);\n"
+                      "default: vtk for a .pvd or a name without extension, else float32")
+      ->check(CLI::IsMember({"float32", "float64", "vtk"}));
+  command->add_flag("--json", o->json, "Print a summary (output, frames, joints and their centres) as JSON");
+  command->callback([o, &globals, &run] { run = [o, &globals] { animate(*o, globals); }; });
+}
+
+}  // namespace vakhum::cli

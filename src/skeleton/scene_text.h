@@ -1,0 +1,64 @@
+#pragma once
+// Text pieces the H-Anim VRML97 and X3D writers share: numbers rounded to a
+// fixed number of decimals without trailing zeros, appended in place; the
+// viewpoint and colours of the humanoid.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "vakhum/io/number_format.h"
+#include "vakhum/skeleton/animation.h"
+
+namespace vakhum::scene_text {
+
+/// Decimals of metres in the files: 1e-8 m = 1e-5 mm, well inside the
+/// 0.01 mm the round trip must keep. Rotation axes and angles get as many.
+inline constexpr int decimals = 8;
+
+/// format_rounded(value, decimals) appended to `out`, without a temporary.
+inline void append_number(std::string& out, double value, int max_decimals = decimals) {
+  char buffer[max_fixed_chars];
+  char* end = write_fixed(buffer, value, max_decimals);
+  char* dot = buffer;
+  while (dot != end && *dot != '.') ++dot;
+  if (dot != end) {
+    while (end[-1] == '0') --end;
+    if (end[-1] == '.') --end;
+  }
+  if (end - buffer == 2 && buffer[0] == '-' && buffer[1] == '0') {
+    out += '0';
+    return;
+  }
+  out.append(buffer, end);
+}
+
+/// Numbers separated by single spaces.
+template <class Vector>
+void append_numbers(std::string& out, const Vector& values, int max_decimals = decimals) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (i > 0) out += ' ';
+    append_number(out, values[i], max_decimals);
+  }
+}
+
+/// A side view from the right (+z, the default VRML/X3D view direction
+/// -z, y up) that frames the whole motion: position in metres.
+inline Eigen::Vector3d side_viewpoint(const Animation& animation) {
+  const Eigen::AlignedBox3d box = animation_bounds(animation);
+  const Eigen::Vector3d centre = box.center() * metres_per_mm;
+  const Eigen::Vector3d size = box.sizes() * metres_per_mm;
+  const double half_field = 0.3927;  // half of the default fieldOfView, 0.7854 rad
+  const double distance = 0.5 * std::max(size.x(), size.y()) / std::tan(half_field) * 1.15 + 0.5 * size.z();
+  return {centre.x(), centre.y(), centre.z() + distance};
+}
+
+/// Diffuse colour of a joint's shapes: right side warm, left side cool,
+/// pelvis and bones bone-white.
+inline Eigen::Vector3d shape_colour(const AnimationJoint& joint, bool bones) {
+  if (bones) return {0.89, 0.85, 0.74};
+  if (!joint.segment_code.empty() && joint.segment_code[0] == 'R') return {0.85, 0.42, 0.36};
+  if (!joint.segment_code.empty() && joint.segment_code[0] == 'L') return {0.36, 0.52, 0.85};
+  return {0.85, 0.80, 0.65};
+}
+
+}  // namespace vakhum::scene_text
