@@ -30,6 +30,9 @@ add_executable(vakhum_tests
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
+  skeleton/alignment.tests.cpp
+  skeleton/registration.tests.cpp
+  skeleton/bone_names.tests.cpp
   skeleton/bake.tests.cpp
   skeleton/animation.tests.cpp
   skeleton/hanim_vrml.tests.cpp
@@ -53,9 +56,11 @@ add_executable(vakhum_conformance_tests
   conformance/mesh_checks_conformance.tests.cpp
   conformance/decimate_conformance.tests.cpp
   conformance/dicom_conformance.tests.cpp
+  conformance/skeleton_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
+  VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
 vakhum_strict_warnings(vakhum_conformance_tests)
 gtest_discover_tests(vakhum_conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)

@@ -1,0 +1,223 @@
+// vakhum skeleton vrml|assemble|register|table: guide chapter V (full
+// lower-limb skeleton from two CT datasets) and §6.4 (Eq. 9, Table 3).
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "commands.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/skeleton/alignment.h"
+#include "vakhum/skeleton/bone_registration.h"
+#include "vakhum/skeleton/skeleton_vrml.h"
+#include "vakhum/surface/mesh_io.h"
+
+namespace vakhum::cli {
+namespace {
+
+using Paths = std::vector<std::filesystem::path>;
+
+// One output per input, named as the input: two inputs of one name would
+// overwrite each other, so they are refused before anything is written.
+Paths outputs_in(const std::filesystem::path& folder, const Paths& inputs) {
+  Paths outputs;
+  std::set<std::string> names;
+  for (const auto& input : inputs) {
+    if (!names.insert(input.filename().string()).second) {
+      throw InputError(input.string() + ": a second bone named " + input.filename().string() +
+                       "; each output is named after its input");
+    }
+    outputs.push_back(folder / input.filename());
+  }
+  return outputs;
+}
+
+// The alignment to apply: C, refused when not rigid unless allowed.
+Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals) {
+  const Alignment alignment = read_alignment(file);
+  const Rigidity r = rigidity(alignment.matrix);
+  if (is_rigid(r)) return alignment.matrix;
+  if (!allow_nonrigid) rigid_alignment(alignment.matrix, file);  // throws with the numbers
+  note(globals, "note: " + file + ": non-rigid alignment applied as given (||R^T R - I|| = " +
+                    std::to_string(r.orthogonality_error) + ", det = " + std::to_string(r.determinant) + ")");
+  return alignment.matrix;
+}
+
+std::string default_subject(const RegistrationTable& table, const std::string& file) {
+  const auto subjects = table_subjects(table);
+  if (subjects.size() == 1) return subjects.front();
+  std::string list;
+  for (const auto& s : subjects) list += " " + s;
+  throw CLI::ValidationError(file + " holds several subjects (" + list + " ); choose one with --subject");
+}
+
+void print_table(const RegistrationTable& table, const std::string& subject, bool json) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& segment : table3_segments) {
+    const SegmentRegistration* entry = find_registration(table, subject, segment);
+    if (entry == nullptr) continue;
+    const RigidTransform eq9 = ct_to_kinematics(table, subject, segment);
+    if (json) {
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (int i = 0; i < 3; ++i) rows.push_back({eq9.rotation(i, 0), eq9.rotation(i, 1), eq9.rotation(i, 2)});
+      out.push_back({{"subject", entry->subject},
+                     {"segment", entry->segment},
+                     {"pgd_segment", pgd_segment_of(segment)},
+                     {"theta_deg", {entry->theta.x(), entry->theta.y(), entry->theta.z()}},
+                     {"R_CT", rows},
+                     {"d_CT", {eq9.translation.x(), eq9.translation.y(), eq9.translation.z()}}});
+      continue;
+    }
+    std::printf("%s %s (PGD %s): Eq. 9, CT frame -> kinematics reference\n", entry->subject.c_str(),
+                entry->segment.c_str(), pgd_segment_of(segment).c_str());
+    for (int i = 0; i < 3; ++i) {
+      std::printf("  R_CT % .14f % .14f % .14f   d_CT,%c % .6f mm\n", eq9.rotation(i, 0), eq9.rotation(i, 1),
+                  eq9.rotation(i, 2), "xyz"[i], eq9.translation[i]);
+    }
+  }
+  if (json) std::cout << out.dump(2) << '\n';
+}
+
+}  // namespace
+
+void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* skeleton = app.add_subcommand(
+      "skeleton", "Full lower-limb skeleton (guide chapter V) and bones into the kinematics frame (§6.4, Eq. 9)");
+  skeleton->require_subcommand(1);
+  skeleton->fallthrough();
+
+  struct Options {
+    std::vector<std::string> up, low, meshes, assign;
+    std::string alignment, registration, subject, output;
+    bool allow_nonrigid = false, ascii = false, json = false;
+  };
+  auto o = std::make_shared<Options>();
+  const auto add_alignment = [o](CLI::App* command) {
+    command->add_option("--up", o->up, "Bone files of the upper CT dataset (iliac bones, femora, patellae)")
+        ->check(CLI::ExistingFile);
+    command->add_option("--low", o->low, "Bone files of the lower CT dataset (tibiae, fibulae, feet)")
+        ->check(CLI::ExistingFile);
+    command->add_option("--alignment", o->alignment, "C_low->up: 3 or 4 rows of 4 numbers, mm (docs/alignment-format.md)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    command->add_flag("--allow-nonrigid", o->allow_nonrigid,
+                      "Accept a C that is not a rotation + translation (refused by default, with its "
+                      "orthogonality error ||R^T R - I|| and det R)");
+  };
+
+  CLI::App* vrml = skeleton->add_subcommand(
+      "vrml",
+      "The final users' full skeleton (§5.1): one VRML97 file that Inlines each bone file, the lower dataset\n"
+      "inside a Transform carrying C, the bone files untouched. Bones that are not VRML are converted into\n"
+      "OUT_bones/NAME.wrl next to the output. A non-rigid C (with --allow-nonrigid) is written exactly\n"
+      "through scale and scaleOrientation (polar decomposition); a mirroring C cannot be.\n"
+      "Example: vakhum skeleton vrml --up femur_r.wrl patella_r.wrl --low tibia_r.wrl --alignment C.txt -o full.wrl");
+  add_alignment(vrml);
+  vrml->add_option("-o,--output", o->output, "Output .wrl")->required();
+  vrml->add_flag("--json", o->json, "Print the files written as JSON");
+  vrml->callback([o, &globals, &run] {
+    run = [o, &globals] {
+      const Alignment alignment = read_alignment(o->alignment);
+      const Paths written = write_skeleton_vrml(Paths(o->up.begin(), o->up.end()), Paths(o->low.begin(), o->low.end()),
+                                                alignment, o->output, {o->allow_nonrigid});
+      if (o->json) {
+        nlohmann::json files = nlohmann::json::array();
+        for (const auto& f : written) files.push_back(f.string());
+        std::cout << nlohmann::json{{"output", o->output}, {"written", files}}.dump() << '\n';
+      } else {
+        note(globals, "wrote " + o->output + " (" + std::to_string(o->up.size()) + " upper, " +
+                          std::to_string(o->low.size()) + " lower bones)");
+      }
+    };
+  });
+
+  CLI::App* assemble = skeleton->add_subcommand(
+      "assemble",
+      "Aligned copies (§5.2): each upper bone copied as it is, each lower bone moved by C (D_low->up = C . D_low),\n"
+      "into DIR under its own name and format.\n"
+      "Example: vakhum skeleton assemble --up femur_r.stl --low tibia_r.stl talus_r.stl --alignment C.txt -o aligned/");
+  add_alignment(assemble);
+  assemble->add_option("-o,--output", o->output, "Output folder (created)")->required();
+  assemble->add_flag("--ascii", o->ascii, "ASCII output (STL, SURF, PLY) for the moved bones");
+  assemble->callback([o, &globals, &run] {
+    run = [o, &globals] {
+      const Eigen::Matrix4d c = checked_alignment(o->alignment, o->allow_nonrigid, globals);
+      Paths all(o->up.begin(), o->up.end());
+      all.insert(all.end(), o->low.begin(), o->low.end());
+      const Paths outputs = outputs_in(o->output, all);
+      for (const auto& out : outputs) mesh_format_from_extension(out);  // a writable format, before any write
+      std::vector<TriMesh> moved;
+      for (const auto& file : o->low) moved.push_back(align_mesh(read_mesh(file), c));
+      std::filesystem::create_directories(o->output);
+      for (std::size_t i = 0; i < o->up.size(); ++i) {
+        std::filesystem::copy_file(o->up[i], outputs[i], std::filesystem::copy_options::overwrite_existing);
+      }
+      for (std::size_t i = 0; i < moved.size(); ++i) {
+        write_mesh(moved[i], outputs[o->up.size() + i], MeshWriteOptions{o->ascii});
+      }
+      note(globals, "wrote " + std::to_string(outputs.size()) + " bones to " + o->output);
+    };
+  });
+
+  CLI::App* reg = skeleton->add_subcommand(
+      "register",
+      "Eq. 9 (§6.4): each bone from its CT frame into the kinematics reference posture, with the Table 3 row\n"
+      "of its segment (pelvis: iliac bones, sacrum, L4/L5, coccyx; thigh: femur; patella; shank: tibia,\n"
+      "fibula; foot: every foot bone). Bone and side come from the file name (femur_r, r_femur, RightFemur,\n"
+      "femur_right, tibia_l ...) or --assign. Each bone is written into DIR under its own name and format.\n"
+      "REGISTRATION: Table 3 as the guide prints it, or a TSV (docs/registration-table.md).\n"
+      "Example: vakhum skeleton register table3.txt --subject subject006 femur_r.stl tibia_r.stl -o kinematics/");
+  reg->add_option("registration", o->registration, "Registration table")->required()->check(CLI::ExistingFile);
+  reg->add_option("meshes", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY)")->required()->check(CLI::ExistingFile);
+  reg->add_option("--subject", o->subject, "Subject of the table (subject006, S6, 6); needed when it has several");
+  reg->add_option("--assign", o->assign, "Segment of a file whose name says nothing: FILE=SEGMENT, e.g. bone7.stl=right_shank");
+  reg->add_option("-o,--output", o->output, "Output folder (created)")->required();
+  reg->add_flag("--ascii", o->ascii, "ASCII output (STL, SURF, PLY)");
+  reg->add_flag("--json", o->json, "Print each bone's segments as JSON");
+  reg->callback([o, &globals, &run] {
+    run = [o, &globals] {
+      const RegistrationTable table = read_registration_table(o->registration);
+      const std::string subject = o->subject.empty() ? default_subject(table, o->registration) : o->subject;
+      const Paths meshes(o->meshes.begin(), o->meshes.end());
+      const BoneAssignment overrides = parse_bone_assignment(o->assign);
+      const Paths outputs = outputs_in(o->output, meshes);
+      for (const auto& out : outputs) mesh_format_from_extension(out);
+      const std::vector<BonePlan> plans = plan_bone_registration(table, subject, meshes, overrides);
+      const std::vector<PosedBone> bones = register_bones(table, subject, meshes, overrides);
+      std::filesystem::create_directories(o->output);
+      nlohmann::json summary = nlohmann::json::array();
+      for (std::size_t i = 0; i < bones.size(); ++i) {
+        write_mesh(bones[i].mesh, outputs[i], MeshWriteOptions{o->ascii});
+        summary.push_back({{"file", meshes[i].string()},
+                           {"output", outputs[i].string()},
+                           {"table3_segment", plans[i].table3_segment},
+                           {"pgd_segment", plans[i].pgd_segment}});
+        if (!o->json) {
+          note(globals, meshes[i].string() + " -> " + outputs[i].string() + " (" + plans[i].table3_segment +
+                            ", moves with " + plans[i].pgd_segment + ")");
+        }
+      }
+      if (o->json) std::cout << summary.dump(2) << '\n';
+    };
+  });
+
+  CLI::App* table_command = skeleton->add_subcommand(
+      "table", "R_CT (Eq. 2 of theta_CT) and d_CT of Eq. 9 for each segment of a subject, or the table as TSV.\n"
+               "Example: vakhum skeleton table table3.txt --subject subject006");
+  table_command->add_option("registration", o->registration, "Registration table")->required()->check(CLI::ExistingFile);
+  table_command->add_option("--subject", o->subject, "Subject (needed when the table has several)");
+  table_command->add_option("--tsv", o->output, "Write the whole table as TSV (docs/registration-table.md)");
+  table_command->add_flag("--json", o->json, "Machine-readable output");
+  table_command->callback([o, &run] {
+    run = [o] {
+      const RegistrationTable table = read_registration_table(o->registration);
+      if (!o->output.empty()) {
+        write_registration_table_tsv(table, o->output);
+        if (o->subject.empty()) return;
+      }
+      print_table(table, o->subject.empty() ? default_subject(table, o->registration) : o->subject, o->json);
+    };
+  });
+}
+
+}  // namespace vakhum::cli
