@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/kinematics/smoothing.h"
@@ -89,7 +90,7 @@ void animate(const Options& o, const Globals& globals) {
     write_hanim_vrml(animation, style, output);
   }
   note(globals, "wrote " + output.string() + " (" + std::to_string(animation.joints.size()) + " joints, " +
-                    std::to_string(animation.frames) + " frames, " + std::to_string(animation.duration()) + " s)");
+                    std::to_string(animation.frames) + " frames, " + format_rounded(animation.duration(), 6) + " s)");
 
   if (!o.bake.empty()) {
     const fs::path bake(o.bake);
