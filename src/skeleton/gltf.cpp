@@ -95,7 +95,10 @@ class Builder {
       }
       const auto list = [](const std::vector<float>& v) {
         std::string text = "[";
-        for (std::size_t k = 0; k < v.size(); ++k) text += (k > 0 ? "," : "") + json_float(v[k]);
+        for (std::size_t k = 0; k < v.size(); ++k) {
+          if (k > 0) text += ',';
+          text += json_float(v[k]);
+        }
         return text + "]";
       };
       accessor += ",\"min\":" + list(low) + ",\"max\":" + list(high);
@@ -154,7 +157,9 @@ class Builder {
       std::string node = "{\"name\":" + json_string(joint.name);
       std::string children;
       for (std::size_t c = j + 1; c < a_.joints.size(); ++c) {
-        if (a_.joints[c].parent == j) children += (children.empty() ? "" : ",") + std::to_string(c);
+        if (a_.joints[c].parent != j) continue;
+        if (!children.empty()) children += ',';
+        children += std::to_string(c);
       }
       if (!children.empty()) node += ",\"children\":[" + children + "]";
       if (!joint.shapes.empty()) {
@@ -205,7 +210,10 @@ class Builder {
 
     const auto list = [](const std::vector<std::string>& items) {
       std::string text = "[";
-      for (std::size_t i = 0; i < items.size(); ++i) text += (i > 0 ? "," : "") + items[i];
+      for (std::size_t i = 0; i < items.size(); ++i) {
+        if (i > 0) text += ',';
+        text += items[i];
+      }
       return text + "]";
     };
     std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"vakhum animate\"},";

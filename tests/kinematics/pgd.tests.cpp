@@ -1,5 +1,6 @@
 #include "vakhum/kinematics/pgd.h"
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -141,7 +142,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& test) { return std::string(test.param.name); });
 
 TEST(Pgd, write_is_atomic_and_read_names_a_missing_file) {
-  const auto folder = std::filesystem::temp_directory_path() / "vakhum_pgd_write_test";
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_pgd_write_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const Trial trial = parse_pgd(testing::guide_example_pgd(), "guide.pgd");

@@ -1,5 +1,6 @@
 #include "vakhum/kinematics/smoothing.h"
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -19,7 +20,7 @@ namespace vakhum {
 namespace {
 
 std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_smoothing_" + name);
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_smoothing_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;

@@ -1,5 +1,6 @@
 #include "vakhum/landmarks/landmark_table.h"
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -113,7 +114,7 @@ TEST(LandmarkTable, printed_tables_written_and_read_back_keep_every_field) {
 }
 
 TEST(LandmarkTable, write_is_atomic_and_read_names_a_missing_file) {
-  const auto folder = std::filesystem::temp_directory_path() / "vakhum_landmark_table_test";
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_landmark_table_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   const LandmarkTable table = parse_landmark_table(canonical, "canonical.tsv");

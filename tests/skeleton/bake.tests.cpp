@@ -1,5 +1,6 @@
 #include "vakhum/skeleton/bake.h"
 
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -16,7 +17,7 @@ namespace vakhum {
 namespace {
 
 std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_bake_" + name);
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_bake_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;
