@@ -54,6 +54,7 @@ add_library(vakhum
   src/io/text_scanner.cpp
   src/io/number_format.cpp
   src/io/gzip.cpp
+  src/io/xml_text.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp

@@ -1,4 +1,5 @@
 #include "vakhum/imaging/contour_output.h"
+#include "vakhum/io/xml_text.h"
 
 #include <cstdio>
 
@@ -7,20 +8,6 @@
 
 namespace vakhum {
 namespace {
-
-std::string xml_escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;

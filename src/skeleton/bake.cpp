@@ -3,6 +3,7 @@
 // VTK XML formats: "VTK File Formats", VTK User's Guide 11th ed., Kitware,
 // 2010, ch. 19 (PolyData .vtp with raw appended data, ParaView .pvd collections).
 #include "vakhum/skeleton/bake.h"
+#include "vakhum/io/xml_text.h"
 
 #include <algorithm>
 #include <atomic>
@@ -205,20 +206,6 @@ void bake_binary(const std::vector<PosedBone>& bones, const BakePlan& plan,
 }
 
 // ---- VTK time series -------------------------------------------------------
-
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 void append_block(std::string& out, const void* data, std::uint64_t bytes) {
   out.append(reinterpret_cast<const char*>(&bytes), sizeof bytes);  // header_type UInt64

@@ -1,6 +1,7 @@
 // X3D 3.3 XML encoding (ISO/IEC 19776-1) of the H-Anim humanoid
 // (ISO/IEC 19774:2006 through the X3D H-Anim component, level 1).
 #include "vakhum/skeleton/x3d.h"
+#include "vakhum/io/xml_text.h"
 
 #include "scene_text.h"
 #include "vakhum/io/atomic_output.h"
@@ -10,21 +11,6 @@ namespace {
 
 using scene_text::append_number;
 using scene_text::append_numbers;
-
-// An XML attribute value: & < > " escaped.
-std::string xml_escaped(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 class Writer {
  public:
