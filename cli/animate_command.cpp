@@ -147,7 +147,10 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
       ->check(CLI::ExistingFile);
   command->add_option("--assign", o->assign, "Segment of a bone file whose name says nothing: FILE=SEGMENT");
   command->add_option("--smooth", o->smooth_hz,
-                      "Low-pass the kinematics first (order-2 Butterworth forward and backward) at HZ; 6 is usual")
+                      "Low-pass the kinematics first (order-2 Butterworth forward and backward) at HZ;\n"
+                      "--smooth alone: 6 Hz")
+      ->expected(0, 1)
+      ->default_str("6")
       ->check(CLI::PositiveNumber);
   command->add_option("-o,--output", o->output, "Output .wrl, .x3d or .glb file, or a folder")->required();
   command->add_option("--format", o->format, "Extension when -o is a folder")->check(CLI::IsMember({"wrl", "x3d", "glb"}));

@@ -35,20 +35,37 @@ char* write_fixed(char* destination, double value, int decimals) {
   if (!(scaled < 1e15) || std::fabs(fraction - 0.5) <= scaled * 1e-15) {
     return write_fixed_exact(destination, value, decimals);
   }
+  static constexpr std::uint64_t powers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
+                                             1000000000};
+  static constexpr char pairs[] =
+      "0001020304050607080910111213141516171819202122232425262728293031323334353637383940414243444546474849"
+      "5051525354555657585960616263646566676869707172737475767778798081828384858687888990919293949596979899";
   const std::uint64_t units = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
   char digits[24];
   char* const end = digits + sizeof digits;
   char* p = end;
-  std::uint64_t rest = units;
-  for (int i = 0; i < decimals; ++i) {
-    *--p = static_cast<char>('0' + rest % 10);
-    rest /= 10;
+  // The decimals, two digits at a time, then the integer part.
+  std::uint64_t fraction_digits = units % powers[decimals];
+  std::uint64_t rest = units / powers[decimals];
+  int left = decimals;
+  for (; left >= 2; left -= 2) {
+    p -= 2;
+    std::memcpy(p, pairs + 2 * (fraction_digits % 100), 2);
+    fraction_digits /= 100;
   }
+  if (left == 1) *--p = static_cast<char>('0' + fraction_digits);
   *--p = '.';
-  do {
-    *--p = static_cast<char>('0' + rest % 10);
-    rest /= 10;
-  } while (rest != 0);
+  while (rest >= 100) {
+    p -= 2;
+    std::memcpy(p, pairs + 2 * (rest % 100), 2);
+    rest /= 100;
+  }
+  if (rest >= 10) {
+    p -= 2;
+    std::memcpy(p, pairs + 2 * rest, 2);
+  } else {
+    *--p = static_cast<char>('0' + rest);
+  }
   if (value < 0 && units != 0) *--p = '-';
   const auto length = static_cast<std::size_t>(end - p);
   std::memcpy(destination, p, length);

@@ -165,13 +165,15 @@ SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLan
         if (n >= moving[s].dof->frame_count()) continue;
         const RigidTransform reference_to_frame = moving[s].reference_to_frame(n);
         const LandmarkSet& set = reference[s];
+        std::string prefix;  // "frame,time,segment," of every row of this segment and frame
+        append_frame_time(prefix, n, moving[s].dof->interval);
+        prefix += ',';
+        prefix += moving[s].code;
+        prefix += ',';
         for (Eigen::Index k = 0; k < set.points.cols(); ++k) {
           const Eigen::Vector3d p = reference_to_frame(set.points.col(k));  // Eq. 4
           static constexpr int decimals[3] = {6, 6, 6};
-          append_frame_time(text, n, moving[s].dof->interval);
-          text += ',';
-          text += moving[s].code;
-          text += ',';
+          text += prefix;
           text += set.names[static_cast<std::size_t>(k)];
           append_numbers(text, p.data(), decimals, 3);
         }

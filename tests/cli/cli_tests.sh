@@ -192,8 +192,20 @@ message=$("$VAKHUM" ct info "$work/empty" 2>&1)
 check "ct info on an empty folder: exit 4" test $? -eq 4
 check "ct info on an empty folder: says so" contains "$message" "no DICOM CT image found"
 
+# animate: the example trial's segments as glTF and as H-Anim VRML in HANIMsimulation/
+"$VAKHUM" --quiet demo -o "$work/anim" >/dev/null
+"$VAKHUM" --quiet animate "$work/anim/vakhum_example-walking.pgd" -o "$work/anim/walking_seg.glb"
+check "animate writes a glTF binary (magic glTF, version 2)" test "$(head -c 4 "$work/anim/walking_seg.glb")" = "glTF"
+"$VAKHUM" --quiet animate "$work/anim/vakhum_example-walking.pgd" --smooth -o "$work/anim"
+check "animate --smooth into a folder: HANIMsimulation/<trial>_seg_sm.wrl" \
+  test -s "$work/anim/HANIMsimulation/vakhum_example-walking_seg_sm.wrl"
+check "the H-Anim file reads back as a mesh" "$VAKHUM" --quiet mesh info "$work/anim/HANIMsimulation/vakhum_example-walking_seg_sm.wrl"
+"$VAKHUM" animate "$work/anim/vakhum_example-walking.pgd" -o "$work/anim/walking.obj" >/dev/null 2>&1
+check "animate to an unknown format: exit 2, nothing written" test $? -eq 2 -a ! -e "$work/anim/walking.obj"
+
 for command in "mesh info" "mesh distance" "mesh convert" "mesh decimate" "ct info" "ct slice" "ct export" \
-               "landmarks frames" "landmarks reframe" "landmarks reorder"; do
+               "landmarks frames" "landmarks reframe" "landmarks reorder" "skeleton vrml" "skeleton assemble" \
+               "skeleton register" "animate"; do
   # shellcheck disable=SC2086
   out=$("$VAKHUM" $command --help 2>&1)
   check "help '$command' has an example" contains "$out" "xample"
