@@ -187,11 +187,8 @@ def main(argv=None):
             for name in ("write_pose_table_csv", "write_landmark_trajectories_csv"):
                 print(f"  {name:<32} {k[name]['cpu_time']:6.0f} ms  ({k[name]['bytes_per_second'] / 2**20:.0f} MB/s of CSV)")
             for d in (6, 9):
-                a, p = k[f"append_fixed/{d}"], k.get(f"fixed_prototype/{d}")
-                line = f"  append_fixed/{d:<15} {1e9 / a['items_per_second']:8.1f} ns/number"
-                if p is not None:
-                    line += f"   fixed_prototype/{d}: {1e9 / p['items_per_second']:.1f} ns/number"
-                print(line)
+                a = k[f"append_fixed/{d}"]
+                print(f"  append_fixed/{d:<15} {1e9 / a['items_per_second']:8.1f} ns/number")
         return 0 if ok else 1
     finally:
         if args.keep or args.workdir:

@@ -13,8 +13,6 @@
 //   write_pose_table_csv / write_landmark_trajectories_csv: the CSV stages of
 //   `vakhum pgd pose -o` and `vakhum pgd simulate` on a parsed trial (no parse).
 //   append_fixed/6, /9   the CSV number formatter alone (6 and 9 decimals)
-//   fixed_prototype/6,/9 a faster exact formatter (bench-only prototype of a
-//                        proposed fix; checked byte-equal to append_fixed)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -214,58 +212,6 @@ void write_landmark_trajectories_csv(benchmark::State& state) {
 }
 BENCHMARK(write_landmark_trajectories_csv)->Unit(benchmark::kMillisecond);
 
-// Not vakhum code: a prototype of a faster fixed-notation formatter, to size
-// the fix the README proposes for src/io/number_format.cpp. Exact (byte for
-// byte what append_fixed prints, checked below): the value is scaled and
-// rounded in double, and only where that rounding could differ from the
-// exact decimal rounding (fraction within the scaling error of .5, or a
-// magnitude beyond 2^53) does it fall back to std::to_chars.
-char* fixed_prototype(char* p, double value, int decimals) {
-  static constexpr double scale[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-  static constexpr std::uint64_t iscale[] = {1,      10,      100,      1000,      10000,
-                                             100000, 1000000, 10000000, 100000000, 1000000000};
-  static constexpr char pairs[] =
-      "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
-      "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
-      "8081828384858687888990919293949596979899";
-  const double a = std::fabs(value) * scale[decimals];
-  const double whole = std::floor(a);
-  const double fraction = a - whole;
-  if (!(a < 9.0e15) || std::fabs(fraction - 0.5) <= a * 4.5e-16) {
-    std::string s;
-    vakhum::append_fixed(s, value, decimals);
-    return std::copy(s.begin(), s.end(), p);
-  }
-  const std::uint64_t u = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1u : 0u);
-  if (u != 0 && value < 0) *p++ = '-';
-  std::uint64_t integer = u / iscale[decimals];
-  std::uint64_t frac = u % iscale[decimals];
-  char digits[24];
-  char* d = digits + sizeof digits;
-  do {
-    if (integer >= 10) {
-      d -= 2;
-      std::memcpy(d, pairs + 2 * (integer % 100), 2);
-      integer /= 100;
-      if (integer == 0 && *d == '0') ++d;
-    } else {
-      *--d = static_cast<char>('0' + integer);
-      integer = 0;
-    }
-  } while (integer != 0);
-  const auto n = static_cast<std::size_t>(digits + sizeof digits - d);
-  std::memcpy(p, d, n);
-  p += n;
-  *p++ = '.';
-  char* q = p + decimals;
-  for (int i = decimals; i >= 2; i -= 2) {
-    q -= 2;
-    std::memcpy(q, pairs + 2 * (frac % 100), 2);
-    frac /= 100;
-  }
-  if (decimals % 2 != 0) *--q = static_cast<char>('0' + frac);
-  return p + decimals;
-}
 
 std::array<double, 1024> format_values() {
   std::array<double, 1024> values{};
@@ -290,35 +236,7 @@ void append_fixed(benchmark::State& state) {
 }
 BENCHMARK(append_fixed)->Arg(6)->Arg(9);
 
-void fixed_prototype(benchmark::State& state) {
-  const int decimals = static_cast<int>(state.range(0));
-  // Exactness check on a few million values of the outputs' ranges.
-  std::uint64_t x = 88172645463325252ull;
-  char buffer[64];
-  for (int i = 0; i < 2000000; ++i) {
-    x ^= x << 13; x ^= x >> 7; x ^= x << 17;  // xorshift64
-    const double unit = static_cast<double>(x >> 11) * 0x1.0p-53;
-    const double v = i % 3 == 0 ? 2.0 * unit - 1.0 : (i % 3 == 1 ? 4000.0 * unit - 2000.0 : std::ldexp(unit, i % 40 - 20));
-    std::string expected;
-    vakhum::append_fixed(expected, v, decimals);
-    if (std::string_view(buffer, static_cast<std::size_t>(fixed_prototype(buffer, v, decimals) - buffer)) != expected) {
-      state.SkipWithError(("fixed_prototype differs from append_fixed at " + expected).c_str());
-      return;
-    }
-  }
-  const auto values = format_values();
-  std::string out(64 * 1024, '\0');
-  for (auto _ : state) {
-    char* p = out.data();
-    for (const double v : values) {
-      p = fixed_prototype(p, v, decimals);
-      *p++ = ',';
-    }
-    benchmark::DoNotOptimize(out.data());
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(values.size()));
-}
-BENCHMARK(fixed_prototype)->Arg(6)->Arg(9);
+
 
 }  // namespace
 
