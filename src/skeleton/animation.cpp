@@ -195,4 +195,10 @@ RigidTransform joint_local_motion(const Animation& animation, std::size_t joint,
   return compose(inverse(animation.joints[j.parent].global[frame]), j.global[frame]);
 }
 
+void check_animation_meshes(const Animation& animation, const std::filesystem::path& output) {
+  for (const AnimationJoint& joint : animation.joints) {
+    for (const AnimationShape& shape : joint.shapes) check_tri_mesh(shape.mesh, output.string() + ": " + shape.name);
+  }
+}
+
 }  // namespace vakhum

@@ -242,9 +242,7 @@ class Builder {
 std::string gltf_binary(const Animation& animation, AnimationStyle style) { return Builder(animation, style).glb(); }
 
 void write_gltf_binary(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
-  for (const AnimationJoint& joint : animation.joints) {
-    for (const AnimationShape& shape : joint.shapes) check_tri_mesh(shape.mesh, path.string() + ": " + shape.name);
-  }
+  check_animation_meshes(animation, path);
   write_file_atomically(path, gltf_binary(animation, style));
 }
 

@@ -317,9 +317,7 @@ class Writer {
 std::string hanim_vrml_text(const Animation& animation, AnimationStyle style) { return Writer(animation, style).text(); }
 
 void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
-  for (const AnimationJoint& joint : animation.joints) {
-    for (const AnimationShape& shape : joint.shapes) check_tri_mesh(shape.mesh, path.string() + ": " + shape.name);
-  }
+  check_animation_meshes(animation, path);
   write_file_atomically(path, hanim_vrml_text(animation, style));
 }
 

@@ -170,9 +170,7 @@ class Writer {
 std::string x3d_text(const Animation& animation, AnimationStyle style) { return Writer(animation, style).text(); }
 
 void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
-  for (const AnimationJoint& joint : animation.joints) {
-    for (const AnimationShape& shape : joint.shapes) check_tri_mesh(shape.mesh, path.string() + ": " + shape.name);
-  }
+  check_animation_meshes(animation, path);
   write_file_atomically(path, x3d_text(animation, style));
 }
 

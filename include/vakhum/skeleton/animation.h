@@ -30,6 +30,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -112,5 +113,9 @@ TransformFields transform_fields(const RigidTransform& local_motion, const Eigen
 /// Box holding every shape at every frame (each shape's reference box,
 /// its 8 corners moved), mm: to place a viewpoint.
 Eigen::AlignedBox3d animation_bounds(const Animation& animation);
+
+/// check_tri_mesh on every shape, with the output's name in the message:
+/// the writers call it before they create their file.
+void check_animation_meshes(const Animation& animation, const std::filesystem::path& output);
 
 }  // namespace vakhum
