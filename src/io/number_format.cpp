@@ -100,10 +100,9 @@ std::string format_rounded(double value, int max_decimals) {
 }
 
 std::string format_shortest(double value) {
-  if (value == 0.0) value = 0.0;
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
+  std::string text;
+  append_shortest(text, value);
+  return text;
 }
 
 }  // namespace vakhum

@@ -15,10 +15,10 @@
 #include <unordered_map>
 
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/surface/obj.h"
-#include "shortest_number.h"
 
 namespace vakhum {
 namespace {

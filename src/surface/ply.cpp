@@ -18,10 +18,10 @@
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/surface/ply.h"
-#include "shortest_number.h"
 
 namespace vakhum {
 namespace {

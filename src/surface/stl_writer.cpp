@@ -16,8 +16,8 @@
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/surface/stl.h"
-#include "shortest_number.h"
 
 namespace vakhum {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/byte_order.h"
-#include "shortest_number.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/surface/surf.h"
 
 namespace vakhum {

@@ -2,7 +2,7 @@
 // sharing one Coordinate node (DEF in the first Shape, USE after), so that
 // read_vrml gives back the same vertices, in the same order, exactly.
 #include "vakhum/io/atomic_output.h"
-#include "shortest_number.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/surface/vrml.h"
 
 namespace vakhum {

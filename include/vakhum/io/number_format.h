@@ -2,6 +2,7 @@
 // Number formatting for text outputs. Fixed notation, '.' as the decimal
 // point whatever the locale.
 
+#include <charconv>
 #include <cstddef>
 #include <string>
 
@@ -26,6 +27,17 @@ std::string format_exact(double value, int min_decimals);
 
 /// Shortest text that reads back as exactly `value` ("132.053", "-0.5").
 std::string format_shortest(double value);
+
+/// Appends the shortest text that reads back as exactly `value`, a float or
+/// a double (no "-0"): the writers of the text surface formats print
+/// millions of them.
+template <class Number>
+void append_shortest(std::string& text, Number value) {
+  if (value == 0) value = 0;
+  char digits[32];
+  const auto result = std::to_chars(digits, digits + sizeof digits, value);
+  text.append(digits, result.ptr);
+}
 
 /// Fixed notation rounded to `max_decimals`, trailing zeros dropped:
 /// (132.053, 6) -> "132.053", (-5.99e-16, 6) -> "0", (2.0, 6) -> "2".
