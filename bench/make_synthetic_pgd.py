@@ -14,18 +14,8 @@ import sys
 
 import numpy as np
 
-SEGMENTS = ["IPE", "RTH", "RSH", "RFO", "LTH", "LSH", "LFO"]
-
-# §6.1, first option (src/kinematics/anatomical_segment.cpp guide_landmarks).
-LANDMARKS = {
-    "IPE": ["IPY", "RIT", "RAS", "RPS", "RPI", "RAC", "IS2", "LPI", "LPS", "LAS", "LIT", "LAC"],
-    "RTH": ["RFH", "RGT", "RLE", "RLC", "RLP", "RMP", "RAT", "RMC", "RME"],
-    "RSH": ["RYT", "RHF", "RLR", "RMR", "RTT", "RMM", "RLM"],
-    "RFO": ["RCA", "RST", "RTN", "RFM", "RSM", "RVM", "RVT", "RPT"],
-    "LTH": ["LFH", "LGT", "LLE", "LLC", "LLP", "LMP", "LAT", "LMC", "LME"],
-    "LSH": ["LYT", "LHF", "LLR", "LMR", "LTT", "LMM", "LLM"],
-    "LFO": ["LCA", "LST", "LTN", "LFM", "LSM", "LVM", "LVT", "LPT"],
-}
+# The segments in Eq. 6 order and the §6.1 landmarks: the same tables as the peer.
+from pgd_numpy import GUIDE_ALL as LANDMARKS, SEGMENTS  # noqa: E402
 
 # Height of the segment's technical-frame origin (mm), lateral offset (mm),
 # extent of its landmarks along -y (mm), amplitudes (deg) of the rotation

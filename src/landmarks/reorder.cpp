@@ -2,6 +2,7 @@
 #include "vakhum/landmarks/reorder.h"
 
 #include <algorithm>
+#include <string>
 
 #include "vakhum/io/parse_error.h"
 #include "vakhum/landmarks/anatomical_frame.h"
@@ -16,7 +17,7 @@ int virtual_body(int manual_body) { return manual_body <= 4 ? manual_body : manu
 std::vector<ManualLayoutRow> make_layout() {
   std::vector<ManualLayoutRow> rows;
   int number = 0;
-  const auto add = [&](int body, int status, const char* name, int source_body) {
+  const auto add = [&](int body, int status, const std::string& name, int source_body) {
     rows.push_back({++number, body, status, name, status == 0 ? 0 : source_body});
   };
   // Pelvis (Table 8 rows 1-13).
@@ -26,37 +27,23 @@ std::vector<ManualLayoutRow> make_layout() {
   for (const char side : {'R', 'L'}) {
     const bool right = side == 'R';
     const int thigh = right ? 2 : 5, shank = right ? 3 : 6, foot = right ? 4 : 7;
+    const auto sided = [side](const char* acronym) { return std::string(1, side) + acronym; };
     // Thigh (rows 14-23 / 46-55): Table 4 order, FH (status 1) in place of
-    // Table 4's AC (status 2). The left side lists LE, ME in Table 4's order.
-    if (right) {
-      for (const char* name : {"RGT", "RME", "RLE"}) add(thigh, 1, name, virtual_body(thigh));
-      add(thigh, 0, "RMI", 0);
-      for (const char* name : {"RLP", "RMP", "RAT", "RLC", "RMC", "RFH"}) add(thigh, 1, name, virtual_body(thigh));
-      // Shank (rows 24-34).
-      for (const char* name : {"RTT", "RHF", "RMR", "RLR", "RYT", "RMM", "RLM"}) add(shank, 1, name, virtual_body(shank));
-      add(shank, 0, "RMI", 0);
-      add(shank, 2, "RME", virtual_body(thigh));
-      add(shank, 2, "RLE", virtual_body(thigh));
-      add(shank, 0, "RMI", 0);
-      // Foot (rows 35-45).
-      for (const char* name : {"RCA", "RST", "RTN", "RFM", "RSM", "RVM", "RVT", "RPT"}) add(foot, 1, name, virtual_body(foot));
-      add(foot, 2, "RMM", virtual_body(shank));
-      add(foot, 2, "RLM", virtual_body(shank));
-      add(foot, 0, "RMI", 0);
-    } else {
-      for (const char* name : {"LGT", "LME", "LLE"}) add(thigh, 1, name, virtual_body(thigh));
-      add(thigh, 0, "LMI", 0);
-      for (const char* name : {"LLP", "LMP", "LAT", "LLC", "LMC", "LFH"}) add(thigh, 1, name, virtual_body(thigh));
-      for (const char* name : {"LTT", "LHF", "LMR", "LLR", "LYT", "LMM", "LLM"}) add(shank, 1, name, virtual_body(shank));
-      add(shank, 0, "LMI", 0);
-      add(shank, 2, "LME", virtual_body(thigh));
-      add(shank, 2, "LLE", virtual_body(thigh));
-      add(shank, 0, "LMI", 0);
-      for (const char* name : {"LCA", "LST", "LTN", "LFM", "LSM", "LVM", "LVT", "LPT"}) add(foot, 1, name, virtual_body(foot));
-      add(foot, 2, "LMM", virtual_body(shank));
-      add(foot, 2, "LLM", virtual_body(shank));
-      add(foot, 0, "LMI", 0);
-    }
+    // Table 4's AC (status 2).
+    for (const char* name : {"GT", "ME", "LE"}) add(thigh, 1, sided(name), virtual_body(thigh));
+    add(thigh, 0, sided("MI"), 0);
+    for (const char* name : {"LP", "MP", "AT", "LC", "MC", "FH"}) add(thigh, 1, sided(name), virtual_body(thigh));
+    // Shank (rows 24-34 / 56-66): the thigh's ME, LE in the shank frame.
+    for (const char* name : {"TT", "HF", "MR", "LR", "YT", "MM", "LM"}) add(shank, 1, sided(name), virtual_body(shank));
+    add(shank, 0, sided("MI"), 0);
+    add(shank, 2, sided("ME"), virtual_body(thigh));
+    add(shank, 2, sided("LE"), virtual_body(thigh));
+    add(shank, 0, sided("MI"), 0);
+    // Foot (rows 35-45 / 67-77): the shank's MM, LM in the foot frame.
+    for (const char* name : {"CA", "ST", "TN", "FM", "SM", "VM", "VT", "PT"}) add(foot, 1, sided(name), virtual_body(foot));
+    add(foot, 2, sided("MM"), virtual_body(shank));
+    add(foot, 2, sided("LM"), virtual_body(shank));
+    add(foot, 0, sided("MI"), 0);
   }
   return rows;
 }

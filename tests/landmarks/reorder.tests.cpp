@@ -28,7 +28,7 @@ TEST(ReorderedTable, layout_has_table_8s_77_rows_with_their_names_bodies_and_sta
     EXPECT_EQ(layout.body, table8.rows[i].body) << "N=" << layout.number;
     EXPECT_EQ(layout.status, table8.rows[i].status) << "N=" << layout.number;
   }
-  EXPECT_STREQ(manual_layout()[22].name, "RFH");  // where Table 4 has RAC, status 2
+  EXPECT_EQ(manual_layout()[22].name, "RFH");  // where Table 4 has RAC, status 2
   EXPECT_EQ(manual_layout()[22].status, 1);
 }
 

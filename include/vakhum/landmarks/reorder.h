@@ -3,6 +3,7 @@
 // frames reordered into the 7-body manual layout of Table 4, with an S
 // column, so that it can be compared with Table 5.
 
+#include <string>
 #include <vector>
 
 #include "vakhum/landmarks/landmark_table.h"
@@ -14,7 +15,7 @@ struct ManualLayoutRow {
   int number;                 ///< N of Table 4 / Table 8
   int body;                   ///< B of the manual layout (1-7)
   int status;                 ///< S
-  const char* name;           ///< acronym
+  std::string name;           ///< acronym
   int source_body;            ///< virtual body holding the landmark (status 1, 2)
 };
 
