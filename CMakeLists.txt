@@ -19,6 +19,11 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(GDCM REQUIRED)  # DICOM CT datasets (guide chapter II)
 find_package(PNG REQUIRED)   # CT slice images
+# The DATA section's .zip archives, read in place (guide chapter I). Through
+# pkg-config: Debian's libzip CMake config also demands the zipcmp/zipmerge/
+# ziptool programs, which are separate packages.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 
 # Strict warnings for every target of ours.
 function(vakhum_strict_warnings target)
@@ -55,6 +60,8 @@ add_library(vakhum
   src/io/number_format.cpp
   src/io/gzip.cpp
   src/io/xml_text.cpp
+  src/io/zip_archive.cpp
+  src/io/input_file.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp
@@ -126,7 +133,7 @@ target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli

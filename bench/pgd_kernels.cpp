@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "vakhum/geometry/rotation_vector.h"
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/kinematics/anatomical_segment.h"
 #include "vakhum/kinematics/pgd.h"

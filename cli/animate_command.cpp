@@ -140,11 +140,11 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
       "Examples: vakhum animate walking.pgd -o walking_seg.glb\n"
       "          vakhum animate walking.pgd --smooth 6 -o simulation/\n"
       "          vakhum animate walking.pgd --bones table3.txt --subject subject006 --mesh femur_r.stl tibia_r.stl -o out/");
-  command->add_option("trial", o->trial, "PGD file")->required()->check(CLI::ExistingFile);
+  command->add_option("trial", o->trial, "PGD file")->required()->check(existing_input_file);
   command->add_option("--bones", o->registration, "Registration table (Table 3 layout or TSV) for the --mesh bones");
   command->add_option("--subject", o->subject, "Subject of the registration table (needed when it has several)");
   command->add_option("--mesh", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY) in their CT frame")
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   command->add_option("--assign", o->assign, "Segment of a bone file whose name says nothing: FILE=SEGMENT");
   command->add_option("--smooth", o->smooth_hz,
                       "Low-pass the kinematics first (order-2 Butterworth forward and backward) at HZ;\n"

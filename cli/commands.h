@@ -32,6 +32,13 @@ void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 
+/// Checks of input arguments, which may pass through a zip archive
+/// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.
+/// A file, or an archive member:
+extern const CLI::Validator existing_input_file;
+/// A file, a folder, an archive, or a member or folder inside one:
+extern const CLI::Validator existing_input;
+
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);
 

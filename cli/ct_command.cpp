@@ -261,7 +261,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
     command->add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
                                           "the Part-10 header)")
         ->required()
-        ->check(CLI::ExistingPath);
+        ->check(existing_input);
     if (dataset != nullptr) {
       command->add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
           ->check(CLI::PositiveNumber);
@@ -311,7 +311,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
       ->check(CLI::IsMember({"mip", "mean"}));
   slice->add_option("--overlay", s->overlays, "Bone mesh(es) in the CT frame (STL, SURF, VRML, OBJ, PLY) whose "
                                               "section is drawn, one colour each")
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   slice->add_option("--hu16", s->hu16, "Also a 16-bit PNG of the HU values (stored as HU + 32768)");
   slice->add_option("--svg", s->svg, "Also the contours as SVG over the PNG (pixel coordinates)");
   slice->add_option("--csv", s->csv, "Also the contours as CSV: mesh,contour,closed,point,x,y,z,column,row");

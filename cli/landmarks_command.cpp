@@ -120,7 +120,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                 "          vakhum landmarks frames table4.tsv --protocol manual --json");
   frames->add_option("table", o->file, "Landmark table (TSV or printed layout), e.g. table6.tsv")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   add_protocol(frames);
   frames->add_flag("--json", o->json,
                    R"(Machine-readable output: {"file":..,"protocol":..,"frames":[{"segment":"IPELVI",)"
@@ -136,7 +136,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                  "          vakhum landmarks reframe table4.tsv --protocol manual > table5.tsv");
   reframe->add_option("table", o->file, "Landmark table (TSV or printed layout), e.g. table6.tsv")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   add_protocol(reframe);
   reframe->add_option("-o,--output", o->output,
                       "Output TSV, written atomically (default: stdout), e.g. -o table7.tsv");
@@ -157,11 +157,11 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                  "          vakhum landmarks reorder table7.tsv");
   reorder->add_option("table", o->file, "The table in anatomical frames (Table 7 layout), e.g. table7.tsv")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   reorder->add_option("--global", o->global,
                       "The same subject in the CT global frame (Table 6 layout), for the status-2 rows\n"
                       "(thigh ME, LE in the shank frame; shank MM, LM in the foot frame), e.g. --global table6.tsv")
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   reorder->add_option("-o,--output", o->output,
                       "Output TSV, written atomically (default: stdout), e.g. -o table8.tsv");
   reorder->callback([o, &globals, &run] {

@@ -3,9 +3,22 @@
 #include <iostream>
 
 #include "commands.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum::cli {
+
+const CLI::Validator existing_input_file(
+    [](std::string& path) {
+      return is_input_file(path) ? std::string() : "no such file (or archive member): " + path;
+    },
+    "FILE");
+
+const CLI::Validator existing_input(
+    [](std::string& path) {
+      return is_input_file(path) || is_input_folder(path) ? std::string() : "no such file or folder: " + path;
+    },
+    "PATH");
 
 void note(const Globals& globals, const std::string& text) {
   if (!globals.quiet) std::cerr << text << '\n';

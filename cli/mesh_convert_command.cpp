@@ -114,7 +114,7 @@ CLI::App* add_command(CLI::App& mesh, const std::string& name, const std::string
   CLI::App* command = mesh.add_subcommand(name, help);
   command->add_option("input", o.input, "Surface file to read: STL, SURF, VRML, OBJ, PLY")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   command->add_option(output_flag, o.output,
                       "File to write, the format from its extension (written whole or not at all)")
       ->required();

@@ -153,7 +153,7 @@ void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run) 
       "Example: vakhum mesh info femur_r.stl --json");
   info->add_option("file", o->file, "Surface file: STL, SURF, VRML (.wrl, .wrl.gz), OBJ, PLY")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output (keys: vertices, facets, volume_mm3, closed, ...)");
   info->add_option("--max-intersections", o->check.max_self_intersections,
                    "Stop the self-intersection search after this many pairs and report \"at least N\"; 0: no limit")
@@ -183,8 +183,8 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
       "  mean: sum(w d) / sum(w), w the area each sample stands for (vertices: 0)\n"
       "  RMS: sqrt(sum(w d^2) / sum(w)); symmetric mean and RMS pool both surfaces by area.\n"
       "Example: vakhum mesh distance femur_r.stl femur_r_decimated.stl --json");
-  distance->add_option("a", o->a, "First surface file")->required()->check(CLI::ExistingFile);
-  distance->add_option("b", o->b, "Second surface file")->required()->check(CLI::ExistingFile);
+  distance->add_option("a", o->a, "First surface file")->required()->check(existing_input_file);
+  distance->add_option("b", o->b, "Second surface file")->required()->check(existing_input_file);
   distance->add_flag("--json", o->json, "Machine-readable output (keys: a_to_b, b_to_a, hausdorff_mm, mean_mm, rms_mm)");
   CLI::Option* samples = distance->add_option("--samples", o->distance.samples,
                                               "Area samples per surface, about (each facet gets at least one)")

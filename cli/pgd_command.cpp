@@ -124,7 +124,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* info = pgd->add_subcommand(
       "info", "Segments, frame count, sampling interval, duration and the landmarks of each segment.\n"
               "Example: vakhum pgd info vakhum_example-walking.pgd --json");
-  info->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  info->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output");
   add_assign(info);
   info->callback([o, &run] { run = [o] { print_info(o->file, parse_landmark_assignment(o->assign), o->json); }; });
@@ -135,7 +135,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       "of the selected segments into a CSV (columns frame,time,segment,r11..r33,dx,dy,dz).\n"
       "Examples: vakhum pgd pose trial.pgd --segment RTH --frame 174 --json\n"
       "          vakhum pgd pose trial.pgd --segment RTH,LTH -o poses.csv");
-  pose_command->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  pose_command->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   pose_command->add_option("-s,--segment", o->segments, "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all)");
   pose_command->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(CLI::PositiveNumber);
   pose_command->add_option("-o,--output", o->output, "CSV of every frame (when --frame is not given)");
@@ -185,7 +185,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       "Every landmark of every segment at every frame (Eq. 1 then Eq. 4), as a CSV with the columns\n"
       "frame,time,segment,landmark,x,y,z (mm, global frame).\n"
       "Example: vakhum pgd simulate trial.pgd --landmarks subset -o trial_landmarks.csv");
-  simulate->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  simulate->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   simulate->add_option("--landmarks", o->landmarks,
                        "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
       ->check(CLI::IsMember({"all", "subset"}));
@@ -218,7 +218,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* format = pgd->add_subcommand(
       "format", "Reads a PGD file and writes it back in canonical form (every unknown record kept).\n"
                 "Example: vakhum pgd format raw.pgd -o clean.pgd");
-  format->add_option("file", o->file, "PGD file")->required()->check(CLI::ExistingFile);
+  format->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   format->add_option("-o,--output", o->output, "Output PGD file")->required();
   format->callback([o, &run] { run = [o] { write_pgd(read_pgd(o->file), o->output); }; });
 }

@@ -94,12 +94,12 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   auto o = std::make_shared<Options>();
   const auto add_alignment = [o](CLI::App* command) {
     command->add_option("--up", o->up, "Bone files of the upper CT dataset (iliac bones, femora, patellae)")
-        ->check(CLI::ExistingFile);
+        ->check(existing_input_file);
     command->add_option("--low", o->low, "Bone files of the lower CT dataset (tibiae, fibulae, feet)")
-        ->check(CLI::ExistingFile);
+        ->check(existing_input_file);
     command->add_option("--alignment", o->alignment, "C_low->up: 3 or 4 rows of 4 numbers, mm (docs/alignment-format.md)")
         ->required()
-        ->check(CLI::ExistingFile);
+        ->check(existing_input_file);
     command->add_flag("--allow-nonrigid", o->allow_nonrigid,
                       "Accept a C that is not a rotation + translation (refused by default, with its "
                       "orthogonality error ||R^T R - I|| and det R)");
@@ -167,8 +167,8 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       "femur_right, tibia_l ...) or --assign. Each bone is written into DIR under its own name and format.\n"
       "REGISTRATION: Table 3 as the guide prints it, or a TSV (docs/registration-table.md).\n"
       "Example: vakhum skeleton register table3.txt --subject subject006 femur_r.stl tibia_r.stl -o kinematics/");
-  reg->add_option("registration", o->registration, "Registration table")->required()->check(CLI::ExistingFile);
-  reg->add_option("meshes", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY)")->required()->check(CLI::ExistingFile);
+  reg->add_option("registration", o->registration, "Registration table")->required()->check(existing_input_file);
+  reg->add_option("meshes", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY)")->required()->check(existing_input_file);
   reg->add_option("--subject", o->subject, "Subject of the table (subject006, S6, 6); needed when it has several");
   reg->add_option("--assign", o->assign, "Segment of a file whose name says nothing: FILE=SEGMENT, e.g. bone7.stl=right_shank");
   reg->add_option("-o,--output", o->output, "Output folder (created)")->required();
@@ -204,7 +204,7 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* table_command = skeleton->add_subcommand(
       "table", "R_CT (Eq. 2 of theta_CT) and d_CT of Eq. 9 for each segment of a subject, or the table as TSV.\n"
                "Example: vakhum skeleton table table3.txt --subject subject006");
-  table_command->add_option("registration", o->registration, "Registration table")->required()->check(CLI::ExistingFile);
+  table_command->add_option("registration", o->registration, "Registration table")->required()->check(existing_input_file);
   table_command->add_option("--subject", o->subject, "Subject (needed when the table has several)");
   table_command->add_option("--tsv", o->output, "Write the whole table as TSV (docs/registration-table.md)");
   table_command->add_flag("--json", o->json, "Machine-readable output");

@@ -13,6 +13,7 @@ packages=(
   zlib1g-dev             # gzip-compressed VRML (.wrl.gz), .nii.gz
   libgdcm-dev            # DICOM reading and decoding of the CT datasets (guide chapter II)
   libpng-dev             # CT slice images (vakhum ct slice)
+  libzip-dev             # the DATA section's .zip archives, read in place (guide chapter I)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
   python3-meshio         # independent STL reader the conformance tests compare with

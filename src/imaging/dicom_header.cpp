@@ -10,12 +10,14 @@
 
 #include <array>
 #include <charconv>
-#include <fstream>
+#include <istream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <vector>
 
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 
@@ -84,12 +86,12 @@ class HeaderFields {
 
 // The Pixel Data element header just before `value_offset`: its value length,
 // or nullopt when the bytes there are not a Pixel Data header (no pixel data).
-std::optional<std::uint32_t> pixel_data_length(const std::filesystem::path& file, std::uint64_t value_offset) {
+std::optional<std::uint32_t> pixel_data_length(std::istream& in, std::uint64_t value_offset) {
   if (value_offset < 8) return std::nullopt;
   std::array<unsigned char, 12> bytes{};
   const std::uint64_t start = value_offset >= 12 ? value_offset - 12 : 0;
   const std::size_t count = static_cast<std::size_t>(value_offset - start);
-  std::ifstream in(file, std::ios::binary);
+  in.clear();
   in.seekg(static_cast<std::streamoff>(start));
   if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count))) return std::nullopt;
   const unsigned char* end = bytes.data() + count;
@@ -121,8 +123,9 @@ std::string transfer_syntax_name(const std::string& uid) {
 DicomSlice read_dicom_header(const std::filesystem::path& file) {
   silence_gdcm();
   const std::string name = file.string();
+  const std::unique_ptr<std::istream> input = open_input_stream(file);  // a file or an archive member
   gdcm::Reader reader;
-  reader.SetFileName(file.c_str());
+  reader.SetStream(*input);
   if (!reader.ReadUpToTag(pixel_data_tag, {pixel_data_tag})) {
     throw ParseError(name, 0, "not a DICOM file (neither a Part-10 file nor a bare data set)");
   }
@@ -139,7 +142,7 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   // Image Pixel module: a single-frame grey-level image.
   const std::string sop_class = fields.text(0x0008, 0x0016);
   const std::uint64_t offset = reader.GetStreamCurrentPosition();
-  const auto length = pixel_data_length(file, offset);
+  const auto length = pixel_data_length(*input, offset);
   if (!fields.has(0x0028, 0x0010) || !fields.has(0x0028, 0x0011) || !length) {
     throw ParseError(name, 0, "not an image: no Rows, Columns or Pixel Data" +
                                   (sop_class.empty() ? std::string() : " (SOP Class " + sop_class + ")"));
@@ -166,7 +169,7 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   // no allocation is sized by a header alone.
   const gdcm::TransferSyntax syntax = dicom.GetHeader().GetDataSetTransferSyntax();
   const std::uint64_t decoded_bytes = std::uint64_t{slice.rows} * slice.columns * (slice.bits_allocated / 8);
-  const std::uint64_t size = std::filesystem::file_size(file);
+  const std::uint64_t size = input_file_size(file).value_or(0);
   slice.pixel_offset = offset;
   if (syntax.IsEncapsulated() || syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
     if (decoded_bytes > 1000 * size) {

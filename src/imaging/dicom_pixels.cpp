@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -70,8 +72,9 @@ void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<
   const std::string name = slice.file.string();
   const std::string syntax = transfer_syntax_name(slice.transfer_syntax) +
                              (slice.transfer_syntax.empty() ? "" : " (" + slice.transfer_syntax + ")");
+  const std::unique_ptr<std::istream> input = open_input_stream(slice.file);  // a file or an archive member
   gdcm::ImageReader reader;
-  reader.SetFileName(slice.file.c_str());
+  reader.SetStream(*input);
   if (!reader.Read()) {
     throw ParseError(name, 0, "GDCM cannot read the image (transfer syntax " + syntax + ")");
   }

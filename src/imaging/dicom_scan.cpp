@@ -4,27 +4,19 @@
 #include <optional>
 
 #include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 
 DicomScan scan_dicom(const std::filesystem::path& path, std::size_t threads,
                      const std::function<void(std::size_t, std::size_t)>& progress) {
-  namespace fs = std::filesystem;
-  std::error_code error;
-  if (!fs::exists(path, error)) throw InputError(path.string() + ": no such file or folder");
+  // A folder, a zip archive or a folder inside one (chapter I: "each
+  // sequence in a separate .zip file"), or one file.
+  InputListing listing = list_input_files(path);
   DicomScan scan;
-  std::vector<fs::path> files;
-  if (fs::is_directory(path, error)) {
-    fs::recursive_directory_iterator it(path, fs::directory_options::skip_permission_denied, error), end;
-    for (; !error && it != end; it.increment(error)) {
-      if (it->is_regular_file(error)) files.push_back(it->path());
-    }
-    if (error) scan.problems.push_back(path.string() + ": folder not read to the end: " + error.message());
-  } else {
-    files.push_back(path);
-  }
-  std::sort(files.begin(), files.end());
+  scan.problems = std::move(listing.problems);
+  const std::vector<std::filesystem::path>& files = listing.files;
   scan.files = files.size();
 
   std::vector<std::optional<DicomSlice>> headers(files.size());

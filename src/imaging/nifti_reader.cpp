@@ -6,7 +6,7 @@
 
 #include "vakhum/io/gzip.h"
 #include "vakhum/imaging/nifti.h"
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/parse_error.h"
 

@@ -8,7 +8,7 @@
 
 #include "vakhum/io/gzip.h"
 #include "vakhum/imaging/nrrd.h"
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"

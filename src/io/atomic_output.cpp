@@ -64,17 +64,4 @@ void write_file_atomically(const std::filesystem::path& destination, std::string
   out.commit();
 }
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw std::runtime_error(path.string() + ": cannot determine file size");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.seekg(0, std::ios::beg);
-  in.read(bytes.data(), size);
-  if (!in) throw std::runtime_error(path.string() + ": read failed");
-  return bytes;
-}
-
 }  // namespace vakhum

@@ -10,11 +10,17 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 
 namespace vakhum {
 
 MappedFile::MappedFile(const std::filesystem::path& path) {
+  if (archive_location(path)) {  // an archive member: its inflated bytes
+    fallback_ = read_file(path);
+    data_ = fallback_.data();
+    size_ = fallback_.size();
+    return;
+  }
   const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (descriptor < 0) {
     throw std::runtime_error(path.string() + ": cannot open file: " + std::strerror(errno));

@@ -5,7 +5,7 @@
 #include <map>
 #include <optional>
 
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/landmarks/landmark_table_io.h"

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"

@@ -8,6 +8,7 @@
 
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/mesh_io.h"
@@ -99,8 +100,9 @@ std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::fi
   const auto plan = [&](const std::vector<std::filesystem::path>& files) {
     std::vector<Bone> bones;
     for (const std::filesystem::path& file : files) {
-      if (!std::filesystem::is_regular_file(file)) throw InputError(file.string() + ": no such bone file");
-      Bone bone{file, file, detect_mesh_format(file) != MeshFormat::vrml};
+      if (!is_input_file(file)) throw InputError(file.string() + ": no such bone file");
+      // A viewer cannot Inline an archive member: members are converted too.
+      Bone bone{file, file, archive_location(file) || detect_mesh_format(file) != MeshFormat::vrml};
       if (bone.convert) {
         std::string name = file.filename().string();
         bone.file = converted_folder / (name.substr(0, name.find('.')) + ".wrl");

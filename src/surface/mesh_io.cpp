@@ -13,6 +13,7 @@
 #include <string>
 
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/surface/mesh_io.h"
 #include "vakhum/surface/obj.h"
 #include "vakhum/surface/ply.h"
@@ -30,17 +31,6 @@ std::string lower(std::string text) {
 
 bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
 
-// The first bytes of the file, or nothing if it cannot be read (the reader
-// then reports the reason).
-std::string head_of(const std::filesystem::path& path, std::size_t bytes) {
-  std::string head(bytes, '\0');
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) return {};
-  head.resize(std::fread(head.data(), 1, bytes, file));
-  std::fclose(file);
-  return head;
-}
-
 }  // namespace
 
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
@@ -56,15 +46,14 @@ MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
 }
 
 MeshFormat detect_mesh_format(const std::filesystem::path& path) {
-  const std::string head = head_of(path, 84);
+  const std::string head = read_file_head(path, 84);
   if (starts_with(head, "\x1f\x8b") || starts_with(head, "#VRML")) return MeshFormat::vrml;
   if (starts_with(head, "# HyperSurface")) return MeshFormat::surf;
   if (starts_with(head, "ply\n") || starts_with(head, "ply\r\n")) return MeshFormat::ply;
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && head.size() == 84) {  // the binary STL size rule (stl_reader.cpp)
+  const std::optional<std::uintmax_t> size = input_file_size(path);
+  if (size && head.size() == 84) {  // the binary STL size rule (stl_reader.cpp)
     const std::uint64_t binary_size = 84 + std::uint64_t{load_le32(reinterpret_cast<const unsigned char*>(head.data()) + 80)} * 50;
-    if (size >= binary_size && size - binary_size < 50) return MeshFormat::stl;
+    if (*size >= binary_size && *size - binary_size < 50) return MeshFormat::stl;
   }
   const std::size_t word = head.find_first_not_of(" \t\r\n");
   if (word != std::string::npos && lower(head.substr(word, 5)) == "solid") return MeshFormat::stl;

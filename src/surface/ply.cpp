@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/surface/stl.h"
@@ -31,17 +32,6 @@ namespace {
 constexpr std::size_t header_bytes = 84;
 constexpr std::size_t facet_bytes = 50;
 constexpr std::size_t chunk_bytes = std::size_t{1} << 20;
-
-struct FileCloser {
-  void operator()(std::FILE* file) const { std::fclose(file); }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
-
-File open_input(const std::filesystem::path& path) {
-  File file(std::fopen(path.c_str(), "rb"));
-  if (!file) throw std::runtime_error(path.string() + ": cannot open file: " + std::strerror(errno));
-  return file;
-}
 
 std::string at_byte(std::uint64_t offset) { return "byte " + std::to_string(offset) + ": "; }
 
@@ -266,10 +256,12 @@ class AsciiStlParser {
 
 TriMesh read_stl(const std::filesystem::path& path) {
   const std::string name = path.string();
-  File file = open_input(path);
-  std::error_code error;
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (error) throw std::runtime_error(name + ": cannot determine the file size: " + error.message());
+  const InputFile file(path);  // a file, or an archive member's bytes
+  const long end = std::fseek(file.get(), 0, SEEK_END) == 0 ? std::ftell(file.get()) : -1;
+  if (end < 0 || std::fseek(file.get(), 0, SEEK_SET) != 0) {
+    throw std::runtime_error(name + ": cannot determine the file size: " + std::strerror(errno));
+  }
+  const auto size = static_cast<std::uintmax_t>(end);
   if (size == 0) throw ParseError(name, 0, "empty file: expected a binary or ASCII STL");
 
   unsigned char head[header_bytes] = {};

@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/gzip.h"
 #include "vakhum/io/parse_error.h"
 

@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/triangulate_polygon.h"
@@ -160,8 +161,9 @@ class SceneBuilder {
       std::string target = entry.substr(0, entry.find('#'));
       if (target.rfind("file://", 0) == 0) target.erase(0, 7);
       if (target.find("://") != std::string::npos || target.empty()) continue;  // not a local file
-      const std::filesystem::path resolved = path.parent_path() / target;
-      if (!std::filesystem::is_regular_file(resolved)) continue;
+      // Lexically normal, so that an Inline inside an archive member stays a member path.
+      const std::filesystem::path resolved = (path.parent_path() / target).lexically_normal();
+      if (!is_input_file(resolved)) continue;
       std::error_code error;
       const std::filesystem::path canonical = std::filesystem::weakly_canonical(resolved, error);
       if (inlining_.count(canonical) != 0) {

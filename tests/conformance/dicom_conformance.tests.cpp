@@ -15,6 +15,7 @@
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 
 namespace vakhum {
 namespace {

@@ -6,6 +6,7 @@
 #include "synthetic_ct.h"
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

@@ -5,6 +5,7 @@
 #include "../surface/scratch_directory.h"
 #include "synthetic_ct.h"
 #include "vakhum/imaging/dicom_header.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

@@ -9,6 +9,7 @@
 
 #include "../imaging/python_check.h"
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
 #include "vakhum/kinematics/segment_motion.h"

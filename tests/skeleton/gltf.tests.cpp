@@ -8,6 +8,7 @@
 
 #include "../surface/scratch_directory.h"
 #include "animation_test_support.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/kinematics/segment_motion.h"
 
 namespace vakhum {

@@ -8,6 +8,7 @@
 #include "../../src/surface/vrml_scene.h"
 #include "../surface/scratch_directory.h"
 #include "animation_test_support.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/kinematics/segment_motion.h"
 #include "vakhum/surface/vrml.h"
 

@@ -5,6 +5,7 @@
 #include "scratch_directory.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/parse_error.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/surface/obj.h"
 #include "vakhum/surface/ply.h"
 

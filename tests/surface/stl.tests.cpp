@@ -8,6 +8,7 @@
 
 #include "scratch_directory.h"
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

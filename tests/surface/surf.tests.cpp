@@ -5,6 +5,7 @@
 #include <bit>
 
 #include "scratch_directory.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

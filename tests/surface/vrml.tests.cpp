@@ -8,6 +8,7 @@
 
 #include "../../src/surface/vrml_lexer.h"  // load_vrml_text's size limit
 #include "scratch_directory.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

@@ -40,8 +40,4 @@ class AtomicOutput {
 /// Writes a whole file atomically.
 void write_file_atomically(const std::filesystem::path& destination, std::string_view bytes);
 
-/// Reads a whole file; throws std::runtime_error naming the file if it
-/// cannot be opened or read.
-std::string read_file(const std::filesystem::path& path);
-
 }  // namespace vakhum

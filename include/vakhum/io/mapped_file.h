@@ -1,7 +1,8 @@
 #pragma once
 // A read-only view of a whole input file, memory-mapped (no copy, no
 // zero-filled buffer to fault in), for the large text inputs (PGD trials).
-// Files that cannot be mapped (pipes, /dev/stdin) are read into memory.
+// Files that cannot be mapped (pipes, /dev/stdin) and archive members
+// (input_file.h) are read into memory.
 
 #include <filesystem>
 #include <string>

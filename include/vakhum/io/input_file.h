@@ -1,0 +1,96 @@
+#pragma once
+// Input paths, plain or through a zip archive (guide chapter I: the DATA
+// section is distributed as .zip files). Every reader opens its input here,
+// so that any file argument may name an archive member:
+//
+//   DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl
+//
+// and any folder argument may name an archive, or a folder inside one:
+//
+//   DATA/vakhum_dicom/subject006_dataset1.zip            (read as a folder)
+//   DATA/vakhum_dicom/subject006_dataset1.zip/sequence2  (a folder inside it)
+//
+// A path is first taken as it is on the file system; only when it does not
+// exist there is it split at its first component that is a zip archive. The
+// rest, '/'-joined, is the member (zip_archive.h reads it, with its limits).
+// Member names are never turned into file-system paths: a name with ".." is
+// refused before any lookup. Archives inside archives are not opened (the
+// inner .zip is an ordinary member).
+
+#include <cstdio>
+#include <filesystem>
+#include <istream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vakhum {
+
+/// An input inside a zip archive.
+struct ArchiveLocation {
+  std::filesystem::path archive;  ///< the .zip file on the file system
+  std::string member;             ///< '/'-separated; empty for the archive's root folder
+};
+
+/// Where `path` lies inside an archive, or nullopt for a plain path (one that
+/// exists on the file system as given, or that crosses no zip archive).
+/// Throws ParseError naming the archive when the member part holds "." or
+/// ".." components.
+std::optional<ArchiveLocation> archive_location(const std::filesystem::path& path);
+
+/// Whether `path` is a readable input file: a regular file, or an archive member.
+bool is_input_file(const std::filesystem::path& path);
+
+/// Whether `path` is a folder to read: a folder, a zip archive, or a folder
+/// inside an archive (a member prefix ending in '/').
+bool is_input_folder(const std::filesystem::path& path);
+
+/// Reads a whole input file; throws std::runtime_error naming the file if it
+/// cannot be opened or read, ParseError for a bad archive or member.
+std::string read_file(const std::filesystem::path& path);
+
+/// The first `bytes` bytes of an input file (fewer if it is shorter), or an
+/// empty string if it cannot be read: for sniffing formats.
+std::string read_file_head(const std::filesystem::path& path, std::size_t bytes);
+
+/// The size in bytes of an input file (an archive member's as its archive
+/// declares it), or nullopt if it cannot be known.
+std::optional<std::uintmax_t> input_file_size(const std::filesystem::path& path);
+
+/// The input as a C stream for readers that read in chunks: the file itself,
+/// or the member's bytes (owned by the returned object) through fmemopen.
+class InputFile {
+ public:
+  /// Throws as read_file does.
+  explicit InputFile(const std::filesystem::path& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+
+  std::FILE* get() const { return file_; }
+
+ private:
+  std::string bytes_;  // an archive member's bytes
+  std::FILE* file_ = nullptr;
+};
+
+/// The input as a seekable C++ stream (GDCM reads from one): an ifstream, or
+/// a string stream over the member's bytes. Throws as read_file does.
+std::unique_ptr<std::istream> open_input_stream(const std::filesystem::path& path);
+
+/// The files under an input folder.
+struct InputListing {
+  std::vector<std::filesystem::path> files;  ///< sorted; members as "ARCHIVE.zip/MEMBER"
+  std::vector<std::string> problems;         ///< "PATH: why it was left out"
+};
+
+/// Every regular file under `path`, recursively. A zip archive met in a
+/// folder is read as a folder too (its members are listed, not the .zip
+/// itself). `path` may be one file, which is then the only one listed. A
+/// member with an unsafe name is left out and listed as a problem, as is an
+/// archive that cannot be opened. Throws InputError if `path` is neither a
+/// file nor a folder.
+InputListing list_input_files(const std::filesystem::path& path);
+
+}  // namespace vakhum
