@@ -24,6 +24,8 @@ find_package(PNG REQUIRED)   # CT slice images
 # ziptool programs, which are separate packages.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
+find_package(SQLite3 3.35 REQUIRED)  # the repository catalog (FTS5 search, UPSERT ... RETURNING)
+find_package(OpenSSL REQUIRED)       # SHA-256 of every catalog entry (EVP)
 
 # Strict warnings for every target of ours.
 function(vakhum_strict_warnings target)
@@ -62,6 +64,7 @@ add_library(vakhum
   src/io/xml_text.cpp
   src/io/zip_archive.cpp
   src/io/input_file.cpp
+  src/io/sha256.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp
@@ -126,14 +129,19 @@ add_library(vakhum
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
   src/skeleton/bake.cpp
+  src/database/name_facts.cpp
+  src/database/entry_content.cpp
+  src/database/catalog.cpp
+  src/database/index_repository.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
 target_include_directories(vakhum PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG nlohmann_json::nlohmann_json PkgConfig::LIBZIP)
+# nlohmann_json is public: the catalog entries carry their figures as JSON.
+target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 OpenSSL::Crypto)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli
@@ -148,6 +156,7 @@ add_executable(vakhum_cli
   cli/ct_command.cpp
   cli/skeleton_command.cpp
   cli/animate_command.cpp
+  cli/db_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

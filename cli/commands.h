@@ -27,6 +27,7 @@ void add_mesh_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_animate_command(CLI::App& app, const Globals& globals, Action& run);
+void add_db_commands(CLI::App& app, const Globals& globals, Action& run);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance

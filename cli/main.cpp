@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   add_skeleton_commands(app, globals, run);
   add_animate_command(app, globals, run);
   add_landmarks_commands(app, globals, run);
+  add_db_commands(app, globals, run);
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,8 @@
 #include <set>
 
 #include "commands.h"
+#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/skeleton/alignment.h"
 #include "vakhum/skeleton/bone_registration.h"
@@ -93,10 +95,12 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   };
   auto o = std::make_shared<Options>();
   const auto add_alignment = [o](CLI::App* command) {
-    command->add_option("--up", o->up, "Bone files of the upper CT dataset (iliac bones, femora, patellae)")
-        ->check(existing_input_file);
-    command->add_option("--low", o->low, "Bone files of the lower CT dataset (tibiae, fibulae, feet)")
-        ->check(existing_input_file);
+    command->add_option("--up", o->up, "Bone files of the upper CT dataset (iliac bones, femora, patellae); a folder "
+                                       "or .zip stands for the surface files in it")
+        ->check(existing_input);
+    command->add_option("--low", o->low, "Bone files of the lower CT dataset (tibiae, fibulae, feet); a folder or "
+                                         ".zip stands for the surface files in it")
+        ->check(existing_input);
     command->add_option("--alignment", o->alignment, "C_low->up: 3 or 4 rows of 4 numbers, mm (docs/alignment-format.md)")
         ->required()
         ->check(existing_input_file);
@@ -118,15 +122,16 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   vrml->callback([o, &globals, &run] {
     run = [o, &globals] {
       const Alignment alignment = read_alignment(o->alignment);
-      const Paths written = write_skeleton_vrml(Paths(o->up.begin(), o->up.end()), Paths(o->low.begin(), o->low.end()),
-                                                alignment, o->output, {o->allow_nonrigid});
+      const Paths up = mesh_files(Paths(o->up.begin(), o->up.end()));
+      const Paths low = mesh_files(Paths(o->low.begin(), o->low.end()));
+      const Paths written = write_skeleton_vrml(up, low, alignment, o->output, {o->allow_nonrigid});
       if (o->json) {
         nlohmann::json files = nlohmann::json::array();
         for (const auto& f : written) files.push_back(f.string());
         std::cout << nlohmann::json{{"output", o->output}, {"written", files}}.dump() << '\n';
       } else {
-        note(globals, "wrote " + o->output + " (" + std::to_string(o->up.size()) + " upper, " +
-                          std::to_string(o->low.size()) + " lower bones)");
+        note(globals, "wrote " + o->output + " (" + std::to_string(up.size()) + " upper, " +
+                          std::to_string(low.size()) + " lower bones)");
       }
     };
   });
@@ -142,18 +147,18 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   assemble->callback([o, &globals, &run] {
     run = [o, &globals] {
       const Eigen::Matrix4d c = checked_alignment(o->alignment, o->allow_nonrigid, globals);
-      Paths all(o->up.begin(), o->up.end());
-      all.insert(all.end(), o->low.begin(), o->low.end());
+      const Paths up = mesh_files(Paths(o->up.begin(), o->up.end()));
+      const Paths low = mesh_files(Paths(o->low.begin(), o->low.end()));
+      Paths all = up;
+      all.insert(all.end(), low.begin(), low.end());
       const Paths outputs = outputs_in(o->output, all);
       for (const auto& out : outputs) mesh_format_from_extension(out);  // a writable format, before any write
       std::vector<TriMesh> moved;
-      for (const auto& file : o->low) moved.push_back(align_mesh(read_mesh(file), c));
+      for (const auto& file : low) moved.push_back(align_mesh(read_mesh(file), c));
       std::filesystem::create_directories(o->output);
-      for (std::size_t i = 0; i < o->up.size(); ++i) {
-        std::filesystem::copy_file(o->up[i], outputs[i], std::filesystem::copy_options::overwrite_existing);
-      }
+      for (std::size_t i = 0; i < up.size(); ++i) write_file_atomically(outputs[i], read_file(up[i]));  // may be a member
       for (std::size_t i = 0; i < moved.size(); ++i) {
-        write_mesh(moved[i], outputs[o->up.size() + i], MeshWriteOptions{o->ascii});
+        write_mesh(moved[i], outputs[up.size() + i], MeshWriteOptions{o->ascii});
       }
       note(globals, "wrote " + std::to_string(outputs.size()) + " bones to " + o->output);
     };
@@ -168,7 +173,9 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       "REGISTRATION: Table 3 as the guide prints it, or a TSV (docs/registration-table.md).\n"
       "Example: vakhum skeleton register table3.txt --subject subject006 femur_r.stl tibia_r.stl -o kinematics/");
   reg->add_option("registration", o->registration, "Registration table")->required()->check(existing_input_file);
-  reg->add_option("meshes", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY)")->required()->check(existing_input_file);
+  reg->add_option("meshes", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY); a folder or .zip stands for the surface files in it")
+      ->required()
+      ->check(existing_input);
   reg->add_option("--subject", o->subject, "Subject of the table (subject006, S6, 6); needed when it has several");
   reg->add_option("--assign", o->assign, "Segment of a file whose name says nothing: FILE=SEGMENT, e.g. bone7.stl=right_shank");
   reg->add_option("-o,--output", o->output, "Output folder (created)")->required();
@@ -178,7 +185,7 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
     run = [o, &globals] {
       const RegistrationTable table = read_registration_table(o->registration);
       const std::string subject = o->subject.empty() ? default_subject(table, o->registration) : o->subject;
-      const Paths meshes(o->meshes.begin(), o->meshes.end());
+      const Paths meshes = mesh_files(Paths(o->meshes.begin(), o->meshes.end()));
       const BoneAssignment overrides = parse_bone_assignment(o->assign);
       const Paths outputs = outputs_in(o->output, meshes);
       for (const auto& out : outputs) mesh_format_from_extension(out);

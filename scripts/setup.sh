@@ -14,6 +14,8 @@ packages=(
   libgdcm-dev            # DICOM reading and decoding of the CT datasets (guide chapter II)
   libpng-dev             # CT slice images (vakhum ct slice)
   libzip-dev             # the DATA section's .zip archives, read in place (guide chapter I)
+  libsqlite3-dev         # the repository catalog (SQLite with FTS5 full-text search)
+  libssl-dev             # SHA-256 of every catalog entry (OpenSSL EVP)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
   python3-meshio         # independent STL reader the conformance tests compare with

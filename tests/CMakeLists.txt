@@ -38,10 +38,13 @@ add_executable(vakhum_tests
   skeleton/hanim_vrml.tests.cpp
   skeleton/x3d.tests.cpp
   skeleton/gltf.tests.cpp
+  database/name_facts.tests.cpp
+  database/catalog.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
+target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests check the SQLite file itself
 target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")

@@ -2,10 +2,11 @@
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <system_error>
+
+#include "vakhum/io/input_file.h"
 
 namespace vakhum {
 
@@ -18,7 +19,11 @@ AtomicOutput::AtomicOutput(std::filesystem::path destination) : destination_(std
   temporary_ += "." + suffix;
   file_ = std::fopen(temporary_.c_str(), "wbx");
   if (file_ == nullptr) {
-    throw std::runtime_error(destination_.string() + ": cannot create output file: " + system_message());
+    const int error = errno;
+    if (archive_location(destination_)) {  // guide chapter I: archives are read in place, never written
+      throw std::invalid_argument(destination_.string() + ": cannot write into a zip archive: give a plain output path");
+    }
+    throw std::runtime_error(destination_.string() + ": cannot create output file: " + std::strerror(error));
   }
   // Small writes are buffered; large ones (the CSV writers' blocks) go
   // straight to the file without a copy.

@@ -61,12 +61,69 @@ const BoneWord* find_word(std::string_view token) {
   return nullptr;
 }
 
-std::string_view part_of(const BoneIdentity& bone) {
+// "rfemur", "femurr", "lefttibia": a side word glued to a bone word, before
+// or after it. A token that is itself a bone word ("tibial") is never split.
+const BoneWord* find_glued_side(std::string_view token, BodySide& side) {
+  static constexpr std::array<std::string_view, 6> sides = {"right", "left", "rt", "lt", "r", "l"};
+  for (const std::string_view s : sides) {
+    if (token.size() <= s.size()) continue;
+    if (token.starts_with(s)) {
+      if (const BoneWord* w = find_word(token.substr(s.size()))) {
+        side = side_word(s);
+        return w;
+      }
+    }
+    if (token.ends_with(s)) {
+      if (const BoneWord* w = find_word(token.substr(0, token.size() - s.size()))) {
+        side = side_word(s);
+        return w;
+      }
+    }
+  }
+  return nullptr;
+}
+
+// What the words of a name say: its bone word, its side, and the first
+// conflict found (empty when none). Both find_bone and recognise_bone read
+// names through this one function.
+struct BoneMatch {
+  const BoneWord* found = nullptr;
+  BodySide side = BodySide::none;
+  std::string conflict;  // "both sides named", "bones of two segments (femur, tibia)"
+};
+
+BoneMatch match_bone(std::string_view name) {
+  BoneMatch m;
+  const auto take_side = [&](BodySide s) {
+    if (m.side != BodySide::none && m.side != s && m.conflict.empty()) m.conflict = "both sides named";
+    m.side = s;
+  };
+  for (const std::string& token : name_tokens(name)) {
+    BodySide glued = BodySide::none;
+    const BoneWord* w = nullptr;
+    if (const BodySide s = side_word(token); s != BodySide::none) {
+      take_side(s);
+    } else if ((w = find_word(token)) == nullptr && (w = find_glued_side(token, glued)) != nullptr) {
+      take_side(glued);
+    }
+    if (w == nullptr) continue;
+    // "tibia_fibula_r": two bones of one segment is one model of that segment.
+    if (m.found != nullptr && m.found->part != w->part && m.conflict.empty()) {
+      m.conflict = "bones of two segments (" + std::string(m.found->word) + ", " + std::string(w->word) + ")";
+    }
+    if (m.found == nullptr) m.found = w;
+  }
+  return m;
+}
+
+const BoneWord& word_of(const BoneIdentity& bone) {
   for (const BoneWord& w : bone_words) {
-    if (w.bone == bone.bone) return w.part;
+    if (w.bone == bone.bone) return w;
   }
   throw std::invalid_argument("unknown bone '" + bone.bone + "'");
 }
+
+std::string_view part_of(const BoneIdentity& bone) { return word_of(bone).part; }
 
 }  // namespace
 
@@ -104,32 +161,30 @@ std::string accepted_bone_names() {
   return list + "; with a side word r/right/rt or l/left/lt for every bone but sacrum, coccyx, L4, L5";
 }
 
+std::optional<BoneIdentity> find_bone(std::string_view name) {
+  const BoneMatch m = match_bone(name);
+  if (m.found == nullptr || !m.conflict.empty()) return std::nullopt;
+  return BoneIdentity{std::string(m.found->bone), m.found->sided ? m.side : BodySide::none};
+}
+
 BoneIdentity recognise_bone(const std::filesystem::path& file) {
   std::string stem = file.filename().string();
   stem = stem.substr(0, stem.find('.'));  // "femur_r.wrl.gz" -> "femur_r"
-  const std::vector<std::string> tokens = name_tokens(stem);
-  const BoneWord* found = nullptr;
-  BodySide side = BodySide::none;
   const auto fail = [&](const std::string& what) {
     throw InputError(file.string() + ": " + what + " in the name '" + stem + "'; accepted bone names: " +
                      accepted_bone_names() + " (or give the segment with --assign FILE=SEGMENT)");
   };
-  for (const std::string& token : tokens) {
-    if (const BodySide s = side_word(token); s != BodySide::none) {
-      if (side != BodySide::none && side != s) fail("both sides named");
-      side = s;
-    } else if (const BoneWord* w = find_word(token)) {
-      // "tibia_fibula_r": two bones of one segment is one model of that segment.
-      if (found != nullptr && found->part != w->part) {
-        fail("bones of two segments (" + std::string(found->word) + ", " + std::string(w->word) + ")");
-      }
-      if (found == nullptr) found = w;
-    }
+  const std::optional<BoneIdentity> bone = find_bone(stem);
+  if (!bone) {
+    const BoneMatch m = match_bone(stem);  // why find_bone found none
+    fail(m.conflict.empty() ? "no bone recognised" : m.conflict);
   }
-  if (found == nullptr) fail("no bone recognised");
   // The pelvis segment takes both iliac bones: their side is kept but not needed.
-  if (found->sided && found->part != "pelvis" && side == BodySide::none) fail("no side (r/right or l/left) for the " + std::string(found->bone));
-  return {std::string(found->bone), found->sided ? side : BodySide::none};
+  const BoneWord& word = word_of(*bone);
+  if (word.sided && word.part != "pelvis" && bone->side == BodySide::none) {
+    fail("no side (r/right or l/left) for the " + bone->bone);
+  }
+  return *bone;
 }
 
 std::string table3_segment_of(const BoneIdentity& bone) {

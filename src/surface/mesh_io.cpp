@@ -14,6 +14,7 @@
 
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/parse_error.h"
 #include "vakhum/surface/mesh_io.h"
 #include "vakhum/surface/obj.h"
 #include "vakhum/surface/ply.h"
@@ -58,6 +59,28 @@ MeshFormat detect_mesh_format(const std::filesystem::path& path) {
   const std::size_t word = head.find_first_not_of(" \t\r\n");
   if (word != std::string::npos && lower(head.substr(word, 5)) == "solid") return MeshFormat::stl;
   return mesh_format_from_extension(path);
+}
+
+std::vector<std::filesystem::path> mesh_files(const std::vector<std::filesystem::path>& inputs) {
+  std::vector<std::filesystem::path> files;
+  for (const std::filesystem::path& input : inputs) {
+    if (is_input_file(input)) {
+      files.push_back(input);
+      continue;
+    }
+    const std::size_t before = files.size();
+    for (const std::filesystem::path& file : list_input_files(input).files) {
+      try {
+        mesh_format_from_extension(file);
+        files.push_back(file);
+      } catch (const std::invalid_argument&) {  // not a surface file
+      }
+    }
+    if (files.size() == before) {
+      throw InputError(input.string() + ": no surface file (.stl .surf .wrl .wrl.gz .obj .ply) in this folder");
+    }
+  }
+  return files;
 }
 
 TriMesh read_mesh(const std::filesystem::path& path) {

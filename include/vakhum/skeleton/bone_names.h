@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,8 +30,17 @@ struct BoneIdentity {
   BodySide side = BodySide::none;  ///< none for the midline bones (sacrum, coccyx, L4, L5)
 };
 
-/// The bone named by a file name (its stem is used: "femur_r", "r_femur",
-/// "RightFemur", "femur_right", "tibia_l", "LeftTibia", "L5", "sacrum" ...).
+/// The bone named by the words of `name` (name_tokens): "femur_r",
+/// "r_femur", "RightFemur", "femur_right", "FemurR", "tibia_l", "L5",
+/// "sacrum"; a side letter or word glued to a bone word counts too
+/// ("rfemur", "FEMURR", "lefttibia"). The side is none when the name gives
+/// none, also for a bone that has one (it is never guessed). Nullopt when
+/// the name holds no known bone, two bones of different segments or two
+/// sides. Words that are neither bone nor side are ignored.
+std::optional<BoneIdentity> find_bone(std::string_view name);
+
+/// The bone named by a file name (its stem is used, read as find_bone
+/// reads it: "femur_r", "r_femur", "RightFemur", "rfemur", "L5" ...).
 /// Throws InputError naming `file` and listing the accepted names when the
 /// name holds no known bone, two bones of different segments, two sides,
 /// or no side for a bone that has one.

@@ -3,6 +3,7 @@
 // from the content where the extension lies or is missing.
 
 #include <filesystem>
+#include <vector>
 
 #include "vakhum/surface/tri_mesh.h"
 
@@ -19,6 +20,13 @@ MeshFormat detect_mesh_format(const std::filesystem::path& path);
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path);
 
 TriMesh read_mesh(const std::filesystem::path& path);
+
+/// The surface files named by `inputs`: a file as it is; a folder, a zip
+/// archive or a folder inside one (io/input_file.h) replaced by the files
+/// under it whose extension is a surface format, in path order (guide
+/// chapter I: vakhum_stl/subj006_femur_r_full.zip). Throws InputError for a
+/// folder that holds none.
+std::vector<std::filesystem::path> mesh_files(const std::vector<std::filesystem::path>& inputs);
 
 struct MeshWriteOptions {
   bool ascii = false;  ///< ASCII STL / SURF / PLY instead of binary
