@@ -5,12 +5,32 @@
 #include "commands.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
+#include "vakhum/io/zip_archive.h"
 
 namespace vakhum::cli {
 
+// A member of an archive that cannot be opened passes, so that its reader
+// reports the damage (exit 3) rather than a missing file (exit 2).
+bool in_damaged_archive(const std::string& path) {
+  std::optional<ArchiveLocation> location;
+  try {
+    location = archive_location(path);
+  } catch (const ParseError&) {  // "x.zip/../y": a bad argument
+    return false;
+  }
+  if (!location) return false;
+  try {
+    list_zip_members(location->archive);
+    return false;
+  } catch (const ParseError&) {
+    return true;
+  }
+}
+
 const CLI::Validator existing_input_file(
     [](std::string& path) {
-      return is_input_file(path) ? std::string() : "no such file (or archive member): " + path;
+      return is_input_file(path) || in_damaged_archive(path) ? std::string()
+                                                             : "no such file (or archive member): " + path;
     },
     "FILE");
 

@@ -40,10 +40,13 @@ add_executable(vakhum_tests
   skeleton/gltf.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
+  io/zip_archive.tests.cpp
+  io/input_file.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
+target_link_libraries(vakhum_tests PRIVATE PkgConfig::LIBZIP)  # the zip tests build their archives with libzip
 target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests check the SQLite file itself
 target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"

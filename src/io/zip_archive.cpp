@@ -57,23 +57,28 @@ std::string read_failure(int code) {
   }
 }
 
-// The archives this thread has open, the most recent first; an archive whose
-// size or modification time changed is opened again.
+// The archives this thread has open, the most recent first; an archive that
+// changed on disk (another file renamed over it, or rewritten in place: its
+// device and inode, size, modification or status-change time differ) is
+// opened again. Size and modification time alone are not enough: a copy that
+// keeps times, or two writes within one tick of a coarse file-system clock,
+// leave both as they were.
 class OpenArchives {
  public:
   ~OpenArchives() {
     for (Entry& entry : open_) zip_discard(entry.zip);
   }
 
-  zip_t* get(const std::filesystem::path& archive) {
+  // `context` prefixes the messages ("member 'x': "), so that they name the member being read.
+  zip_t* get(const std::filesystem::path& archive, const std::string& context) {
     struct stat status {};
     if (::stat(archive.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) {
-      throw ParseError(archive.string(), 0, "cannot open the zip archive: no such file");
+      throw ParseError(archive.string(), 0, context + "cannot open the zip archive: no such file");
     }
     const std::string key = archive.string();
     for (auto it = open_.begin(); it != open_.end(); ++it) {
       if (it->key != key) continue;
-      if (it->size == status.st_size && it->mtime_ns == mtime_ns(status)) {
+      if (it->stamp == Stamp::of(status)) {
         std::rotate(open_.begin(), it, it + 1);
         return open_.front().zip;
       }
@@ -83,32 +88,44 @@ class OpenArchives {
     }
     int code = 0;
     zip_t* zip = zip_open(key.c_str(), ZIP_RDONLY, &code);
-    if (zip == nullptr) throw ParseError(key, 0, open_failure(code));
+    if (zip == nullptr) throw ParseError(key, 0, context + open_failure(code));
     if (open_.size() == capacity) {
       zip_discard(open_.back().zip);
       open_.pop_back();
     }
-    open_.insert(open_.begin(), Entry{key, zip, status.st_size, mtime_ns(status)});
+    open_.insert(open_.begin(), Entry{key, zip, Stamp::of(status)});
     return zip;
   }
 
  private:
+  // What identifies one version of a file on disk.
+  struct Stamp {
+    dev_t device;
+    ino_t inode;
+    off_t size;
+    long long mtime_ns;
+    long long ctime_ns;
+
+    static Stamp of(const struct stat& status) {
+      return {status.st_dev, status.st_ino, status.st_size, nanoseconds(status.st_mtim), nanoseconds(status.st_ctim)};
+    }
+    bool operator==(const Stamp&) const = default;
+  };
   struct Entry {
     std::string key;
     zip_t* zip;
-    off_t size;
-    long long mtime_ns;
+    Stamp stamp;
   };
   static constexpr std::size_t capacity = 4;
-  static long long mtime_ns(const struct stat& status) {
-    return static_cast<long long>(status.st_mtim.tv_sec) * 1000000000LL + status.st_mtim.tv_nsec;
+  static long long nanoseconds(const struct timespec& time) {
+    return static_cast<long long>(time.tv_sec) * 1000000000LL + time.tv_nsec;
   }
   std::vector<Entry> open_;
 };
 
-zip_t* open_archive(const std::filesystem::path& archive) {
+zip_t* open_archive(const std::filesystem::path& archive, const std::string& context = {}) {
   thread_local OpenArchives archives;
-  return archives.get(archive);
+  return archives.get(archive, context);
 }
 
 ZipMember member_at(zip_t* zip, zip_uint64_t index, const std::string& archive) {
@@ -183,7 +200,7 @@ struct OpenMember {
 OpenMember open_member(const std::filesystem::path& archive, std::string_view name) {
   const auto fail = [&](const std::string& why) { return ParseError(archive.string(), 0, quoted(name) + ": " + why); };
   if (!is_safe_member_name(name)) throw fail("unsafe member name (absolute, or with '..', '\\' or a drive letter)");
-  zip_t* zip = open_archive(archive);
+  zip_t* zip = open_archive(archive, quoted(name) + ": ");
   const zip_int64_t index = zip_name_locate(zip, std::string(name).c_str(), 0);
   if (index < 0) throw fail("no such member in the archive");
   OpenMember open{nullptr, member_at(zip, static_cast<zip_uint64_t>(index), archive.string())};

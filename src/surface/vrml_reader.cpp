@@ -163,6 +163,10 @@ class SceneBuilder {
       if (target.find("://") != std::string::npos || target.empty()) continue;  // not a local file
       // Lexically normal, so that an Inline inside an archive member stays a member path.
       const std::filesystem::path resolved = (path.parent_path() / target).lexically_normal();
+      // An Inline inside an archive stays inside it: its contents do not choose files outside.
+      if (const auto location = archive_location(path)) {
+        if (!resolved.string().starts_with(location->archive.string() + "/")) continue;
+      }
       if (!is_input_file(resolved)) continue;
       std::error_code error;
       const std::filesystem::path canonical = std::filesystem::weakly_canonical(resolved, error);

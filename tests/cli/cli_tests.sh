@@ -211,5 +211,115 @@ for command in "mesh info" "mesh distance" "mesh convert" "mesh decimate" "ct in
   check "help '$command' has an example" contains "$out" "xample"
 done
 
+# zip archives read in place: ARCHIVE.zip/MEMBER for a file, an archive (or a folder in one) for a folder
+zipdir="$work/zip"
+mkdir -p "$zipdir/loose/ct/seq2" "$zipdir/out"
+"$VAKHUM" --quiet mesh convert "$work/octahedron.obj" "$zipdir/loose/femur.stl" >/dev/null
+python3 - "$zipdir" <<'PY'
+import os, struct, sys, zipfile
+top = sys.argv[1]
+loose = os.path.join(top, "loose")
+
+def element(group, number, vr, value):  # explicit VR little endian
+    if isinstance(value, str):
+        value = value.encode()
+        value += (b"\0" if vr == "UI" else b" ") if len(value) % 2 else b""
+    if vr in ("OB", "OW"):
+        return struct.pack("<HH2sHI", group, number, vr.encode(), 0, len(value)) + value
+    return struct.pack("<HH2sH", group, number, vr.encode(), len(value)) + value
+
+def slice_file(z, instance):  # an 8 x 8 CT image at z, bone (1000 HU) in the middle
+    root, sop = "1.2.826.0.1.3680043.2.1125.77", "1.2.826.0.1.3680043.2.1125.77.3.%d" % instance
+    meta = element(2, 1, "OB", b"\0\1") + element(2, 2, "UI", "1.2.840.10008.5.1.4.1.1.2") + \
+        element(2, 3, "UI", sop) + element(2, 0x10, "UI", "1.2.840.10008.1.2.1")
+    pixels = b"".join(struct.pack("<h", 2024 if 2 <= r < 6 and 2 <= c < 6 else 24) for r in range(8) for c in range(8))
+    data = [element(8, 0x16, "UI", "1.2.840.10008.5.1.4.1.1.2"), element(8, 0x18, "UI", sop),
+            element(8, 0x60, "CS", "CT"), element(0x18, 0x50, "DS", "1"),
+            element(0x20, 0x0D, "UI", root + ".1"), element(0x20, 0x0E, "UI", root + ".2"),
+            element(0x20, 0x11, "IS", "2"), element(0x20, 0x13, "IS", str(instance)),
+            element(0x20, 0x32, "DS", "-3.5\\-3.5\\%d" % z), element(0x20, 0x37, "DS", "1\\0\\0\\0\\1\\0"),
+            element(0x20, 0x52, "UI", root + ".4"), element(0x28, 2, "US", struct.pack("<H", 1)),
+            element(0x28, 4, "CS", "MONOCHROME2"), element(0x28, 0x10, "US", struct.pack("<H", 8)),
+            element(0x28, 0x11, "US", struct.pack("<H", 8)), element(0x28, 0x30, "DS", "1\\1"),
+            element(0x28, 0x100, "US", struct.pack("<H", 16)), element(0x28, 0x101, "US", struct.pack("<H", 16)),
+            element(0x28, 0x102, "US", struct.pack("<H", 15)), element(0x28, 0x103, "US", struct.pack("<H", 1)),
+            element(0x28, 0x1052, "DS", "-1024"), element(0x28, 0x1053, "DS", "1"),
+            element(0x7FE0, 0x10, "OW", pixels)]
+    return b"\0" * 128 + b"DICM" + element(2, 0, "UL", struct.pack("<I", len(meta))) + meta + b"".join(data)
+
+for i, z in enumerate([3, 0, 4, 1, 2]):  # file order is not slice order
+    with open(os.path.join(loose, "ct", "seq2", "IM%d" % (i + 1)), "wb") as out:
+        out.write(slice_file(z, i + 1))
+
+def archive(name, members, method=zipfile.ZIP_DEFLATED):
+    with zipfile.ZipFile(os.path.join(top, name), "w", method) as z:
+        for member, path in members:
+            z.write(path, member)
+
+femur = os.path.join(loose, "femur.stl")
+archive("A.zip", [("femur.stl", femur), ("bones/femur.stl", femur)])
+archive("ct.zip", [("seq2/IM%d" % i, os.path.join(loose, "ct", "seq2", "IM%d" % i)) for i in range(1, 6)])
+# bad.zip: femur.stl stored, one byte of its data flipped (CRC error)
+archive("bad.zip", [("femur.stl", femur)], zipfile.ZIP_STORED)
+with zipfile.ZipFile(os.path.join(top, "bad.zip")) as z:
+    info = z.getinfo("femur.stl")
+raw = bytearray(open(os.path.join(top, "bad.zip"), "rb").read())
+name_length, extra_length = struct.unpack_from("<HH", raw, info.header_offset + 26)
+raw[info.header_offset + 30 + name_length + extra_length + 100] ^= 0x40
+open(os.path.join(top, "bad.zip"), "wb").write(bytes(raw))
+PY
+check "zip fixtures written" test -s "$zipdir/A.zip" -a -s "$zipdir/ct.zip" -a -s "$zipdir/bad.zip"
+
+out=$("$VAKHUM" mesh info "$zipdir/A.zip/femur.stl" 2>&1)
+check "mesh info A.zip/femur.stl: exit 0" test $? -eq 0
+check "mesh info A.zip/femur.stl names the member" test "$(head -1 <<<"$out")" = "$zipdir/A.zip/femur.stl"
+loose_out=$("$VAKHUM" mesh info "$zipdir/loose/femur.stl" 2>&1)
+check "mesh info of a member equals that of the loose file" test "$(tail -n +2 <<<"$out")" = "$(tail -n +2 <<<"$loose_out")"
+out=$("$VAKHUM" mesh info "$zipdir/A.zip/bones/femur.stl" --json)
+loose_out=$("$VAKHUM" mesh info "$zipdir/loose/femur.stl" --json)
+check "mesh info --json of a member in a folder of the archive equals the loose one" python3 -c "
+import json,sys; a=json.loads(sys.argv[1]); b=json.loads(sys.argv[2])
+ok = a.pop('file').endswith('A.zip/bones/femur.stl') and b.pop('file').endswith('loose/femur.stl') and a == b
+sys.exit(0 if ok and a['facets'] == 8 else 1)" "$out" "$loose_out"
+"$VAKHUM" --quiet mesh convert "$zipdir/A.zip/femur.stl" "$zipdir/out/femur.ply" >/dev/null
+out=$("$VAKHUM" mesh distance "$zipdir/A.zip/femur.stl" "$zipdir/out/femur.ply" --json)
+check "mesh convert from a member keeps the geometry (distance 0)" python3 -c "
+import json,sys; d=json.loads(sys.argv[1]); sys.exit(0 if d['hausdorff_mm'] < 1e-9 else 1)" "$out"
+rm -f "$zipdir/out/femur.ply"
+
+out=$("$VAKHUM" ct info "$zipdir/ct.zip" 2>&1)
+check "ct info ct.zip: exit 0" test $? -eq 0
+check "ct info ct.zip: 5 images, 1 dataset" contains "$out" "$zipdir/ct.zip: 5 file(s), 5 image(s), 1 dataset(s)"
+loose_out=$("$VAKHUM" ct info "$zipdir/loose/ct" 2>&1)
+check "ct info of the archive equals that of the loose folder" \
+  test "$(sed 1d <<<"$out" | sed "s|$zipdir/ct.zip|CT|g")" = "$(sed 1d <<<"$loose_out" | sed "s|$zipdir/loose/ct|CT|g")"
+out=$("$VAKHUM" ct info "$zipdir/ct.zip/seq2" --json 2>&1)
+check "ct info on a folder inside the archive" python3 -c "
+import json,sys; i=json.loads(sys.argv[1]); sys.exit(0 if i['images'] == 5 else 1)" "$out"
+"$VAKHUM" --quiet ct export "$zipdir/ct.zip" -o "$zipdir/out/ct.nrrd"
+"$VAKHUM" --quiet ct export "$zipdir/loose/ct" -o "$zipdir/out/loose.nrrd"
+check "ct export from the archive equals the export of the loose folder" cmp -s "$zipdir/out/ct.nrrd" "$zipdir/out/loose.nrrd"
+rm -f "$zipdir/out/ct.nrrd" "$zipdir/out/loose.nrrd"
+
+message=$("$VAKHUM" mesh info "$zipdir/bad.zip/femur.stl" 2>&1)
+check "damaged member: exit 3" test $? -eq 3
+check "damaged member: the archive, the member and why" \
+  contains "$message" "vakhum: error: $zipdir/bad.zip: member 'femur.stl': CRC error: the data are damaged"
+message=$("$VAKHUM" mesh convert "$zipdir/bad.zip/femur.stl" "$zipdir/out/out.ply" 2>&1)
+check "damaged member, mesh convert: exit 3" test $? -eq 3
+check "damaged member, mesh convert: message names the archive and the member" \
+  contains "$message" "$zipdir/bad.zip: member 'femur.stl'"
+"$VAKHUM" mesh decimate "$zipdir/bad.zip/femur.stl" -o "$zipdir/out/out.stl" --facets 4 >/dev/null 2>&1
+check "damaged member, mesh decimate: exit 3" test $? -eq 3
+check "damaged member: no output and no temporary file" test -z "$(ls -A "$zipdir/out")"
+
+message=$("$VAKHUM" mesh info "$zipdir/A.zip/tibia.stl" 2>&1)
+check "missing member: exit 2" test $? -eq 2
+check "missing member: says so" contains "$message" "no such file (or archive member): $zipdir/A.zip/tibia.stl"
+"$VAKHUM" mesh info "$zipdir/A.zip/../loose/femur.stl" >/dev/null 2>&1
+check "'..' after an archive is refused (exit 2), not followed on the file system" test $? -eq 2
+message=$("$VAKHUM" ct info "$zipdir/ct.zip/seq9" 2>&1)
+check "missing folder inside an archive: exit 2" test $? -eq 2
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
