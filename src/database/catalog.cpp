@@ -326,22 +326,43 @@ std::map<std::string, FileStamp> Catalog::file_stamps() const {
   return out;
 }
 
-std::vector<CatalogEntry> Catalog::entry_stamps() const {
-  Statement query(db_, "SELECT path, archive, bytes, mtime_ns, crc FROM entries", path_.string());
-  std::vector<CatalogEntry> out;
+std::map<std::string, CatalogEntry> Catalog::member_stamps(const std::string& archive) const {
+  Statement query(db_, "SELECT path, bytes, mtime_ns, crc FROM entries WHERE archive = ?", path_.string());
+  query.bind(1, archive);
+  std::map<std::string, CatalogEntry> out;
   while (query.step()) {
     CatalogEntry e;
     e.path = query.text(0);
-    e.archive = query.text(1);
-    e.bytes = static_cast<std::uint64_t>(query.integer(2));
-    e.mtime_ns = query.integer(3);
-    e.crc = static_cast<std::uint32_t>(query.integer(4));
-    out.push_back(std::move(e));
+    e.archive = archive;
+    e.bytes = static_cast<std::uint64_t>(query.integer(1));
+    e.mtime_ns = query.integer(2);
+    e.crc = static_cast<std::uint32_t>(query.integer(3));
+    out.emplace(e.path, std::move(e));
   }
   return out;
 }
 
-void Catalog::apply(const Update& update) {
+std::vector<Catalog::KindCount> Catalog::kind_counts() const {
+  Statement query(db_,
+                  "SELECT coalesce(section, ''), kind, count(*), sum(problem != '') FROM entries "
+                  "GROUP BY 1, 2 ORDER BY 1, 2",
+                  path_.string());
+  std::vector<KindCount> out;
+  while (query.step()) {
+    out.push_back({query.text(0), query.text(1), static_cast<std::size_t>(query.integer(2)),
+                   static_cast<std::size_t>(query.integer(3))});
+  }
+  return out;
+}
+
+std::vector<std::string> Catalog::problems() const {
+  Statement query(db_, "SELECT path, problem FROM entries WHERE problem != '' ORDER BY path", path_.string());
+  std::vector<std::string> out;
+  while (query.step()) out.push_back(query.text(0) + ": " + query.text(1));
+  return out;
+}
+
+std::size_t Catalog::apply(const Update& update) {
   const std::string name = path_.string();
   const auto exec = [&](const char* sql) {
     char* error = nullptr;
@@ -365,6 +386,7 @@ void Catalog::apply(const Update& update) {
     exec("DELETE FROM entries_text WHERE rowid IN (SELECT id FROM entries WHERE path NOT IN keep_path AND "
          "coalesce(archive, '') NOT IN keep_archive);"
          "DELETE FROM entries WHERE path NOT IN keep_path AND coalesce(archive, '') NOT IN keep_archive;");
+    const auto removed = static_cast<std::size_t>(sqlite3_changes(db_));
     Statement upsert(db_,
                      "INSERT INTO entries(path, archive, section, kind, format, subject, registered_to, bone, side, "
                      "resolution, level, dataset, sequence, task, direction, trial, smoothed, simulation, role, facts, "
@@ -416,6 +438,7 @@ void Catalog::apply(const Update& update) {
     meta.bind(1, std::string("root")), meta.bind(2, update.root), meta.step(), meta.reset();
     meta.bind(1, std::string("indexed_at")), meta.bind(2, std::to_string(now)), meta.step(), meta.reset();
     exec("COMMIT");
+    return removed;
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;

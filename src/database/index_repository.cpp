@@ -4,7 +4,6 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <unordered_map>
 #include <unordered_set>
 
 #include "vakhum/database/entry_content.h"
@@ -147,40 +146,39 @@ IndexSummary index_repository(const fs::path& root, const IndexOptions& options)
   if (!fs::is_directory(root, error)) throw InputError(root.string() + ": not a folder");
   Catalog catalog(catalog_of(root, options), false);
   const std::map<std::string, FileStamp> previous_files = catalog.file_stamps();
-  const std::vector<CatalogEntry> previous = catalog.entry_stamps();
-  std::unordered_map<std::string, const CatalogEntry*> previous_by_path;
-  for (const CatalogEntry& e : previous) previous_by_path.emplace(e.path, &e);
 
-  // 1. What changed since the last run.
+  // 1. What changed since the last run. A file (archive or loose) with the
+  // stamp of the last run keeps its entries unread; in a changed archive,
+  // each member is compared with its own entry.
   Catalog::Update update;
   update.root = fs::absolute(root).lexically_normal().string();
   std::vector<Pending> pending;
-  const auto changed_or_new = [&](Pending p) {
-    const auto it = previous_by_path.find(p.entry.path);
-    if (p.problem.empty() && it != previous_by_path.end() && same(*it->second, p.entry)) {
-      update.keep_paths.push_back(p.entry.path);
-    } else {
-      pending.push_back(std::move(p));
-    }
-  };
   for (const TreeFile& file : walk_tree(root, catalog.path())) {
     update.files[file.path] = file.stamp;
     const auto before = previous_files.find(file.path);
     const bool unchanged = before != previous_files.end() && before->second.bytes == file.stamp.bytes &&
                            before->second.mtime_ns == file.stamp.mtime_ns;
-    if (file.archive) {
-      if (unchanged) {
-        update.keep_archives.push_back(file.path);
-        update.keep_paths.push_back(file.path);  // an unreadable archive stands as one entry
-        continue;
-      }
-      for (Pending& member : archive_members(root, file)) changed_or_new(std::move(member));
-    } else {
+    if (unchanged) {
+      update.keep_paths.push_back(file.path);  // a loose file, or an unreadable archive standing as one entry
+      if (file.archive) update.keep_archives.push_back(file.path);
+      continue;
+    }
+    if (!file.archive) {
       Pending loose;
       loose.entry.path = file.path;
       loose.entry.bytes = file.stamp.bytes;
       loose.entry.mtime_ns = file.stamp.mtime_ns;
-      changed_or_new(std::move(loose));
+      pending.push_back(std::move(loose));
+      continue;
+    }
+    const std::map<std::string, CatalogEntry> members_before = catalog.member_stamps(file.path);
+    for (Pending& member : archive_members(root, file)) {
+      const auto it = members_before.find(member.entry.path);
+      if (member.problem.empty() && it != members_before.end() && same(it->second, member.entry)) {
+        update.keep_paths.push_back(member.entry.path);
+      } else {
+        pending.push_back(std::move(member));
+      }
     }
   }
 
@@ -192,26 +190,18 @@ IndexSummary index_repository(const fs::path& root, const IndexOptions& options)
       options.progress);
 
   // 3. One transaction.
-  catalog.apply(update);
-
   IndexSummary summary;
-  const std::vector<CatalogEntry> entries = catalog.entries();
-  std::unordered_set<std::string> now;
-  for (const CatalogEntry& e : entries) {
-    now.insert(e.path);
-    SectionSummary& section = summary.sections[e.facts.section.value_or("")];
-    ++section.entries;
-    ++section.kinds[e.kind];
-    if (!e.problem.empty()) {
-      ++section.problems;
-      summary.problems.push_back(e.path + ": " + e.problem);
-    }
+  summary.removed = catalog.apply(update);
+  for (const Catalog::KindCount& count : catalog.kind_counts()) {
+    SectionSummary& section = summary.sections[count.section];
+    section.entries += count.entries;
+    section.kinds[count.kind] += count.entries;
+    section.problems += count.problems;
+    summary.entries += count.entries;
   }
-  summary.entries = entries.size();
+  summary.problems = catalog.problems();
   summary.read = update.changed.size();
-  summary.unchanged = entries.size() - update.changed.size();
-  summary.removed = static_cast<std::size_t>(
-      std::count_if(previous.begin(), previous.end(), [&](const CatalogEntry& e) { return now.count(e.path) == 0; }));
+  summary.unchanged = summary.entries - update.changed.size();
   return summary;
 }
 

@@ -62,7 +62,8 @@ TriMesh read_binary(std::FILE* file, const std::string& name, std::uint32_t coun
   advise_huge_pages(mesh.triangles.data(), count * sizeof(mesh.triangles[0]));
   // A closed triangle mesh has about half as many vertices as facets.
   VertexWelder<float> welder(mesh.vertices, count / 2 + 16);
-  const std::size_t chunk_facets = chunk_bytes / facet_bytes;
+  // Buffers for at most 1 MiB of facets, or the whole mesh when it is smaller.
+  const std::size_t chunk_facets = std::min<std::size_t>(chunk_bytes / facet_bytes, std::max<std::uint32_t>(count, 1));
   std::vector<unsigned char> buffer(chunk_facets * facet_bytes);
   std::vector<float> points(chunk_facets * 9);
   std::vector<std::uint32_t> indices(chunk_facets * 3);
@@ -99,11 +100,14 @@ TriMesh read_binary(std::FILE* file, const std::string& name, std::uint32_t coun
 
 // ---- ASCII -----------------------------------------------------------------
 
-// Whitespace-separated tokens of a text file read in 1 MiB chunks. A token
-// stays valid until the next call. Counts lines for the error messages.
+// Whitespace-separated tokens of a text file read in 1 MiB chunks (a smaller
+// file in one buffer of its size, so that a small mesh does not pay for a
+// zero-filled megabyte). A token stays valid until the next call. Counts
+// lines for the error messages.
 class TokenStream {
  public:
-  TokenStream(std::FILE* file, const std::string& name) : file_(file), name_(name), buffer_(chunk_bytes) {}
+  TokenStream(std::FILE* file, const std::string& name, std::uintmax_t file_size)
+      : file_(file), name_(name), buffer_(static_cast<std::size_t>(std::min<std::uintmax_t>(chunk_bytes, file_size + 1))) {}
 
   /// The next token; empty at the end of the file.
   std::string_view next() {
@@ -180,7 +184,7 @@ class AsciiStlParser {
  public:
   /// `hint` is appended to every error message.
   AsciiStlParser(std::FILE* file, const std::string& name, std::uintmax_t size, std::string hint)
-      : tokens_(file, name), name_(name), size_(size), hint_(std::move(hint)) {}
+      : tokens_(file, name, size), name_(name), size_(size), hint_(std::move(hint)) {}
 
   TriMesh parse() {
     TriMesh mesh;

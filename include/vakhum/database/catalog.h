@@ -69,9 +69,20 @@ class Catalog {
 
   /// The files table of the last run, keyed by relative path.
   std::map<std::string, FileStamp> file_stamps() const;
-  /// Every entry's path, archive, size, time and CRC (no figures): what the
-  /// index compares with.
-  std::vector<CatalogEntry> entry_stamps() const;
+  /// The members of one archive with their path, size, time and CRC only
+  /// (what the index compares with), keyed by path.
+  std::map<std::string, CatalogEntry> member_stamps(const std::string& archive) const;
+
+  /// Entry counts per section and kind, with how many have a problem.
+  struct KindCount {
+    std::string section;  ///< empty for entries outside any section
+    std::string kind;
+    std::size_t entries = 0;
+    std::size_t problems = 0;
+  };
+  std::vector<KindCount> kind_counts() const;
+  /// "PATH: problem" of every entry that has one, by path.
+  std::vector<std::string> problems() const;
 
   /// One index run's changes, in one transaction: either all of them are in
   /// the catalog afterwards, or none (an interrupted run leaves the previous
@@ -85,7 +96,8 @@ class Catalog {
     std::map<std::string, FileStamp> files;
     std::string root;  ///< recorded in the meta table
   };
-  void apply(const Update& update);
+  /// Returns how many entries were removed.
+  std::size_t apply(const Update& update);
 
  private:
   std::filesystem::path path_;
