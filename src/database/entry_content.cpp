@@ -141,9 +141,11 @@ std::string fe_format(std::string_view text) {
   if (text.find("<VTKFile") != std::string_view::npos && text.find("UnstructuredGrid") != std::string_view::npos) {
     return "vtu";
   }
-  for (const std::string_view line : first_lines(text, 40)) {
+  std::size_t cards = 0;
+  for (const std::string_view line : first_lines(text, 1000)) {
+    if (line.front() == '$' || starts_with(line, "!!")) continue;  // NASTRAN and ANSYS comments
+    if (++cards > 40) break;
     const std::string word = lower(line.substr(0, std::min<std::size_t>(line.size(), 12)));
-    if (line.front() == '$') continue;  // a NASTRAN comment
     // Patran 2.5 neutral: packet 25 (the title) opens the file, "25 0 0 1 ...".
     if (is_patran_packet_header(line, "25")) return "neutral";
     for (const char* card : {"sol ", "cend", "begin bulk", "grid", "chexa", "ctetra", "cpenta", "cquad4", "ctria3",

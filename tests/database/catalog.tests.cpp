@@ -182,6 +182,17 @@ TEST(Catalog, the_kind_comes_from_the_content_wherever_the_file_sits) {
   EXPECT_EQ(entry->figures["facets"], 4);
 }
 
+TEST(Catalog, a_catalog_given_elsewhere_leaves_the_tree_untouched) {
+  Tree tree;
+  const fs::path elsewhere = tree.scratch / "catalogs" / "vakhum.sqlite";
+  IndexOptions options;
+  options.catalog = elsewhere;
+  EXPECT_EQ(index_repository(tree.root, options).entries, 5u);
+  EXPECT_TRUE(fs::exists(elsewhere));
+  EXPECT_FALSE(fs::exists(tree.root / ".vakhum"));
+  EXPECT_TRUE(check_repository(tree.root, options).empty());
+}
+
 TEST(Catalog, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
   Tree tree;
   index_repository(tree.root);
