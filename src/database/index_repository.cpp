@@ -109,6 +109,7 @@ CatalogEntry read_pending(const fs::path& root, Pending pending) {
   }
   entry.bytes = bytes.size();
   entry.sha256 = sha256_hex(bytes);
+  const InputBytesScope once(input, bytes);  // the readers reuse these bytes: one read per entry
   EntryContent content = read_entry_content(input, bytes, entry.facts);
   entry.kind = std::move(content.kind);
   entry.format = std::move(content.format);

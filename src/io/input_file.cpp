@@ -44,6 +44,10 @@ void list_members(const fs::path& archive, std::string_view prefix, InputListing
   }
 }
 
+thread_local const InputBytesScope* live_scope = nullptr;
+
+const std::string_view* scoped_bytes(const fs::path& path) { return InputBytesScope::bytes_for(path); }
+
 // The member part of a location that names a folder, ending in '/'.
 std::string folder_prefix(const std::string& member) {
   return member.empty() || member.back() == '/' ? member : member + "/";
@@ -101,7 +105,18 @@ bool is_input_folder(const fs::path& path) {
   }
 }
 
+InputBytesScope::InputBytesScope(const fs::path& path, std::string_view bytes) : path_(path), bytes_(bytes) {
+  live_scope = this;
+}
+
+InputBytesScope::~InputBytesScope() { live_scope = nullptr; }
+
+const std::string_view* InputBytesScope::bytes_for(const fs::path& path) {
+  return live_scope != nullptr && live_scope->path_ == path ? &live_scope->bytes_ : nullptr;
+}
+
 std::string read_file(const fs::path& path) {
+  if (const std::string_view* bytes = scoped_bytes(path)) return std::string(*bytes);
   if (const auto location = archive_location(path)) return read_zip_member(location->archive, location->member);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
@@ -116,6 +131,7 @@ std::string read_file(const fs::path& path) {
 }
 
 std::string read_file_head(const fs::path& path, std::size_t bytes) {
+  if (const std::string_view* scoped = scoped_bytes(path)) return std::string(scoped->substr(0, bytes));
   try {
     if (const auto location = archive_location(path)) {
       return read_zip_member_head(location->archive, location->member, bytes);
@@ -132,6 +148,7 @@ std::string read_file_head(const fs::path& path, std::size_t bytes) {
 }
 
 std::optional<std::uintmax_t> input_file_size(const fs::path& path) {
+  if (const std::string_view* bytes = scoped_bytes(path)) return bytes->size();
   try {
     if (const auto location = archive_location(path)) {
       const auto member = find_zip_member(location->archive, location->member);
@@ -146,7 +163,10 @@ std::optional<std::uintmax_t> input_file_size(const fs::path& path) {
 }
 
 InputFile::InputFile(const fs::path& path) {
-  if (const auto location = archive_location(path)) {
+  if (const std::string_view* bytes = scoped_bytes(path)) {
+    bytes_ = *bytes;
+    file_ = ::fmemopen(bytes_.data(), bytes_.size(), "rb");
+  } else if (const auto location = archive_location(path)) {
     bytes_ = read_zip_member(location->archive, location->member);
     file_ = ::fmemopen(bytes_.data(), bytes_.size(), "rb");
   } else {
@@ -158,6 +178,7 @@ InputFile::InputFile(const fs::path& path) {
 InputFile::~InputFile() { std::fclose(file_); }
 
 std::unique_ptr<std::istream> open_input_stream(const fs::path& path) {
+  if (const std::string_view* bytes = scoped_bytes(path)) return std::make_unique<std::istringstream>(std::string(*bytes));
   if (const auto location = archive_location(path)) {
     return std::make_unique<std::istringstream>(read_zip_member(location->archive, location->member));
   }

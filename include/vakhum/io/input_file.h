@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vakhum {
@@ -78,6 +79,26 @@ class InputFile {
 /// The input as a seekable C++ stream (GDCM reads from one): an ifstream, or
 /// a string stream over the member's bytes. Throws as read_file does.
 std::unique_ptr<std::istream> open_input_stream(const std::filesystem::path& path);
+
+/// While it lives, the inputs of `path` opened on this thread (read_file,
+/// read_file_head, input_file_size, InputFile, open_input_stream) read
+/// `bytes` instead of the file: a reader given bytes already in memory, so
+/// that the catalog inflates each archive member once for its hash and its
+/// reader. `bytes` must outlive the scope; scopes do not nest.
+class InputBytesScope {
+ public:
+  InputBytesScope(const std::filesystem::path& path, std::string_view bytes);
+  ~InputBytesScope();
+  InputBytesScope(const InputBytesScope&) = delete;
+  InputBytesScope& operator=(const InputBytesScope&) = delete;
+
+  /// The bytes of this thread's live scope if it is for `path`, else nullptr.
+  static const std::string_view* bytes_for(const std::filesystem::path& path);
+
+ private:
+  std::filesystem::path path_;
+  std::string_view bytes_;
+};
 
 /// The files under an input folder.
 struct InputListing {
