@@ -4,12 +4,27 @@ project(vakhum VERSION 0.1.0 LANGUAGES CXX)
 # vakhum: a toolkit for the VAKHUM lower-limb database (see README.md).
 option(VAKHUM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(VAKHUM_BUILD_BENCH "Build the Google Benchmark kernels in bench/" OFF)
+# The libFuzzer harnesses of tests/fuzz/ (scripts/fuzz.sh). Needs clang: the
+# whole build (library, CLI, tests) is then instrumented with ASan + UBSan,
+# so that the same build folder also runs the CTest suite under sanitizers.
+option(VAKHUM_FUZZ "Build the libFuzzer harnesses, everything under ASan and UBSan (clang)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(VAKHUM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VAKHUM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Every target: sanitizers, with UB fatal, and libFuzzer's coverage
+  # instrumentation without its main(); the harnesses link -fsanitize=fuzzer.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -65,6 +80,7 @@ add_library(vakhum
   src/io/zip_archive.cpp
   src/io/input_file.cpp
   src/io/sha256.cpp
+  src/io/progress_text.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp
@@ -74,6 +90,7 @@ add_library(vakhum
   src/kinematics/segment_motion.cpp
   src/kinematics/example_trial.cpp
   src/kinematics/simulation.cpp
+  src/kinematics/missing_motion.cpp
   src/kinematics/smoothing.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
@@ -81,7 +98,9 @@ add_library(vakhum
   src/landmarks/anatomical_frame.cpp
   src/landmarks/reframe.cpp
   src/landmarks/reorder.cpp
+  src/landmarks/table_frame.cpp
   src/surface/decimate.cpp
+  src/surface/decimate_shells.cpp
   src/surface/model_resolution.cpp
   src/surface/tri_mesh.cpp
   src/surface/stl_reader.cpp
@@ -99,6 +118,7 @@ add_library(vakhum
   src/surface/vrml_writer.cpp
   src/imaging/volume.cpp
   src/imaging/voxel_allocator.cpp
+  src/imaging/dicom_screen.cpp
   src/imaging/dicom_header.cpp
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp
@@ -168,4 +188,8 @@ if(VAKHUM_BUILD_TESTS)
 endif()
 if(VAKHUM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(VAKHUM_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,13 +1,16 @@
 // vakhum animate: the simulations of vakhum_simulation (guide chapter VI,
 // §6.4): a PGD trial's segments or bones in motion, as H-Anim 1.1 VRML97,
 // X3D or glTF 2.0 binary (docs/animation.md).
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/kinematics/smoothing.h"
 #include "vakhum/skeleton/animation.h"
@@ -34,6 +37,9 @@ struct Options {
   std::string bake;
   std::string bake_format;
   bool json = false;
+  bool mkdir = false;
+  bool allow_missing = false;
+  bool ground = false;
 };
 
 // The output file: -o itself when it names a .wrl/.x3d/.glb file, else
@@ -53,54 +59,93 @@ fs::path output_path(const Options& o, bool bones) {
   return out / "HANIMsimulation" / name;
 }
 
-std::string registration_subject(const RegistrationTable& table, const Options& o) {
-  if (!o.subject.empty()) return o.subject;
-  const std::vector<std::string> subjects = table_subjects(table);
-  if (subjects.size() == 1) return subjects.front();
-  std::string list;
-  for (const auto& s : subjects) list += " " + s;
-  throw CLI::ValidationError(o.registration + " has the subjects" + list + ": choose one with --subject");
+// The outputs, checked before any input is read (-o FOLDER is made if
+// needed, with HANIMsimulation/ inside it; the folders above it, and those
+// of a file, only with --mkdir) and committed together at the end.
+struct Outputs {
+  OutputSet set;
+  fs::path animation;        // where the animation is written until commit
+  fs::path bake;             // where the bake is written until commit, if asked
+  BakeFormat bake_format = BakeFormat::binary_float32;
+};
+
+void add_outputs(const Options& o, const fs::path& output, Outputs& outputs) {
+  if (output != fs::path(o.output)) {  // -o FOLDER: made if its parent exists, as the guide's tree below it
+    check_output_dir(o.output, o.mkdir);
+    outputs.animation = add_output(outputs.set, output, {.create_parents = true});
+  } else {
+    outputs.animation =
+        add_output(outputs.set, output, {.extensions = {".wrl", ".x3d", ".glb"}, .create_parents = o.mkdir}, true);
+  }
+  if (o.bake.empty()) return;
+  const fs::path bake(o.bake);
+  const std::string format_name = !o.bake_format.empty() ? o.bake_format
+                                  : bake.extension() == ".pvd" || bake.extension().empty() ? "vtk"
+                                                                                            : "float32";
+  outputs.bake_format = option_value("--bake-format", [&] { return parse_bake_format(format_name); });
+  const bool vtk = outputs.bake_format == BakeFormat::vtk_series;
+  const fs::path folder = bake.has_filename() ? bake : bake.parent_path();
+  outputs.bake = add_output(outputs.set, bake,
+                            {.create_parents = o.mkdir,
+                             .folder = vtk,
+                             .folder_marker = vtk ? folder.filename().string() + ".pvd" : std::string()},
+                            true);
 }
 
 void animate(const Options& o, const Globals& globals) {
   const bool bones = !o.meshes.empty();
   if (bones != !o.registration.empty()) throw CLI::ValidationError("--bones and --mesh go together");
   if (!o.bake.empty() && !bones) throw CLI::ValidationError("--bake needs the bones: --bones REGISTRATION --mesh FILES...");
+  const BoneAssignment assignment = option_value("--assign", [&] { return parse_bone_assignment(o.assign); });
   const fs::path output = output_path(o, bones);
+  Outputs outputs;
+  add_outputs(o, output, outputs);
 
   Trial trial = read_pgd(o.trial);
+  // A segment of the humanoid without URP or DOF would be left out, its
+  // neighbours drawn around the gap (a foot floating below no shank).
+  std::vector<MissingMotion> missing = segments_without_motion(trial);
+  std::erase_if(missing, [](const MissingMotion& m) {
+    return std::find(segment_codes.begin(), segment_codes.end(), m.segment) == segment_codes.end();
+  });
+  check_missing_motion(missing, o.trial, o.allow_missing, globals, "not drawn");
   if (o.smooth_hz > 0.0) trial = smooth_trial(trial, o.smooth_hz);
   const std::string name = fs::path(o.trial).stem().string();
   std::vector<PosedBone> posed;
   if (bones) {
     const RegistrationTable table = read_registration_table(o.registration);
     const std::vector<fs::path> meshes(o.meshes.begin(), o.meshes.end());
-    posed = register_bones(table, registration_subject(table, o), meshes, parse_bone_assignment(o.assign));
+    posed = register_bones(table, choose_subject(table, o.subject, o.registration), meshes, assignment,
+                           progress_reporter(globals, "animate: reading bones"));
+    std::erase_if(posed, [&](const PosedBone& bone) {  // with --allow-missing: the bones of those segments
+      const bool left_out = std::any_of(missing.begin(), missing.end(),
+                                        [&](const MissingMotion& m) { return m.segment == bone.segment; });
+      if (left_out) note(globals, "note: bone " + bone.name + " moves with segment " + bone.segment + ": not drawn");
+      return left_out;
+    });
   }
   const Animation animation = bones ? bone_animation(trial, name, posed) : segment_animation(trial, name);
   const AnimationStyle style = bones ? AnimationStyle::bones : AnimationStyle::segments;
 
-  if (output.has_parent_path()) fs::create_directories(output.parent_path());
   const std::string extension = output.extension().string();
+  const SceneOptions scene{.ground = o.ground};
   if (extension == ".glb") {
-    write_gltf_binary(animation, style, output);
+    write_gltf_binary(animation, style, outputs.animation, scene);
   } else if (extension == ".x3d") {
-    write_x3d(animation, style, output);
+    write_x3d(animation, style, outputs.animation, scene);
   } else {
-    write_hanim_vrml(animation, style, output);
+    write_hanim_vrml(animation, style, outputs.animation, scene);
   }
+  BakeSummary summary;
+  if (!o.bake.empty()) {
+    summary = bake_vertices(trial, posed, outputs.bake, outputs.bake_format, progress_reporter(globals, "animate --bake"));
+  }
+  outputs.set.commit();  // the animation and the bake, or neither
   note(globals, "wrote " + output.string() + " (" + std::to_string(animation.joints.size()) + " joints, " +
                     std::to_string(animation.frames) + " frames, " + format_rounded(animation.duration(), 6) + " s)");
-
   if (!o.bake.empty()) {
-    const fs::path bake(o.bake);
-    const std::string format_name = !o.bake_format.empty() ? o.bake_format
-                                    : bake.extension() == ".pvd" || bake.extension().empty() ? "vtk"
-                                                                                              : "float32";
-    const BakeSummary summary =
-        bake_vertices(trial, posed, bake, parse_bake_format(format_name), progress_reporter(globals, "animate --bake"));
     note(globals, "baked " + std::to_string(summary.vertices) + " vertices of " + std::to_string(summary.bones) +
-                      " bones over " + std::to_string(summary.frames) + " frames into " + bake.string());
+                      " bones over " + std::to_string(summary.frames) + " frames into " + o.bake);
   }
   if (o.json) {
     nlohmann::ordered_json joints = nlohmann::ordered_json::array();
@@ -151,7 +196,7 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
                       "--smooth alone: 6 Hz")
       ->expected(0, 1)
       ->default_str("6")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   command->add_option("-o,--output", o->output, "Output .wrl, .x3d or .glb file, or a folder")->required();
   command->add_option("--format", o->format, "Extension when -o is a folder")->check(CLI::IsMember({"wrl", "x3d", "glb"}));
   command->add_option("--bake", o->bake,
@@ -162,6 +207,14 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
                       "default: vtk for a .pvd or a name without extension, else float32")
       ->check(CLI::IsMember({"float32", "float64", "vtk"}));
   command->add_flag("--json", o->json, "Print a summary (output, frames, joints and their centres) as JSON");
+  command->add_flag("--ground", o->ground,
+                    "Add a ground plane under the whole motion (1 mm below the lowest sole, 250 mm beyond the\n"
+                    "walk on each side); every file also has a camera from the right side framing the whole motion");
+  command->add_flag("--allow-missing", o->allow_missing,
+                    "Draw nothing for a segment without a URP or DOF record (nor its bones), with one note per\n"
+                    "segment; refused by default (exit 4): its neighbours would be drawn around a gap");
+  command->add_flag("--mkdir", o->mkdir,
+                    "Create the missing folders of -o and --bake (without it, a missing folder is refused)");
   command->callback([o, &globals, &run] { run = [o, &globals] { animate(*o, globals); }; });
 }
 

@@ -5,8 +5,15 @@
 //   3 malformed input file, 4 input that parses but cannot be used.
 
 #include <CLI/CLI.hpp>
+#include <exception>
+#include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "vakhum/io/atomic_output.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/missing_motion.h"
 
 namespace vakhum::cli {
 
@@ -40,11 +47,54 @@ extern const CLI::Validator existing_input_file;
 /// A file, a folder, an archive, or a member or folder inside one:
 extern const CLI::Validator existing_input;
 
+/// Numbers of options, with messages that say what is expected (CLI11's
+/// PositiveNumber prints its limit, 1.79769e+308, in full):
+extern const CLI::Validator positive_number;      ///< > 0
+extern const CLI::Validator non_negative_number;  ///< >= 0
+extern const CLI::Validator frame_number;         ///< an integer from 1
+
+/// The one format of every command-line error: "vakhum: error: WHAT" and a
+/// line "Run 'vakhum COMMAND --help' ..." naming the command being run.
+std::string usage_error_text(const CLI::App& top, const std::exception& error);
+
+/// The value of an option parsed by the library (a window, an --assign
+/// list): its InputError is a command-line mistake, exit 2. `option` is
+/// put before the message, unless empty (a message that names it already).
+template <typename Parse>
+auto option_value(const std::string& option, Parse parse) {
+  try {
+    return parse();
+  } catch (const InputError& error) {
+    if (option.empty()) throw CLI::ValidationError(error.what());
+    throw CLI::ValidationError(option, error.what());
+  }
+}
+
+/// outputs.add(destination, rules) (vakhum/io/atomic_output.h: checked now,
+/// written under a staging name, committed together). For a command with
+/// --mkdir, the message for a missing folder says so.
+std::filesystem::path add_output(OutputSet& outputs, const std::filesystem::path& destination,
+                                 const OutputRules& rules = {}, bool has_mkdir = false);
+
+/// check_output_path for a command's single output, before any input is read.
+void check_output(const std::filesystem::path& destination, const OutputRules& rules = {}, bool has_mkdir = false);
+
+/// check_output_folder for the output folder of a command with --mkdir: the
+/// folder may be made, the folders above it only with --mkdir.
+void check_output_dir(const std::filesystem::path& folder, bool mkdir);
+
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);
 
-/// A progress reporter for long work: "label: 42%" on stderr, updated in
-/// place; silent with --quiet and for work that ends within a second.
+/// Segments of the trial `file` that cannot move (kinematics/missing_motion.h):
+/// InputError (exit 4) naming each once, with the --allow-missing hint, unless
+/// `allow`; then one note per segment: "note: <file>: <what is missing>: <consequence>".
+void check_missing_motion(const std::vector<MissingMotion>& missing, const std::string& file, bool allow,
+                          const Globals& globals, const std::string& consequence);
+
+/// A progress reporter for long work on stderr (io/progress_text.h): a bar
+/// updated in place when stderr is a terminal, else a line "label: 42%" every
+/// 10 % at most; silent with --quiet and for work that ends within a second.
 std::function<void(std::size_t, std::size_t)> progress_reporter(const Globals& globals, std::string label);
 
 }  // namespace vakhum::cli

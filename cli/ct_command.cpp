@@ -170,7 +170,7 @@ SlicePlane slice_plane(const SliceOptions& o, const Volume& volume) {
       plane.point += plane.normal() * o.at;
       return plane;
     }
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw CLI::ValidationError("--plane", "'" + o.plane + "': " + e.what());
   }
   throw CLI::ValidationError("--plane", "'" + o.plane + "': expected axial, frontal, sagittal, px,py,pz,nx,ny,nz "
@@ -178,12 +178,16 @@ SlicePlane slice_plane(const SliceOptions& o, const Volume& volume) {
 }
 
 void run_slice(const Globals& globals, const SliceOptions& o) {
-  Window window;
-  try {
-    window = parse_window(o.window);  // refused before anything is loaded
-  } catch (const std::invalid_argument& e) {
-    throw CLI::ValidationError("--window", e.what());
-  }
+  // Refused before anything is loaded: the window, and every output (the
+  // PNGs, the SVG, the CSV are committed together at the end).
+  const Window window = option_value("--window", [&] { return parse_window(o.window); });
+  OutputSet outputs;
+  const std::filesystem::path png = add_output(outputs, o.output, {.extensions = {".png"}});
+  const std::filesystem::path hu16 = o.hu16.empty() ? std::filesystem::path()
+                                                    : add_output(outputs, o.hu16, {.extensions = {".png"}});
+  const std::filesystem::path svg = o.svg.empty() ? std::filesystem::path()
+                                                  : add_output(outputs, o.svg, {.extensions = {".svg"}});
+  const std::filesystem::path csv = o.csv.empty() ? std::filesystem::path() : add_output(outputs, o.csv);
   const SlabMode mode = o.slab_mode == "mean" ? SlabMode::mean : SlabMode::mip;
   const Volume volume = load_dataset(globals, o.folder, o.dataset, o.threads);
   const SlicePlane plane = slice_plane(o, volume);
@@ -197,16 +201,17 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
     contours.insert(contours.end(), std::make_move_iterator(found.begin()), std::make_move_iterator(found.end()));
   }
   if (o.overlays.empty()) {
-    write_png_grey8(o.output, image.width, image.height, grey);
+    write_png_grey8(png, image.width, image.height, grey);
   } else {
-    write_png_rgb8(o.output, image.width, image.height, draw_contours(image.width, image.height, grey, contours));
+    write_png_rgb8(png, image.width, image.height, draw_contours(image.width, image.height, grey, contours));
   }
-  if (!o.hu16.empty()) write_png_hu16(o.hu16, image.width, image.height, image.hu);
+  if (!o.hu16.empty()) write_png_hu16(hu16, image.width, image.height, image.hu);
   if (!o.svg.empty()) {
     const auto relative = std::filesystem::path(o.output).lexically_relative(std::filesystem::path(o.svg).parent_path());
-    write_contours_svg(o.svg, image, contours, relative.empty() ? o.output : relative.string());
+    write_contours_svg(svg, image, contours, relative.empty() ? o.output : relative.string());
   }
-  if (!o.csv.empty()) write_contours_csv(o.csv, contours);
+  if (!o.csv.empty()) write_contours_csv(csv, contours);
+  outputs.commit();  // every file, or none
   const Eigen::Vector3d n = image.u.cross(image.v);
   note(globals, o.output + ": " + std::to_string(image.width) + " x " + std::to_string(image.height) + " pixels of " +
                     fixed(image.pixel, 3) + " mm; pixel (0,0) at (" + fixed(image.origin.x(), 2) + ", " +
@@ -225,6 +230,7 @@ void run_export(const Globals& globals, const ExportOptions& o) {
   if (!nifti && !name.ends_with(".nrrd")) {
     throw CLI::ValidationError("-o", "'" + name + "': the name must end in .nrrd, .nii or .nii.gz");
   }
+  check_output(name);
   Eigen::Vector3d spacing = Eigen::Vector3d::Zero();
   if (!o.spacing.empty()) {
     const auto n = parse_numbers(o.spacing, "--spacing");
@@ -264,7 +270,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
         ->check(existing_input);
     if (dataset != nullptr) {
       command->add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
-          ->check(CLI::PositiveNumber);
+          ->check(positive_number);
     }
     command->add_option("--threads", threads, "Threads for reading files (default: all cores)");
   };
@@ -304,9 +310,9 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   slice->add_option("-o,--output", s->output, "8-bit PNG (RGB when --overlay is given)")->required();
   slice->add_option("--window", s->window, "Window: " + window_preset_names() + ", or CENTRE,WIDTH in HU (default bone)");
   slice->add_option("--pixel", s->pixel, "Pixel size of the slice, mm (default: the finer in-plane spacing)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number);
   slice->add_option("--slab", s->slab, "Thick slab along the normal, mm (default 0: a thin slice)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   slice->add_option("--slab-mode", s->slab_mode, "mip (maximum, default) or mean over the slab")
       ->check(CLI::IsMember({"mip", "mean"}));
   slice->add_option("--overlay", s->overlays, "Bone mesh(es) in the CT frame (STL, SURF, VRML, OBJ, PLY) whose "

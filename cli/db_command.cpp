@@ -31,7 +31,29 @@ IndexOptions index_options(const Options& o, const Globals& globals, const char*
   return {catalog_path(o), o.threads, progress_reporter(globals, label)};
 }
 
+// The catalog that ls, show, get and check read: a missing one is a
+// command-line mistake (a mistyped --catalog, or a tree never indexed).
+void check_catalog_exists(const Options& o) {
+  const std::filesystem::path path = catalog_path(o);
+  std::error_code error;
+  if (std::filesystem::is_regular_file(path, error)) return;
+  throw CLI::ValidationError("--catalog",
+                             "no catalog " + path.string() + " (run `vakhum db index " + o.root +
+                                 (o.catalog.empty() ? "" : " --catalog " + o.catalog) + "` first)");
+}
+
+// The catalog that index writes: an explicit --catalog in an existing
+// folder; the default one in ROOT/.vakhum/, made if needed.
+void check_catalog_output(const Options& o) {
+  if (o.catalog.empty()) {
+    check_output(default_catalog_path(o.root), {.create_parents = true});
+  } else {
+    check_output(o.catalog);
+  }
+}
+
 void print_index(const Options& o, const Globals& globals) {
+  check_catalog_output(o);
   const IndexSummary s = index_repository(o.root, index_options(o, globals, "reading"));
   if (o.json) {
     nlohmann::json sections = nlohmann::json::object();
@@ -72,8 +94,10 @@ std::string facts_text(const nlohmann::json& e) {
 }
 
 void print_list(const Options& o) {
+  const EntryFilter filter = option_value("", [&] { return normalised_filter(o.filter); });
+  check_catalog_exists(o);
   const Catalog catalog(catalog_path(o), true);
-  const std::vector<CatalogEntry> entries = catalog.entries(normalised_filter(o.filter));
+  const std::vector<CatalogEntry> entries = catalog.entries(filter);
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
     for (const CatalogEntry& e : entries) out.push_back(entry_json(e));
@@ -92,6 +116,7 @@ void print_list(const Options& o) {
 }
 
 CatalogEntry find_entry(const Options& o) {
+  check_catalog_exists(o);
   const Catalog catalog(catalog_path(o), true);
   std::optional<CatalogEntry> entry = catalog.entry(std::filesystem::path(o.path).generic_string());
   if (!entry) throw InputError(o.root + ": no catalog entry '" + o.path + "' (see `vakhum db ls " + o.root + "`)");
@@ -112,6 +137,7 @@ void print_show(const Options& o) {
 }
 
 void get_member(const Options& o, const Globals& globals) {
+  check_output(o.output);  // before any input is read
   const CatalogEntry entry = find_entry(o);
   const std::string bytes = read_file(std::filesystem::path(o.root) / entry.path);
   if (!entry.sha256.empty() && sha256_hex(bytes) != entry.sha256) {
@@ -122,6 +148,7 @@ void get_member(const Options& o, const Globals& globals) {
 }
 
 void run_check(const Options& o, const Globals& globals) {
+  check_catalog_exists(o);
   const std::vector<CheckProblem> problems = check_repository(o.root, index_options(o, globals, "checking"));
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();

@@ -14,6 +14,7 @@ namespace vakhum::cli {
 void add_demo_command(CLI::App& app, const Globals&, Action& run) {
   struct Options {
     std::string directory = "vakhum_demo";
+    bool mkdir = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* demo = app.add_subcommand(
@@ -22,14 +23,23 @@ void add_demo_command(CLI::App& app, const Globals&, Action& run) {
       "§6.2-6.3 right-thigh example). Prints the pose table (URP of each segment, and R_n, d_n of\n"
       "Eq. 5 at the last frame) and writes the trial and the CSV of every landmark trajectory.\n"
       "Example: vakhum demo -o /tmp/demo");
-  demo->add_option("-o,--output", o->directory, "Output folder (created if needed)")->capture_default_str();
+  demo->add_option("-o,--output", o->directory, "Output folder (created if needed; the folders above it with --mkdir)")
+      ->capture_default_str();
+  demo->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
   demo->callback([o, &run] {
     run = [o] {
-      const Trial trial = example_trial();
-      std::filesystem::create_directories(o->directory);
       const std::filesystem::path folder(o->directory);
       const std::filesystem::path stem = std::filesystem::path(example_trial_name).stem();
-      write_pgd(trial, folder / example_trial_name);
+      const std::filesystem::path poses = folder / (stem.string() + "_poses.csv");
+      const std::filesystem::path landmarks = folder / (stem.string() + "_landmarks.csv");
+      // The three files, checked first and committed together.
+      check_output_dir(folder, o->mkdir);
+      OutputSet outputs;
+      const std::filesystem::path trial_at = outputs.add(folder / example_trial_name, {.create_parents = true});
+      const std::filesystem::path poses_at = outputs.add(poses, {.create_parents = true});
+      const std::filesystem::path landmarks_at = outputs.add(landmarks, {.create_parents = true});
+      const Trial trial = example_trial();
+      write_pgd(trial, trial_at);
 
       std::printf("%s: pose of every segment (Eq. 1, Eq. 5)\n", std::string(example_trial_name).c_str());
       std::printf("%-4s %6s | %-30s %-30s | %-30s %-36s\n", "seg", "frames", "theta_URP (deg)", "d_URP (mm)",
@@ -45,8 +55,6 @@ void add_demo_command(CLI::App& app, const Globals&, Action& run) {
                     urp->rotation_vector.z(), urp->position.x(), urp->position.y(), urp->position.z(), theta_n.x(),
                     theta_n.y(), theta_n.z(), last.translation.x(), last.translation.y(), last.translation.z());
       }
-      const std::filesystem::path poses = folder / (stem.string() + "_poses.csv");
-      const std::filesystem::path landmarks = folder / (stem.string() + "_landmarks.csv");
       std::vector<std::string> moved;
       std::size_t pose_count = 0;
       for (const auto& segment : trial_segments(trial)) {
@@ -55,9 +63,10 @@ void add_demo_command(CLI::App& app, const Globals&, Action& run) {
           pose_count += dof->frame_count();
         }
       }
-      write_pose_table_csv(trial, moved, poses);
+      write_pose_table_csv(trial, moved, poses_at);
       const SimulationSummary summary =
-          write_landmark_trajectories_csv(trial, SegmentLandmarks::all, {}, landmarks);
+          write_landmark_trajectories_csv(trial, SegmentLandmarks::all, {}, landmarks_at);
+      outputs.commit();
       std::printf("wrote %s, %s (%zu poses) and %s (%zu landmark positions, %zu frames)\n",
                   (folder / example_trial_name).string().c_str(), poses.string().c_str(),
                   pose_count, landmarks.string().c_str(), summary.rows, summary.frames);

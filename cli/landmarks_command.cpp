@@ -10,6 +10,7 @@
 #include "vakhum/landmarks/landmark_table_io.h"
 #include "vakhum/landmarks/reframe.h"
 #include "vakhum/landmarks/reorder.h"
+#include "vakhum/landmarks/table_frame.h"
 
 namespace vakhum::cli {
 namespace {
@@ -142,6 +143,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                       "Output TSV, written atomically (default: stdout), e.g. -o table7.tsv");
   reframe->callback([o, &run] {
     run = [o] {
+      if (!o->output.empty()) check_output(o->output);  // before any input is read
       const LandmarkTable table = read_landmark_table(o->file);
       write_table(naming_input(o->file, [&] { return reframe_landmarks(table, choose_protocol(table, o->protocol)); }),
                   o->output);
@@ -153,6 +155,8 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                  "layout of Table 4 with an S column (status 1 measured, 0 midpoint of the two previous rows,\n"
                  "2 a neighbouring segment's landmark in this frame). IS2 and IPY are 0 0 0 when the table\n"
                  "has none, as in Table 8. Status-2 rows need --global; without it they are left out.\n"
+                 "The frame of each table is checked (each body's anatomical frame built from its own landmarks\n"
+                 "is the identity in a Table 7, not in a Table 6): swapped tables are exit 4, naming the file.\n"
                  "Examples: vakhum landmarks reorder table7.tsv --global table6.tsv -o table8.tsv\n"
                  "          vakhum landmarks reorder table7.tsv");
   reorder->add_option("table", o->file, "The table in anatomical frames (Table 7 layout), e.g. table7.tsv")
@@ -166,7 +170,10 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                       "Output TSV, written atomically (default: stdout), e.g. -o table8.tsv");
   reorder->callback([o, &globals, &run] {
     run = [o, &globals] {
+      if (!o->output.empty()) check_output(o->output);  // before any input is read
       const LandmarkTable anatomical = read_landmark_table(o->file);
+      // Each file named in its own error: a Table 6 as the input, a Table 7 as --global.
+      require_landmark_frame(anatomical, LandmarkFrame::anatomical, o->file);
       if (o->global.empty()) {
         const LandmarkTable result = naming_input(o->file, [&] { return reorder_to_manual_layout(anatomical); });
         note(globals,
@@ -176,6 +183,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
         return;
       }
       const LandmarkTable global = read_landmark_table(o->global);
+      require_landmark_frame(global, LandmarkFrame::global, o->global);
       write_table(naming_input(o->file + " (--global " + o->global + ")",
                                [&] { return reorder_to_manual_layout(anatomical, &global); }),
                   o->output);

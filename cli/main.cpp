@@ -1,10 +1,13 @@
 // vakhum: the command line of the VAKHUM toolkit.
-#include <chrono>
+#include <algorithm>
 #include <iostream>
+#include <unistd.h>
 
 #include "commands.h"
+#include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
+#include "vakhum/io/progress_text.h"
 #include "vakhum/io/zip_archive.h"
 
 namespace vakhum::cli {
@@ -40,21 +43,129 @@ const CLI::Validator existing_input(
     },
     "PATH");
 
+// CLI11's range checks print their limits (1.79769e+308 in full): these
+// say what is expected instead.
+const CLI::Validator positive_number(
+    [](std::string& text) {
+      double value = 0;
+      return CLI::detail::lexical_cast(text, value) && value > 0 ? std::string()
+                                                                 : "'" + text + "': expected a number above 0";
+    },
+    "POSITIVE");
+
+const CLI::Validator non_negative_number(
+    [](std::string& text) {
+      double value = 0;
+      return CLI::detail::lexical_cast(text, value) && value >= 0 ? std::string()
+                                                                  : "'" + text + "': expected a number, 0 or above";
+    },
+    "NONNEGATIVE");
+
+const CLI::Validator frame_number(
+    [](std::string& text) {
+      std::size_t value = 0;
+      return text.find_first_not_of("0123456789") == std::string::npos && CLI::detail::lexical_cast(text, value) &&
+                     value >= 1
+                 ? std::string()
+                 : "'" + text + "': expected a frame number, from 1 as in the guide";
+    },
+    "FRAME");
+
+namespace {
+
+// The command the user was running: the deepest subcommand chosen so far.
+const CLI::App& chosen_command(const CLI::App& top) {
+  const CLI::App* app = &top;
+  for (;;) {
+    const auto chosen = app->get_subcommands();
+    if (chosen.empty()) return *app;
+    app = chosen.front();
+  }
+}
+
+std::string command_name(const CLI::App& app) {
+  std::string name = app.get_name();
+  for (const CLI::App* parent = app.get_parent(); parent != nullptr; parent = parent->get_parent()) {
+    name = parent->get_name() + " " + name;
+  }
+  return name;
+}
+
+std::string subcommand_names(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  return names;
+}
+
+}  // namespace
+
+std::string usage_error_text(const CLI::App& top, const std::exception& error) {
+  const CLI::App& command = chosen_command(top);
+  std::string message = error.what();
+  const auto* cli_error = dynamic_cast<const CLI::Error*>(&error);
+  if (cli_error != nullptr && cli_error->get_name() == "RequiredError" &&
+      message.find("subcommand") != std::string::npos) {
+    // "A subcommand is required": a word that is no command, or none at all.
+    std::vector<std::string> left = command.remaining();  // with fallthrough, a stray word may sit in a parent
+    for (const CLI::App* parent = command.get_parent(); parent != nullptr; parent = parent->get_parent()) {
+      const std::vector<std::string> more = parent->remaining();
+      left.insert(left.end(), more.begin(), more.end());
+    }
+    const auto word = std::find_if(left.begin(), left.end(), [](const std::string& a) { return !a.starts_with('-'); });
+    message = word != left.end() ? "unknown command '" + *word + "'" : "a command is required";
+    message += "; the commands of '" + command_name(command) + "' are: " + subcommand_names(command);
+  }
+  if (cli_error != nullptr && cli_error->get_name() == "ConversionError" && message.starts_with("Could not convert: ")) {
+    // "Could not convert: --at = abc": every converted option here is a number.
+    const std::string rest = message.substr(19);
+    const std::size_t equals = rest.find(" = ");
+    if (equals != std::string::npos) {
+      message = rest.substr(0, equals) + ": '" + rest.substr(equals + 3) + "' is not a number";
+    }
+  }
+  if (!message.empty() && message.back() == '\n') message.pop_back();
+  return "vakhum: error: " + message + "\nRun '" + command_name(command) + " --help' for its options and examples.\n";
+}
+
+namespace {
+
+template <typename Check>
+auto with_mkdir_hint(bool has_mkdir, Check check) {
+  try {
+    return check();
+  } catch (const OutputPathError& error) {
+    const std::string message = error.what();
+    if (!has_mkdir || message.find("no such folder") == std::string::npos) throw;
+    throw OutputPathError(message + "; --mkdir creates it");
+  }
+}
+
+}  // namespace
+
+std::filesystem::path add_output(OutputSet& outputs, const std::filesystem::path& destination,
+                                 const OutputRules& rules, bool has_mkdir) {
+  return with_mkdir_hint(has_mkdir, [&] { return outputs.add(destination, rules); });
+}
+
+void check_output(const std::filesystem::path& destination, const OutputRules& rules, bool has_mkdir) {
+  with_mkdir_hint(has_mkdir, [&] { check_output_path(destination, rules); });
+}
+
+void check_output_dir(const std::filesystem::path& folder, bool mkdir) {
+  with_mkdir_hint(true, [&] { check_output_folder(folder, mkdir); });
+}
+
 void note(const Globals& globals, const std::string& text) {
   if (!globals.quiet) std::cerr << text << '\n';
 }
 
 std::function<void(std::size_t, std::size_t)> progress_reporter(const Globals& globals, std::string label) {
   if (globals.quiet) return {};
-  const auto start = std::chrono::steady_clock::now();
-  return [label = std::move(label), start, last = -1](std::size_t done, std::size_t total) mutable {
-    // Work that ends within a second prints nothing.
-    if (last < 0 && std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-    const int percent = total == 0 ? 100 : static_cast<int>(100 * done / total);
-    if (percent == last) return;
-    last = percent;
-    std::cerr << '\r' << label << ": " << percent << '%' << (done >= total ? "\n" : "") << std::flush;
-  };
+  // A bar redrawn in place on a terminal only; a log gets a line every 10 % at most.
+  static const bool terminal = ::isatty(STDERR_FILENO) == 1;
+  return progress_text(std::cerr, std::move(label), {.terminal = terminal});
 }
 
 }  // namespace vakhum::cli
@@ -91,6 +202,9 @@ int main(int argc, char** argv) {
   add_landmarks_commands(app, globals, run);
   add_db_commands(app, globals, run);
 
+  // Every command-line error, CLI11's or ours, reads "vakhum: error: ..."
+  // with a hint, and exits 2.
+  app.failure_message([](const CLI::App* top, const CLI::Error& error) { return usage_error_text(*top, error); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -107,7 +221,10 @@ int main(int argc, char** argv) {
     std::cerr << "vakhum: error: " << error.what() << '\n';
     return exit_bad_input;
   } catch (const CLI::Error& error) {
-    std::cerr << "vakhum: error: " << error.what() << '\n';
+    std::cerr << usage_error_text(app, error);
+    return exit_usage;
+  } catch (const vakhum::OutputPathError& error) {
+    std::cerr << usage_error_text(app, error);
     return exit_usage;
   } catch (const std::exception& error) {
     std::cerr << "vakhum: error: " << error.what() << '\n';

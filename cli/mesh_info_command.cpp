@@ -161,7 +161,7 @@ void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run) 
   info->add_option("--degenerate-ratio", o->check.degenerate_ratio,
                    "A facet whose height is below this fraction of its longest edge is degenerate")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number);
   (void)globals;
   info->callback([o, &run] { run = [o] { print_info(o->file, o->check, o->json); }; });
 }
@@ -189,9 +189,9 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
   CLI::Option* samples = distance->add_option("--samples", o->distance.samples,
                                               "Area samples per surface, about (each facet gets at least one)")
                              ->capture_default_str()
-                             ->check(CLI::PositiveNumber);
+                             ->check(positive_number);
   distance->add_option("--spacing", o->distance.spacing, "Instead of --samples: one sample per MM^2 of area")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number)
       ->excludes(samples);
   distance->add_option("--threads", o->distance.threads, "Worker threads; 0: one per core")->capture_default_str();
   distance->callback([o, &globals, &run] {

@@ -1,4 +1,5 @@
 // vakhum pgd info|pose|simulate|format: chapter VI from the command line.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -6,7 +7,9 @@
 #include "commands.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/anatomical_segment.h"
+#include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/segment_motion.h"
 #include "vakhum/kinematics/simulation.h"
 
@@ -99,7 +102,68 @@ std::vector<std::string> split_segments(const std::vector<std::string>& options)
   return result;
 }
 
+// The --segment codes, or every segment with a DOF record. A code that is
+// neither one of the seven nor a segment of the trial is a typing mistake
+// (exit 2); one of the seven that the trial lacks is unusable input (exit 4,
+// from segment_dof).
+std::vector<std::string> chosen_segments(const Trial& trial, const std::vector<std::string>& options) {
+  std::vector<std::string> segments = split_segments(options);
+  const std::vector<std::string> in_trial = trial_segments(trial);
+  for (const std::string& code : segments) {
+    const bool standard = std::find(segment_codes.begin(), segment_codes.end(), code) != segment_codes.end();
+    if (standard || std::find(in_trial.begin(), in_trial.end(), code) != in_trial.end()) continue;
+    std::string known;
+    for (const auto c : segment_codes) known += " " + std::string(c);
+    std::string others;
+    for (const auto& c : in_trial) {
+      if (std::find(segment_codes.begin(), segment_codes.end(), c) == segment_codes.end()) others += " " + c;
+    }
+    throw CLI::ValidationError("--segment", "unknown segment code '" + code + "': expected" + known +
+                                                (others.empty() ? "" : " or a segment of the trial:" + others));
+  }
+  if (segments.empty()) {
+    for (const auto& segment : in_trial) {
+      if (find_dof(trial, segment) != nullptr) segments.push_back(segment);
+    }
+  }
+  return segments;
+}
+
+// R_n, d_n of Eq. 5 at one frame, as text.
+void print_pose(const std::string& segment, std::size_t frame, const RigidTransform& pose) {
+  const std::string sub = std::string(segment_subscript(segment)) + std::to_string(frame);
+  std::printf("segment %s (%s), frame %zu: Eq. 5, reference posture -> frame\n", segment.c_str(),
+              std::string(segment_name(segment)).c_str(), frame);
+  std::printf("R_%s =\n", sub.c_str());
+  for (int i = 0; i < 3; ++i) {
+    std::printf("  % .9f % .9f % .9f\n", pose.rotation(i, 0), pose.rotation(i, 1), pose.rotation(i, 2));
+  }
+  std::printf("d_%s = % .6f % .6f % .6f mm\n", sub.c_str(), pose.translation.x(), pose.translation.y(),
+              pose.translation.z());
+}
+
+nlohmann::ordered_json pose_json(const std::string& segment, std::size_t frame, const RigidTransform& pose) {
+  return {{"segment", segment},
+          {"frame", frame},
+          {"rotation", matrix_json(pose.rotation)},
+          {"translation", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}};
+}
+
 }  // namespace
+
+void check_missing_motion(const std::vector<MissingMotion>& missing, const std::string& file, bool allow,
+                          const Globals& globals, const std::string& consequence) {
+  if (missing.empty()) return;
+  if (allow) {
+    for (const MissingMotion& m : missing) note(globals, "note: " + file + ": " + describe_missing_motion(m) + ": " + consequence);
+    return;
+  }
+  std::string what;
+  for (const MissingMotion& m : missing) what += (what.empty() ? "" : "; ") + describe_missing_motion(m);
+  throw InputError(file + ": " + what + ": " + (missing.size() == 1 ? "it cannot" : "they cannot") +
+                   " move (Eq. 4-5 need both records); --allow-missing goes on without " +
+                   (missing.size() == 1 ? "it" : "them"));
+}
 
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
@@ -114,6 +178,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
     std::string landmarks = "all";
     std::string assign;
     bool json = false;
+    bool allow_missing = false;
   };
   auto o = std::make_shared<Options>();
   const auto add_assign = [o](CLI::App* command) {
@@ -127,7 +192,12 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   info->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output");
   add_assign(info);
-  info->callback([o, &run] { run = [o] { print_info(o->file, parse_landmark_assignment(o->assign), o->json); }; });
+  info->callback([o, &run] {
+    run = [o] {
+      const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o->assign); });
+      print_info(o->file, overrides, o->json);
+    };
+  });
 
   CLI::App* pose_command = pgd->add_subcommand(
       "pose",
@@ -136,42 +206,32 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       "Examples: vakhum pgd pose trial.pgd --segment RTH --frame 174 --json\n"
       "          vakhum pgd pose trial.pgd --segment RTH,LTH -o poses.csv");
   pose_command->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
-  pose_command->add_option("-s,--segment", o->segments, "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all)");
-  pose_command->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(CLI::PositiveNumber);
+  pose_command->add_option("-s,--segment", o->segments,
+                           "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all with a DOF record)");
+  pose_command->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(frame_number);
   pose_command->add_option("-o,--output", o->output, "CSV of every frame (when --frame is not given)");
   pose_command->add_flag("--json", o->json,
-                 R"(With --frame: {"segment":...,"frame":...,"rotation":[[..],[..],[..]],"translation":[..]})");
+                 R"(With --frame and one --segment: {"segment":...,"frame":...,"rotation":[[..],[..],[..]],)"
+                 "\n"
+                 R"("translation":[..]}; with several segments or none, an array of such objects)");
   pose_command->callback([o, &globals, &run] {
     run = [o, &globals] {
+      if (o->frame == 0 && o->output.empty()) throw CLI::ValidationError("give --frame N, or -o OUT.csv for every frame");
+      if (o->frame == 0) check_output(o->output);
       const Trial trial = read_pgd(o->file);
-      std::vector<std::string> segments = split_segments(o->segments);
+      const std::vector<std::string> segments = chosen_segments(trial, o->segments);
       if (o->frame > 0) {
-        if (segments.size() != 1) throw CLI::ValidationError("--frame needs exactly one --segment");
-        const RigidTransform pose = segment_motion(trial, segments[0], o->frame - 1);
+        if (segments.empty()) throw InputError(o->file + ": no segment has a DOF record");
+        std::vector<RigidTransform> poses;
+        for (const auto& segment : segments) poses.push_back(segment_motion(trial, segment, o->frame - 1));
         if (o->json) {
-          nlohmann::ordered_json out = {{"segment", segments[0]},
-                                {"frame", o->frame},
-                                {"rotation", matrix_json(pose.rotation)},
-                                {"translation", {pose.translation.x(), pose.translation.y(), pose.translation.z()}}};
-          std::cout << out.dump() << '\n';
+          nlohmann::ordered_json out = nlohmann::ordered_json::array();
+          for (std::size_t i = 0; i < segments.size(); ++i) out.push_back(pose_json(segments[i], o->frame, poses[i]));
+          std::cout << (split_segments(o->segments).size() == 1 ? out[0] : out).dump() << '\n';
           return;
         }
-        const std::string sub = std::string(segment_subscript(segments[0])) + std::to_string(o->frame);
-        std::printf("segment %s (%s), frame %zu: Eq. 5, reference posture -> frame\n", segments[0].c_str(),
-                    std::string(segment_name(segments[0])).c_str(), o->frame);
-        std::printf("R_%s =\n", sub.c_str());
-        for (int i = 0; i < 3; ++i) {
-          std::printf("  % .9f % .9f % .9f\n", pose.rotation(i, 0), pose.rotation(i, 1), pose.rotation(i, 2));
-        }
-        std::printf("d_%s = % .6f % .6f % .6f mm\n", sub.c_str(), pose.translation.x(), pose.translation.y(),
-                    pose.translation.z());
+        for (std::size_t i = 0; i < segments.size(); ++i) print_pose(segments[i], o->frame, poses[i]);
         return;
-      }
-      if (o->output.empty()) throw CLI::ValidationError("give --frame N, or -o OUT.csv for every frame");
-      if (segments.empty()) {
-        for (const auto& segment : trial_segments(trial)) {
-          if (find_dof(trial, segment) != nullptr) segments.push_back(segment);
-        }
       }
       write_pose_table_csv(trial, segments, o->output, progress_reporter(globals, "pgd pose"));
       if (o->json) {
@@ -191,21 +251,30 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       ->check(CLI::IsMember({"all", "subset"}));
   simulate->add_option("-o,--output", o->output, "Output CSV")->required();
   simulate->add_flag("--json", o->json, "Print a summary as JSON");
+  simulate->add_flag("--allow-missing", o->allow_missing,
+                     "Leave out the landmarks of a segment without a URP or DOF record, with one note per\n"
+                     "segment (refused by default: exit 4 naming each segment)");
   add_assign(simulate);
   simulate->callback([o, &globals, &run] {
     run = [o, &globals] {
+      const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o->assign); });
+      check_output(o->output);
       const Trial trial = read_pgd(o->file);
+      check_missing_motion(segments_without_motion(trial, overrides), o->file, o->allow_missing, globals,
+                           "its landmarks are left out");
       const auto option = o->landmarks == "subset" ? SegmentLandmarks::subset : SegmentLandmarks::all;
       const SimulationSummary summary = write_landmark_trajectories_csv(
-          trial, option, parse_landmark_assignment(o->assign), o->output, progress_reporter(globals, "pgd simulate"));
-      for (const auto& name : summary.unmoved) note(globals, "note: landmark " + name + ": its segment has no DOF record");
+          trial, option, overrides, o->output, progress_reporter(globals, "pgd simulate"));
       for (const auto& name : summary.unassigned) {
         note(globals, "note: landmark " + name + " belongs to no known segment (use --assign " + name + "=SEGMENT)");
       }
       if (o->json) {
+        std::vector<std::string> left_out;
+        for (const MissingMotion& m : summary.without_motion) left_out.push_back(m.segment);
         std::cout << nlohmann::json{{"output", o->output},         {"segments", summary.segments},
                                     {"frames", summary.frames},    {"rows", summary.rows},
-                                    {"unmoved", summary.unmoved},  {"unassigned", summary.unassigned}}
+                                    {"unmoved", summary.unmoved},  {"unassigned", summary.unassigned},
+                                    {"segments_left_out", left_out}}
                          .dump()
                   << '\n';
       } else {
@@ -220,7 +289,12 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
                 "Example: vakhum pgd format raw.pgd -o clean.pgd");
   format->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   format->add_option("-o,--output", o->output, "Output PGD file")->required();
-  format->callback([o, &run] { run = [o] { write_pgd(read_pgd(o->file), o->output); }; });
+  format->callback([o, &run] {
+    run = [o] {
+      check_output(o->output);
+      write_pgd(read_pgd(o->file), o->output);
+    };
+  });
 }
 
 }  // namespace vakhum::cli

@@ -34,6 +34,14 @@ Paths outputs_in(const std::filesystem::path& folder, const Paths& inputs) {
   return outputs;
 }
 
+// Each bone's output in `staged` (a surface format, checked before any
+// work); the folder is made at commit.
+Paths staged_bones(OutputSet& staged, const Paths& outputs) {
+  Paths at;
+  for (const auto& out : outputs) at.push_back(staged.add(out, {.extensions = surface_extensions, .create_parents = true}));
+  return at;
+}
+
 // The alignment to apply: C, refused when not rigid unless allowed.
 Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals) {
   const Alignment alignment = read_alignment(file);
@@ -43,14 +51,6 @@ Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, 
   note(globals, "note: " + file + ": non-rigid alignment applied as given (||R^T R - I|| = " +
                     std::to_string(r.orthogonality_error) + ", det = " + std::to_string(r.determinant) + ")");
   return alignment.matrix;
-}
-
-std::string default_subject(const RegistrationTable& table, const std::string& file) {
-  const auto subjects = table_subjects(table);
-  if (subjects.size() == 1) return subjects.front();
-  std::string list;
-  for (const auto& s : subjects) list += " " + s;
-  throw CLI::ValidationError(file + " holds several subjects (" + list + " ); choose one with --subject");
 }
 
 void print_table(const RegistrationTable& table, const std::string& subject, bool json) {
@@ -91,7 +91,7 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   struct Options {
     std::vector<std::string> up, low, meshes, assign;
     std::string alignment, registration, subject, output;
-    bool allow_nonrigid = false, ascii = false, json = false;
+    bool allow_nonrigid = false, ascii = false, json = false, mkdir = false;
   };
   auto o = std::make_shared<Options>();
   const auto add_alignment = [o](CLI::App* command) {
@@ -121,6 +121,7 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
   vrml->add_flag("--json", o->json, "Print the files written as JSON");
   vrml->callback([o, &globals, &run] {
     run = [o, &globals] {
+      check_output(o->output, {.extensions = {".wrl"}});  // before any input is read
       const Alignment alignment = read_alignment(o->alignment);
       const Paths up = mesh_files(Paths(o->up.begin(), o->up.end()));
       const Paths low = mesh_files(Paths(o->low.begin(), o->low.end()));
@@ -142,24 +143,28 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       "into DIR under its own name and format.\n"
       "Example: vakhum skeleton assemble --up femur_r.stl --low tibia_r.stl talus_r.stl --alignment C.txt -o aligned/");
   add_alignment(assemble);
-  assemble->add_option("-o,--output", o->output, "Output folder (created)")->required();
+  assemble->add_option("-o,--output", o->output, "Output folder (created; its parent must exist unless --mkdir)")
+      ->required();
   assemble->add_flag("--ascii", o->ascii, "ASCII output (STL, SURF, PLY) for the moved bones");
+  assemble->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
   assemble->callback([o, &globals, &run] {
     run = [o, &globals] {
-      const Eigen::Matrix4d c = checked_alignment(o->alignment, o->allow_nonrigid, globals);
+      check_output_dir(o->output, o->mkdir);  // before any input is read
       const Paths up = mesh_files(Paths(o->up.begin(), o->up.end()));
       const Paths low = mesh_files(Paths(o->low.begin(), o->low.end()));
       Paths all = up;
       all.insert(all.end(), low.begin(), low.end());
       const Paths outputs = outputs_in(o->output, all);
-      for (const auto& out : outputs) mesh_format_from_extension(out);  // a writable format, before any write
+      OutputSet staged;  // every bone, or none: a failed run leaves no copy behind
+      const Paths at = staged_bones(staged, outputs);
+      const Eigen::Matrix4d c = checked_alignment(o->alignment, o->allow_nonrigid, globals);
       std::vector<TriMesh> moved;
       for (const auto& file : low) moved.push_back(align_mesh(read_mesh(file), c));
-      std::filesystem::create_directories(o->output);
-      for (std::size_t i = 0; i < up.size(); ++i) write_file_atomically(outputs[i], read_file(up[i]));  // may be a member
+      for (std::size_t i = 0; i < up.size(); ++i) write_file_atomically(at[i], read_file(up[i]));  // may be a member
       for (std::size_t i = 0; i < moved.size(); ++i) {
-        write_mesh(moved[i], outputs[up.size() + i], MeshWriteOptions{o->ascii});
+        write_mesh(moved[i], at[up.size() + i], MeshWriteOptions{o->ascii});
       }
+      staged.commit();
       note(globals, "wrote " + std::to_string(outputs.size()) + " bones to " + o->output);
     };
   });
@@ -178,23 +183,29 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       ->check(existing_input);
   reg->add_option("--subject", o->subject, "Subject of the table (subject006, S6, 6); needed when it has several");
   reg->add_option("--assign", o->assign, "Segment of a file whose name says nothing: FILE=SEGMENT, e.g. bone7.stl=right_shank");
-  reg->add_option("-o,--output", o->output, "Output folder (created)")->required();
+  reg->add_option("-o,--output", o->output, "Output folder (created; its parent must exist unless --mkdir)")
+      ->required();
   reg->add_flag("--ascii", o->ascii, "ASCII output (STL, SURF, PLY)");
   reg->add_flag("--json", o->json, "Print each bone's segments as JSON");
+  reg->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
   reg->callback([o, &globals, &run] {
     run = [o, &globals] {
-      const RegistrationTable table = read_registration_table(o->registration);
-      const std::string subject = o->subject.empty() ? default_subject(table, o->registration) : o->subject;
+      // The command line first: --assign and the output folder, before any input is read.
+      const BoneAssignment overrides = option_value("--assign", [&] { return parse_bone_assignment(o->assign); });
+      check_output_dir(o->output, o->mkdir);
       const Paths meshes = mesh_files(Paths(o->meshes.begin(), o->meshes.end()));
-      const BoneAssignment overrides = parse_bone_assignment(o->assign);
       const Paths outputs = outputs_in(o->output, meshes);
-      for (const auto& out : outputs) mesh_format_from_extension(out);
+      OutputSet staged;  // every bone, or none
+      const Paths at = staged_bones(staged, outputs);
+      const RegistrationTable table = read_registration_table(o->registration);
+      const std::string subject = choose_subject(table, o->subject, o->registration);
       const std::vector<BonePlan> plans = plan_bone_registration(table, subject, meshes, overrides);
-      const std::vector<PosedBone> bones = register_bones(table, subject, meshes, overrides);
-      std::filesystem::create_directories(o->output);
+      const std::vector<PosedBone> bones =
+          register_bones(table, subject, meshes, overrides, progress_reporter(globals, "skeleton register"));
+      for (std::size_t i = 0; i < bones.size(); ++i) write_mesh(bones[i].mesh, at[i], MeshWriteOptions{o->ascii});
+      staged.commit();
       nlohmann::json summary = nlohmann::json::array();
       for (std::size_t i = 0; i < bones.size(); ++i) {
-        write_mesh(bones[i].mesh, outputs[i], MeshWriteOptions{o->ascii});
         summary.push_back({{"file", meshes[i].string()},
                            {"output", outputs[i].string()},
                            {"table3_segment", plans[i].table3_segment},
@@ -212,17 +223,22 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       "table", "R_CT (Eq. 2 of theta_CT) and d_CT of Eq. 9 for each segment of a subject, or the table as TSV.\n"
                "Example: vakhum skeleton table table3.txt --subject subject006");
   table_command->add_option("registration", o->registration, "Registration table")->required()->check(existing_input_file);
-  table_command->add_option("--subject", o->subject, "Subject (needed when the table has several)");
+  table_command->add_option("--subject", o->subject,
+                            "Subject (subject006, S6, 6; needed when the table has several); one the table lacks is\n"
+                            "exit 4, with the table's subjects");
   table_command->add_option("--tsv", o->output, "Write the whole table as TSV (docs/registration-table.md)");
   table_command->add_flag("--json", o->json, "Machine-readable output");
   table_command->callback([o, &run] {
     run = [o] {
+      if (!o->output.empty()) check_output(o->output);  // before any input is read
       const RegistrationTable table = read_registration_table(o->registration);
-      if (!o->output.empty()) {
+      if (!o->output.empty() && o->subject.empty()) {
         write_registration_table_tsv(table, o->output);
-        if (o->subject.empty()) return;
+        return;
       }
-      print_table(table, o->subject.empty() ? default_subject(table, o->registration) : o->subject, o->json);
+      const std::string subject = choose_subject(table, o->subject, o->registration);  // before any output
+      if (!o->output.empty()) write_registration_table_tsv(table, o->output);
+      print_table(table, subject, o->json);
     };
   });
 }

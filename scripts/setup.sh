@@ -3,6 +3,7 @@
 # Idempotent: when every package is already installed it does nothing.
 #   scripts/setup.sh          build and test dependencies
 #   scripts/setup.sh --bench  also the peers the benchmarks compare against
+#   scripts/setup.sh --fuzz   also the clang fuzzing toolchain (scripts/fuzz.sh; CI=true implies it)
 set -euo pipefail
 
 packages=(
@@ -23,8 +24,16 @@ packages=(
   python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)
   python3-scipy          # scipy.signal.filtfilt, the reference of the smoothing test
 )
-if [[ "${1:-}" == "--bench" ]]; then
+if [[ " $* " == *" --bench "* ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
+fi
+if [[ " $* " == *" --fuzz "* || "${CI:-}" == "true" ]]; then
+  packages+=(
+    clang                # clang 14: the fuzz build (ASan + UBSan + libFuzzer) in build-fuzz/
+    libfuzzer-14-dev     # libFuzzer, the engine of the harnesses in tests/fuzz/
+    libclang-rt-14-dev   # clang's sanitizer runtimes (ASan, UBSan)
+    ccache               # the fuzz build reuses its objects from one run to the next
+  )
 fi
 
 missing=()

@@ -42,20 +42,29 @@ add_executable(vakhum_tests
   database/catalog.tests.cpp
   io/zip_archive.tests.cpp
   io/input_file.tests.cpp
+  io/atomic_output.tests.cpp
+  io/progress_text.tests.cpp
+  imaging/reader_limits.tests.cpp
+  surface/vrml_limits.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
 target_link_libraries(vakhum_tests PRIVATE PkgConfig::LIBZIP)  # the zip tests build their archives with libzip
 target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests check the SQLite file itself
+# VAKHUM_TEST_DATA_DIR: the guide's tables and worked examples, typed into
+# tests/data (see its README.md); VAKHUM_SEED_DIR: the guide's text, read only
+# by the conformance checks of the printed-layout readers.
 target_compile_definitions(vakhum_tests PRIVATE
+  VAKHUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
 vakhum_strict_warnings(vakhum_tests)
 gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
 
 # Files from other projects (../shared/reference, see its SOURCES.md); the
-# tests skip themselves when it is absent.
+# tests skip themselves when it is absent, and fail instead when CI=true
+# (tests/test_support/skip.h).
 add_executable(vakhum_conformance_tests
   conformance/surf_vrml_conformance.tests.cpp
   conformance/stl_conformance.tests.cpp
@@ -67,6 +76,7 @@ add_executable(vakhum_conformance_tests
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
+  VAKHUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
 vakhum_strict_warnings(vakhum_conformance_tests)
@@ -74,4 +84,7 @@ gtest_discover_tests(vakhum_conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LA
 
 # The command line, driven as a user drives it.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
+add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)

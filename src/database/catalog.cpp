@@ -182,21 +182,21 @@ EntryFilter normalised_filter(EntryFilter filter) {
     if (!value) return value;
     const NameFacts facts = name_facts(*value);
     const auto& found = facts.*member;
-    if (!found) throw std::invalid_argument("--" + std::string(what) + " '" + *value + "' names no " + what);
+    if (!found) throw InputError("--" + std::string(what) + " '" + *value + "' names no " + what);
     return found;
   };
   filter.subject = fact(filter.subject, &NameFacts::subject, "subject");
   filter.registered_to = fact(filter.registered_to, &NameFacts::subject, "subject");
   if (filter.bone) {
     const auto bone = find_bone(*filter.bone);
-    if (!bone) throw std::invalid_argument("--bone '" + *filter.bone + "' names no bone (" + accepted_bone_names() + ")");
+    if (!bone) throw InputError("--bone '" + *filter.bone + "' names no bone (" + accepted_bone_names() + ")");
     filter.bone = bone->bone;
   }
   if (filter.side) {
     const std::string side = lowercase(*filter.side);
     if (side == "r" || side == "right") filter.side = "right";
     else if (side == "l" || side == "left") filter.side = "left";
-    else throw std::invalid_argument("--side '" + *filter.side + "': expected right, left, r or l");
+    else throw InputError("--side '" + *filter.side + "': expected right, left, r or l");
   }
   if (filter.task) {
     const NameFacts facts = name_facts(*filter.task, "pgd");

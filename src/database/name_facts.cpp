@@ -9,6 +9,7 @@
 // rules below claim tokens in a fixed order, and what no rule claims in the
 // last component is an unknown word.
 #include "vakhum/database/name_facts.h"
+#include "vakhum/io/parse_error.h"
 
 #include <algorithm>
 #include <array>
@@ -182,7 +183,7 @@ std::optional<std::string> side_of_word(std::string_view word) {
 std::optional<std::string> table2_row(std::string_view name) {
   try {
     return std::string(find_bone_resolutions(name).bone);
-  } catch (const std::invalid_argument&) {
+  } catch (const InputError&) {
     return std::nullopt;
   }
 }

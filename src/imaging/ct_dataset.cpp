@@ -159,7 +159,8 @@ std::vector<CtDataset> group_ct_datasets(std::vector<DicomSlice> slices) {
   }
   // 2. Datasets: series of one study and frame that stack together.
   std::vector<CtDataset> datasets;
-  for (auto& [key, series] : by_uid) {
+  for (auto& entry : by_uid) {
+    DicomSeries& series = entry.second;  // not a structured binding: the lambdas below capture it, which clang 14 refuses
     sort_series(series);
     const std::string& study = series.slices.front().study_uid;
     const std::string& frame = series.slices.front().frame_of_reference_uid;

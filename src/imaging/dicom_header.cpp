@@ -8,16 +8,16 @@
 #include <gdcmTransferSyntax.h>
 #include <gdcmUIDs.h>
 
-#include <array>
 #include <charconv>
+#include <cmath>
 #include <istream>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <vector>
 
-#include "vakhum/io/byte_order.h"
+#include "vakhum/imaging/dicom_screen.h"
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 
@@ -84,30 +84,6 @@ class HeaderFields {
   gdcm::StringFilter filter_;
 };
 
-// The Pixel Data element header just before `value_offset`: its value length,
-// or nullopt when the bytes there are not a Pixel Data header (no pixel data).
-std::optional<std::uint32_t> pixel_data_length(std::istream& in, std::uint64_t value_offset) {
-  if (value_offset < 8) return std::nullopt;
-  std::array<unsigned char, 12> bytes{};
-  const std::uint64_t start = value_offset >= 12 ? value_offset - 12 : 0;
-  const std::size_t count = static_cast<std::size_t>(value_offset - start);
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(start));
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(count))) return std::nullopt;
-  const unsigned char* end = bytes.data() + count;
-  const unsigned char* implicit = end - 8;  // tag, VL(4)
-  if (load_le16(implicit) == 0x7fe0 && load_le16(implicit + 2) == 0x0010) return load_le32(implicit + 4);
-  if (count < 12) return std::nullopt;
-  const unsigned char* explicit_header = end - 12;  // tag, VR(2), reserved(2), VL(4)
-  if (load_le16(explicit_header) == 0x7fe0 && load_le16(explicit_header + 2) == 0x0010) {
-    return load_le32(explicit_header + 8);
-  }
-  if (load_be16(explicit_header) == 0x7fe0 && load_be16(explicit_header + 2) == 0x0010) {
-    return load_be32(explicit_header + 8);
-  }
-  return std::nullopt;
-}
-
 int integer_or_zero(const HeaderFields& fields, std::uint16_t group, std::uint16_t element, const char* what) {
   return static_cast<int>(fields.number_or(group, element, 0.0, what));
 }
@@ -124,10 +100,14 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   silence_gdcm();
   const std::string name = file.string();
   const std::unique_ptr<std::istream> input = open_input_stream(file);  // a file or an archive member
+  // Every length checked against the file before GDCM allocates any
+  // (dicom_screen.h): GDCM only reads well-formed element streams.
+  const DicomLayout layout = screen_dicom(*input, name);
   gdcm::Reader reader;
   reader.SetStream(*input);
   if (!reader.ReadUpToTag(pixel_data_tag, {pixel_data_tag})) {
-    throw ParseError(name, 0, "not a DICOM file (neither a Part-10 file nor a bare data set)");
+    throw ParseError(name, 0, "GDCM cannot read the data set (transfer syntax " +
+                                  (layout.transfer_syntax.empty() ? std::string("of a bare data set") : layout.transfer_syntax) + ")");
   }
   const gdcm::File& dicom = reader.GetFile();
   const HeaderFields fields(dicom, name);
@@ -141,11 +121,16 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
 
   // Image Pixel module: a single-frame grey-level image.
   const std::string sop_class = fields.text(0x0008, 0x0016);
-  const std::uint64_t offset = reader.GetStreamCurrentPosition();
-  const auto length = pixel_data_length(*input, offset);
-  if (!fields.has(0x0028, 0x0010) || !fields.has(0x0028, 0x0011) || !length) {
+  const std::uint64_t offset = layout.pixel_offset;
+  if (!fields.has(0x0028, 0x0010) || !fields.has(0x0028, 0x0011) || offset == 0) {
     throw ParseError(name, 0, "not an image: no Rows, Columns or Pixel Data" +
                                   (sop_class.empty() ? std::string() : " (SOP Class " + sop_class + ")"));
+  }
+  if (reader.GetStreamCurrentPosition() != offset) {
+    // GDCM stops at the first tag from (7FE0,0010) on: a later tag before the Pixel Data.
+    throw ParseError(name, 0, "byte " + std::to_string(reader.GetStreamCurrentPosition()) +
+                                  ": data elements out of order: GDCM stops here, the Pixel Data are at byte " +
+                                  std::to_string(offset));
   }
   slice.rows = static_cast<std::uint32_t>(fields.numbers(0x0028, 0x0010, 1, "Rows (0028,0010)")[0]);
   slice.columns = static_cast<std::uint32_t>(fields.numbers(0x0028, 0x0011, 1, "Columns (0028,0011)")[0]);
@@ -163,15 +148,33 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   if (slice.bits_allocated != 8 && slice.bits_allocated != 16) {
     throw ParseError(name, 0, "BitsAllocated must be 8 or 16, found " + std::to_string(slice.bits_allocated));
   }
+  // PS3.3 C.7.6.3.1.1: the stored bits lie within the allocated ones and end
+  // at HighBit. Refused here, not when decoding, so that the scan lists it.
+  const double bits_stored = fields.number_or(0x0028, 0x0101, slice.bits_allocated, "BitsStored (0028,0101)");
+  const double high_bit = fields.number_or(0x0028, 0x0102, bits_stored - 1, "HighBit (0028,0102)");
+  if (!(bits_stored >= 1 && bits_stored <= slice.bits_allocated && bits_stored == std::floor(bits_stored)) ||
+      !(high_bit >= bits_stored - 1 && high_bit < slice.bits_allocated && high_bit == std::floor(high_bit))) {
+    throw ParseError(name, 0, "BitsStored (0028,0101) " + format_shortest(bits_stored) + " and HighBit (0028,0102) " +
+                                  format_shortest(high_bit) + " do not fit BitsAllocated " +
+                                  std::to_string(slice.bits_allocated) +
+                                  ": expected 1 <= BitsStored <= BitsAllocated and BitsStored - 1 <= HighBit < BitsAllocated");
+  }
 
-  // Native pixel data must all be there; encapsulated data are checked when decoded.
-  // A compressed slice may not claim more than 1000 times its file size:
-  // no allocation is sized by a header alone.
+  // Native pixel data must all be there (the screen checked that the value
+  // fits in the file); encapsulated data are checked when decoded. A
+  // compressed slice may not claim more than 1000 times its file size: no
+  // allocation is sized by a header alone.
   const gdcm::TransferSyntax syntax = dicom.GetHeader().GetDataSetTransferSyntax();
   const std::uint64_t decoded_bytes = std::uint64_t{slice.rows} * slice.columns * (slice.bits_allocated / 8);
-  const std::uint64_t size = input_file_size(file).value_or(0);
+  const std::uint64_t size = layout.file_size;
   slice.pixel_offset = offset;
-  if (syntax.IsEncapsulated() || syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian) {
+  if (syntax.IsEncapsulated() != layout.encapsulated) {
+    throw ParseError(name, 0, "byte " + std::to_string(offset) + ": " +
+                                  (layout.encapsulated ? "Pixel Data in fragments with the native transfer syntax "
+                                                       : "Pixel Data of defined length with the encapsulated transfer syntax ") +
+                                  transfer_syntax_name(slice.transfer_syntax));
+  }
+  if (layout.encapsulated) {
     if (decoded_bytes > 1000 * size) {
       throw ParseError(name, 0, "byte " + std::to_string(offset) + ": " + std::to_string(slice.rows) + " x " +
                                     std::to_string(slice.columns) + " pixels cannot come out of a " +
@@ -179,16 +182,11 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
     }
   } else {
     slice.pixel_bytes = decoded_bytes;
-    const std::uint64_t present = size > offset ? size - offset : 0;
-    if (*length != 0xffffffffu && *length < slice.pixel_bytes) {
-      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": Pixel Data holds " + std::to_string(*length) +
-                                    " bytes, " + std::to_string(slice.pixel_bytes) + " expected for " +
-                                    std::to_string(slice.rows) + " x " + std::to_string(slice.columns) + " pixels");
-    }
-    if (present < slice.pixel_bytes) {
-      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": pixel data cut short: " +
-                                    std::to_string(slice.pixel_bytes) + " bytes expected, " + std::to_string(present) +
-                                    " present");
+    if (layout.pixel_length < slice.pixel_bytes) {
+      throw ParseError(name, 0, "byte " + std::to_string(offset) + ": Pixel Data holds " +
+                                    std::to_string(layout.pixel_length) + " bytes, " + std::to_string(slice.pixel_bytes) +
+                                    " expected for " + std::to_string(slice.rows) + " x " + std::to_string(slice.columns) +
+                                    " pixels");
     }
   }
 
@@ -229,9 +227,19 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   slice.gantry_tilt = fields.number_or(0x0018, 0x1120, 0.0, "GantryDetectorTilt (0018,1120)");
 
   // Modality LUT: stored value -> HU.
+  // Beyond dicom_max_rescale every HU would be clamped (int16) and the
+  // arithmetic would leave the range of the integer casts.
   slice.rescale_slope = fields.number_or(0x0028, 0x1053, 1.0, "RescaleSlope (0028,1053)");
   slice.rescale_intercept = fields.number_or(0x0028, 0x1052, 0.0, "RescaleIntercept (0028,1052)");
   if (slice.rescale_slope == 0) throw ParseError(name, 0, "RescaleSlope (0028,1053) is 0");
+  if (!(std::abs(slice.rescale_slope) <= dicom_max_rescale)) {
+    throw ParseError(name, 0, "RescaleSlope (0028,1053) '" + fields.text(0x0028, 0x1053) + "' is out of range: at most " +
+                                  format_shortest(dicom_max_rescale) + " in magnitude");
+  }
+  if (!(std::abs(slice.rescale_intercept) <= dicom_max_rescale)) {
+    throw ParseError(name, 0, "RescaleIntercept (0028,1052) '" + fields.text(0x0028, 0x1052) +
+                                  "' is out of range: at most " + format_shortest(dicom_max_rescale) + " in magnitude");
+  }
   return slice;
 }
 

@@ -14,8 +14,11 @@
 namespace vakhum {
 namespace {
 
+// Clamped before it is rounded: lround of a value beyond `long` is undefined.
 std::int16_t clamp_hu(double value) {
-  return static_cast<std::int16_t>(std::clamp(std::lround(value), -32768L, 32767L));
+  if (!(value > -32768.0)) return -32768;  // NaN too: a header refuses what could give it
+  if (!(value < 32767.0)) return 32767;
+  return static_cast<std::int16_t>(std::lround(value));
 }
 
 // The common case, stored values that fill their bytes with an integral
@@ -31,6 +34,7 @@ void add_offset(const char* data, std::size_t count, int offset, std::int16_t* h
 }
 
 // Stored values (BitsStored bits ending at HighBit) of one pixel format -> HU.
+// The caller has checked 1 <= BitsStored <= HighBit + 1 <= 8 * sizeof(Stored).
 template <typename Stored>
 void rescale(const char* data, std::size_t count, const gdcm::PixelFormat& format, const DicomSlice& slice,
              std::int16_t* hu) {
@@ -41,7 +45,7 @@ void rescale(const char* data, std::size_t count, const gdcm::PixelFormat& forma
   const std::uint32_t mask = stored_bits >= 32 ? 0xffffffffu : (1u << stored_bits) - 1u;
   const double slope = slice.rescale_slope, intercept = slice.rescale_intercept;
   const bool integral = slope == 1.0 && intercept == std::floor(intercept) && std::abs(intercept) < 65536;
-  const long offset = static_cast<long>(intercept);
+  const long offset = integral ? static_cast<long>(intercept) : 0L;  // cast only what fits
   if (full_width && integral) {
     if (is_signed) {
       add_offset<Stored, std::make_signed_t<Stored>>(data, count, static_cast<int>(offset), hu);
@@ -91,6 +95,17 @@ void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<
   if (format.GetSamplesPerPixel() != 1 || (bytes != 1 && bytes != 2) || image.GetBufferLength() != count * bytes) {
     throw ParseError(name, 0, "decoded pixel format " + std::string(format.GetScalarTypeAsString()) +
                                   " is not single-sample 8 or 16 bits");
+  }
+  // The same bounds as read_dicom_header's: a shift or a mask out of them wraps.
+  const unsigned stored_bits = format.GetBitsStored(), high_bit = format.GetHighBit();
+  if (stored_bits < 1 || stored_bits > 8u * bytes || high_bit + 1u < stored_bits || high_bit >= 8u * bytes) {
+    throw ParseError(name, 0, "BitsStored " + std::to_string(stored_bits) + " and HighBit " + std::to_string(high_bit) +
+                                  " do not fit " + std::to_string(8u * bytes) + "-bit pixels");
+  }
+  if (!std::isfinite(slice.rescale_slope) || slice.rescale_slope == 0 || !std::isfinite(slice.rescale_intercept) ||
+      std::abs(slice.rescale_slope) > dicom_max_rescale || std::abs(slice.rescale_intercept) > dicom_max_rescale) {
+    throw ParseError(name, 0, "rescale slope " + std::to_string(slice.rescale_slope) + ", intercept " +
+                                  std::to_string(slice.rescale_intercept) + " out of range");
   }
   // 16-bit data are decoded straight into `hu` and rescaled in place; 8-bit
   // data go through `buffer`.

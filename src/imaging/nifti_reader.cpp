@@ -1,8 +1,13 @@
 // NIfTI-1 reader (nifti1.h: sform, else qform as in nifti1_io.c
 // quatern_to_mat44, else pixdim).
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
 #include <bit>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "vakhum/io/gzip.h"
 #include "vakhum/imaging/nifti.h"
@@ -16,8 +21,11 @@ Volume read_nifti(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::string bytes = read_file(path);
   if (is_gzip(bytes)) {
-    // The header tells the size; inflate the header first to bound the rest.
-    bytes = gzip_decompress(bytes, std::max<std::size_t>(bytes.size() * 1100, 1 << 20), name);
+    // deflate gives at most 1032 bytes a byte; never more than the largest
+    // volume read, its header and a few extensions.
+    const std::size_t limit = std::min<std::uint64_t>(std::max<std::uint64_t>(std::uint64_t{bytes.size()} * 1100, 1 << 20),
+                                                      nifti_max_bytes + (1 << 20));
+    bytes = gzip_decompress(bytes, limit, name);
   }
   if (bytes.size() < 348) throw ParseError(name, 0, "byte 0: " + std::to_string(bytes.size()) + " bytes, too short for a NIfTI-1 header (348)");
   const auto* h = reinterpret_cast<const unsigned char*>(bytes.data());
@@ -38,10 +46,24 @@ Volume read_nifti(const std::filesystem::path& path) {
   if (i16(70) != 4 || i16(72) != 16) {
     throw ParseError(name, 0, "byte 70: datatype " + std::to_string(i16(70)) + " is not supported: expected 4 (int16)");
   }
+  // vox_offset (byte 108), a float: checked as one before any cast. The
+  // voxels follow the 348-byte header and its 4-byte extension flag, so an
+  // offset below 352 (0 from old writers) means 352, as nifti1_io.c reads it;
+  // a fractional one is floored, as its (int) cast does.
   const double offset = f32(108);
-  const std::size_t data_offset = static_cast<std::size_t>(std::max(offset, 352.0));
+  if (!std::isfinite(offset) || offset < 0 || offset > static_cast<double>(bytes.size())) {
+    std::array<char, 32> text{};  // the float as written: 1e+30, not its double's digits
+    const auto written = std::to_chars(text.data(), text.data() + text.size(), static_cast<float>(offset));
+    throw ParseError(name, 0, "byte 108: vox_offset " + std::string(text.data(), written.ptr) + " is not an offset into the " +
+                                  std::to_string(bytes.size()) + "-byte file");
+  }
+  const auto data_offset = static_cast<std::size_t>(std::max(std::floor(offset), 352.0));
   const std::size_t count = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz);
-  if (!(offset >= 0) || data_offset > bytes.size() || bytes.size() - data_offset < count * 2) {
+  if (count * 2 > nifti_max_bytes) {
+    throw ParseError(name, 0, "byte 42: " + std::to_string(nx) + " x " + std::to_string(ny) + " x " + std::to_string(nz) +
+                                  " voxels: more than the " + std::to_string(nifti_max_bytes >> 30) + " GiB of the largest volume read");
+  }
+  if (data_offset > bytes.size() || bytes.size() - data_offset < count * 2) {
     throw ParseError(name, 0, "byte " + std::to_string(data_offset) + ": data cut short: " + std::to_string(count * 2) +
                                   " bytes expected, " + std::to_string(bytes.size() > data_offset ? bytes.size() - data_offset : 0) +
                                   " present");

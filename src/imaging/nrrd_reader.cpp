@@ -140,9 +140,12 @@ Volume read_nrrd(const std::filesystem::path& path) {
   }
   volume.column_spacing = spacing[0];
   volume.row_spacing = spacing[1];
-  for (std::size_t k = 0; k < volume.slices; ++k) volume.slice_offsets.push_back(static_cast<double>(k) * spacing[2]);
 
-  // 3. Data, never trusted beyond the file: sizes must fit what is there.
+  // 3. Sizes, never trusted beyond the file: checked against the data that
+  // are there (raw: 2 bytes a voxel; gzip: deflate gives at most 1032 bytes
+  // a byte) and against nrrd_max_bytes, before anything is allocated. The
+  // product is taken in double (exact to 2^53, no overflow) until it is known
+  // to fit.
   const std::string_view stored = std::string_view(bytes).substr(data_start);
   const double voxels = static_cast<double>(size[0]) * static_cast<double>(size[1]) * static_cast<double>(size[2]);
   const double limit = static_cast<double>(stored.size()) * (encoding == "raw" ? 0.5 : 1100.0) + 1e6;
@@ -150,7 +153,17 @@ Volume read_nrrd(const std::filesystem::path& path) {
     throw ParseError(name, sizes.line, "sizes " + sizes.value + " need more data than the file's " +
                                            std::to_string(stored.size()) + " bytes after the header");
   }
-  const std::size_t expected = size[0] * size[1] * size[2] * 2;
+  if (2 * voxels > static_cast<double>(nrrd_max_bytes)) {
+    throw ParseError(name, sizes.line, "sizes " + sizes.value + ": more than the " + std::to_string(nrrd_max_bytes >> 30) +
+                                           " GiB of the largest volume read");
+  }
+  const std::size_t expected = size[0] * size[1] * size[2] * 2;  // at most nrrd_max_bytes: no overflow
+  if (encoding == "raw" && stored.size() < expected) {
+    throw ParseError(name, 0, "byte " + std::to_string(data_start) + ": data cut short: " + std::to_string(expected) +
+                                  " bytes expected, " + std::to_string(stored.size()) + " present");
+  }
+  volume.slice_offsets.reserve(volume.slices);
+  for (std::size_t k = 0; k < volume.slices; ++k) volume.slice_offsets.push_back(static_cast<double>(k) * spacing[2]);
   std::string inflated;
   std::string_view data = stored;
   if (encoding != "raw") {

@@ -1,5 +1,6 @@
 // PNG (ISO/IEC 15948) through libpng, into memory, then written atomically.
 #include "vakhum/imaging/png_writer.h"
+#include "vakhum/io/parse_error.h"
 
 #include <png.h>
 
@@ -51,8 +52,8 @@ bool encode(std::string& out, const unsigned char* pixels, std::size_t width, st
 void write(const std::filesystem::path& path, const unsigned char* pixels, std::size_t width, std::size_t height,
            int colour_type, int bit_depth, std::size_t bytes_per_pixel, const char* comment = nullptr) {
   if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff) {
-    throw std::invalid_argument(path.string() + ": cannot write a " + std::to_string(width) + " x " +
-                                std::to_string(height) + " PNG");
+    throw InputError(path.string() + ": cannot write a " + std::to_string(width) + " x " + std::to_string(height) +
+                     " PNG");
   }
   std::string out;
   if (!encode(out, pixels, width, height, colour_type, bit_depth, width * bytes_per_pixel, comment)) {

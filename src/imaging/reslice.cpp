@@ -18,7 +18,7 @@ PlaneKind parse_plane_kind(const std::string& name) {
   if (name == "axial") return PlaneKind::axial;
   if (name == "frontal" || name == "coronal") return PlaneKind::frontal;
   if (name == "sagittal") return PlaneKind::sagittal;
-  throw std::invalid_argument("plane '" + name + "': expected axial, frontal, coronal or sagittal");
+  throw InputError("plane '" + name + "': expected axial, frontal, coronal or sagittal");
 }
 
 static int axis_of(PlaneKind kind) { return kind == PlaneKind::axial ? 2 : kind == PlaneKind::frontal ? 1 : 0; }
@@ -49,7 +49,7 @@ double centre_coordinate(const Volume& volume, PlaneKind kind) {
 }
 
 SlicePlane oblique_plane(const Volume& volume, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
-  if (!(normal.norm() > 1e-12) || !normal.allFinite()) throw std::invalid_argument("plane normal is zero");
+  if (!(normal.norm() > 1e-12) || !normal.allFinite()) throw InputError("plane normal is zero");
   const Eigen::Vector3d n = normal.normalized();
   const Eigen::Vector3d z = volume.direction.col(2);
   const Eigen::Vector3d up = std::abs(n.dot(z)) > 0.9 ? Eigen::Vector3d(volume.direction.col(1)) : Eigen::Vector3d(-z);
@@ -63,14 +63,14 @@ SlicePlane oblique_plane(const Volume& volume, const Eigen::Vector3d& point, con
 SlicePlane plane_through(const Volume& volume, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c) {
   const Eigen::Vector3d n = (b - a).cross(c - a);
-  if (!(n.norm() > 1e-9 * std::max(1.0, (b - a).squaredNorm()))) throw std::invalid_argument("the three points are collinear");
+  if (!(n.norm() > 1e-9 * std::max(1.0, (b - a).squaredNorm()))) throw InputError("the three points are collinear");
   return oblique_plane(volume, a, n);
 }
 
 SliceImage reslice(const Volume& volume, const SlicePlane& plane, const ResliceOptions& options) {
   const double pixel = options.pixel == 0 ? std::min(volume.column_spacing, volume.row_spacing) : options.pixel;
-  if (!(pixel > 0) || !std::isfinite(pixel)) throw std::invalid_argument("pixel size must be positive");
-  if (!(options.slab >= 0) || !std::isfinite(options.slab)) throw std::invalid_argument("slab thickness must be >= 0");
+  if (!(pixel > 0) || !std::isfinite(pixel)) throw InputError("pixel size must be positive");
+  if (!(options.slab >= 0) || !std::isfinite(options.slab)) throw InputError("slab thickness must be >= 0");
   const Eigen::Vector3d n = plane.normal();
 
   // 1. The rectangle of the plane that holds the volume's projection.

@@ -1,4 +1,5 @@
 #include "vakhum/imaging/volume.h"
+#include "vakhum/io/parse_error.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -21,7 +22,7 @@ double uniform_slice_spacing(const Volume& volume, double tolerance) {
 }
 
 void check_volume(const Volume& volume, const std::string& context) {
-  const auto fail = [&](const std::string& what) { throw std::invalid_argument(context + ": " + what); };
+  const auto fail = [&](const std::string& what) { throw ParseError(context, 0, what); };
   if (volume.columns == 0 || volume.rows == 0 || volume.slices == 0) fail("empty volume");
   if (volume.slice_offsets.size() != volume.slices) fail("one slice offset per slice expected");
   if (volume.voxels.size() != volume.columns * volume.rows * volume.slices) fail("voxel count does not match the sizes");

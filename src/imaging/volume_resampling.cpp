@@ -10,7 +10,7 @@
 namespace vakhum {
 
 Volume resample_volume(const Volume& volume, const Eigen::Vector3d& spacing) {
-  if (!(spacing.minCoeff() > 0) || !spacing.allFinite()) throw std::invalid_argument("spacing must be positive");
+  if (!(spacing.minCoeff() > 0) || !spacing.allFinite()) throw InputError("spacing must be positive");
   const Eigen::Vector3d extent(static_cast<double>(volume.columns - 1) * volume.column_spacing,
                                static_cast<double>(volume.rows - 1) * volume.row_spacing, volume.slice_offsets.back());
   const auto count = [](double length, double step) { return std::floor(length / step + 1e-6) + 1; };

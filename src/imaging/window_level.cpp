@@ -1,4 +1,5 @@
 #include "vakhum/imaging/window_level.h"
+#include "vakhum/io/parse_error.h"
 
 #include <algorithm>
 #include <array>
@@ -33,9 +34,9 @@ Window parse_window(const std::string& text) {
   Window window;
   if (comma == std::string::npos || !parse_number(trim(std::string_view(text).substr(0, comma)), window.centre) ||
       !parse_number(trim(std::string_view(text).substr(comma + 1)), window.width)) {
-    throw std::invalid_argument("window '" + text + "': expected " + window_preset_names() + " or CENTRE,WIDTH in HU");
+    throw InputError("window '" + text + "': expected " + window_preset_names() + " or CENTRE,WIDTH in HU");
   }
-  if (!(window.width > 0)) throw std::invalid_argument("window '" + text + "': the width must be positive");
+  if (!(window.width > 0)) throw InputError("window '" + text + "': the width must be positive");
   return window;
 }
 

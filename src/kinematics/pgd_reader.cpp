@@ -1,11 +1,14 @@
 // PGD reader: the grammar of docs/pgd-format.md.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <thread>
 #include <optional>
 
+#include "vakhum/io/gzip.h"
 #include "vakhum/io/mapped_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
@@ -41,10 +44,23 @@ class PgdParser {
     Trial trial;
     std::string_view line;
     bool have_line = next_content_line(line);
+    // Is this a PGD file at all? Checked on the preamble and the first
+    // record only, so that the DOF rows keep their fast path.
+    if (!have_line) {
+      fail(1, std::string("not a PGD file: expected a '!' record, found ") +
+                  (text_.empty() ? "an empty file" : "only blank lines"));
+    }
+    const std::size_t first_line = scanner_.line_number();
+    const std::string first_text(line.substr(0, 40));
     while (have_line && line.front() != '!') {
+      check_text(line);
       trial.preamble.emplace_back(line);
       have_line = next_content_line(line);
     }
+    if (!have_line) {
+      fail(first_line, "not a PGD file: expected a '!' record (!CAL, !URP, !DOF ...), found '" + first_text + "'");
+    }
+    check_first_record(line);
     while (have_line) {
       have_line = parse_record(line, trial);
     }
@@ -52,6 +68,35 @@ class PgdParser {
   }
 
  private:
+  // A line before the first record is text: a binary file renamed .pgd
+  // stops here, not after pages of "preamble".
+  void check_text(std::string_view line) const {
+    for (const char c : line) {
+      const auto byte = static_cast<unsigned char>(c);
+      if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", byte);
+        fail(scanner_.line_number(), std::string("not a PGD file: binary data (byte ") + hex +
+                                         ") where text or a '!' record was expected");
+      }
+    }
+  }
+
+  // The first record's tag is letters and digits (CALRIT, URPRTH, DOFRTH).
+  void check_first_record(std::string_view line) const {
+    const std::string_view after_bang = line.substr(1);
+    const std::size_t end = std::min(after_bang.find_first_of(" \t;"), after_bang.size());
+    const std::string_view tag = after_bang.substr(0, end);
+    const bool plain = !tag.empty() && std::all_of(tag.begin(), tag.end(), [](char c) {
+      return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    });
+    if (!plain) {
+      check_text(line);
+      fail(scanner_.line_number(), "not a PGD file: expected a record tag of letters and digits after '!' "
+                                   "(!CALRIT, !URPRTH, !DOFRTH), found '!" + std::string(tag.substr(0, 40)) + "'");
+    }
+  }
+
   // Next non-blank line, trailing blanks removed.
   bool next_content_line(std::string_view& line) {
     while (scanner_.next(line)) {
@@ -321,6 +366,10 @@ class PgdParser {
 }  // namespace
 
 Trial parse_pgd(std::string_view text, const std::string& source_name) {
+  if (is_gzip(text)) {  // trial.pgd.gz, or a gzipped file under the plain name
+    const std::string inflated = gzip_decompress(text, max_gzip_pgd_bytes, source_name);
+    return PgdParser(inflated, source_name).parse();
+  }
   return PgdParser(text, source_name).parse();
 }
 

@@ -1,4 +1,5 @@
 #include "vakhum/kinematics/segment_codes.h"
+#include "vakhum/io/parse_error.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -56,8 +57,7 @@ LandmarkAssignment parse_landmark_assignment(std::string_view text) {
     if (item.empty()) continue;
     const std::size_t equals = item.find('=');
     if (equals == std::string_view::npos || equals == 0 || equals + 1 == item.size()) {
-      throw std::invalid_argument("landmark assignment '" + std::string(item) +
-                                  "': expected LANDMARK=SEGMENT, e.g. RAC=RTH");
+      throw InputError("landmark assignment '" + std::string(item) + "': expected LANDMARK=SEGMENT, e.g. RAC=RTH");
     }
     result[std::string(trim(item.substr(0, equals)))] = std::string(trim(item.substr(equals + 1)));
   }

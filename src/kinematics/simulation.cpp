@@ -135,11 +135,12 @@ SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLan
                                                   const std::filesystem::path& path,
                                                   const ProgressCallback& progress) {
   SimulationSummary summary;
+  summary.without_motion = segments_without_motion(trial, overrides);
   std::vector<MovingSegment> moving;
   std::vector<LandmarkSet> reference;  // Eq. 1, per moving segment
   for (const auto& segment : trial_segments(trial)) {
     const DofRecord* dof = find_dof(trial, segment);
-    if (dof == nullptr) continue;
+    if (dof == nullptr || find_urp(trial, segment) == nullptr) continue;  // listed in without_motion
     LandmarkSet set = reference_posture(trial, segment, option, overrides);
     if (set.names.empty()) continue;
     summary.segments.push_back(segment);

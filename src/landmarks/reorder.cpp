@@ -6,6 +6,7 @@
 
 #include "vakhum/io/parse_error.h"
 #include "vakhum/landmarks/anatomical_frame.h"
+#include "vakhum/landmarks/table_frame.h"
 
 namespace vakhum {
 namespace {
@@ -60,6 +61,10 @@ LandmarkTable reorder_to_manual_layout(const LandmarkTable& anatomical, const La
     throw InputError(std::string(anatomical.has_status ? "the anatomical table" : "the global table") +
                      " has an S column: reordering expects the 9-body virtual-palpation layout of Tables 6 and 7");
   }
+  // A Table 6 given as the anatomical table, or a Table 7 as the global one,
+  // would give a wrong Table 8 without any other error.
+  require_landmark_frame(anatomical, LandmarkFrame::anatomical, "the anatomical table");
+  if (global != nullptr) require_landmark_frame(*global, LandmarkFrame::global, "the global table");
   std::vector<AnatomicalFrame> global_frames;
   if (global != nullptr) global_frames = anatomical_frames(*global, Protocol::virtual_palpation);
 

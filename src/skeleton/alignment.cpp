@@ -26,6 +26,7 @@ std::string_view without_comment(std::string_view line) { return trim(line.subst
 
 Alignment parse_alignment(std::string_view text, const std::string& name) {
   Alignment alignment;
+  alignment.source = name;
   LineScanner scanner(text);
   std::string_view line;
   std::size_t rows = 0;
@@ -130,6 +131,7 @@ Alignment inverse_alignment(const Alignment& alignment) {
   inverse.to_frame = alignment.from_frame;
   inverse.matrix = lu.inverse();
   inverse.matrix.row(3) << 0, 0, 0, 1;
+  inverse.source = alignment.source;
   return inverse;
 }
 

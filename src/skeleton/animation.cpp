@@ -3,6 +3,7 @@
 #include "vakhum/skeleton/animation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "vakhum/geometry/rotation_vector.h"
@@ -187,6 +188,26 @@ Eigen::AlignedBox3d animation_bounds(const Animation& animation) {
     }
   }
   return bounds;
+}
+
+SideView side_view(const Animation& animation) {
+  const Eigen::AlignedBox3d box = animation_bounds(animation);
+  const Eigen::Vector3d centre = box.center();
+  const Eigen::Vector3d size = box.sizes();
+  constexpr double field_of_view = 0.7853981633974483;  // pi/4, the VRML and X3D default
+  // The box's near face (z = its largest) fills the field of view, less the margin.
+  const double distance = 0.5 * std::max(size.x(), size.y()) / std::tan(0.5 * field_of_view) * 1.15 + 0.5 * size.z();
+  return {{centre.x(), centre.y(), centre.z() + distance}, field_of_view};
+}
+
+std::array<Eigen::Vector3d, 4> ground_corners(const Animation& animation) {
+  const Eigen::AlignedBox3d box = animation_bounds(animation);
+  constexpr double margin = 250.0;
+  const double y = box.min().y() - 1.0;
+  const double x0 = box.min().x() - margin, x1 = box.max().x() + margin;
+  const double z0 = box.min().z() - margin, z1 = box.max().z() + margin;
+  // Counter-clockwise seen from +y: x to z is clockwise from above, so z first.
+  return {Eigen::Vector3d(x0, y, z0), Eigen::Vector3d(x0, y, z1), Eigen::Vector3d(x1, y, z1), Eigen::Vector3d(x1, y, z0)};
 }
 
 RigidTransform joint_local_motion(const Animation& animation, std::size_t joint, std::size_t frame) {

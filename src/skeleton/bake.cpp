@@ -305,8 +305,8 @@ void bake_vtk(const std::vector<PosedBone>& bones, const BakePlan& plan, const s
   const std::filesystem::path collection_name = folder.filename().string() + ".pvd";
   std::error_code error;
   if (std::filesystem::exists(folder, error) && !std::filesystem::exists(folder / collection_name, error)) {
-    throw std::runtime_error(folder.string() + ": exists and is not an earlier VTK bake (no " +
-                             collection_name.string() + " in it); refusing to replace it");
+    throw OutputPathError(folder.string() + ": exists and is not an earlier VTK bake (no " +
+                          collection_name.string() + " in it); refusing to replace it");
   }
   std::random_device random;
   TemporaryFolder temporary{folder.string() + "." + std::to_string(random()) + ".tmp"};

@@ -190,14 +190,14 @@ BoneIdentity recognise_bone(const std::filesystem::path& file) {
 std::string table3_segment_of(const BoneIdentity& bone) {
   const std::string_view part = part_of(bone);
   if (part == "pelvis") return "pelvis";
-  if (bone.side == BodySide::none) throw std::invalid_argument("the " + bone.bone + " needs a side");
+  if (bone.side == BodySide::none) throw InputError("the " + bone.bone + " needs a side");
   return std::string(bone.side == BodySide::right ? "right_" : "left_") + std::string(part);
 }
 
 std::string pgd_segment_of(std::string_view table3_segment) {
   const std::string key = table3_segment_key(table3_segment);
   if (key == "pelvis") return "IPE";
-  if (key.empty()) throw std::invalid_argument("'" + std::string(table3_segment) + "' is not a Table 3 segment");
+  if (key.empty()) throw InputError("'" + std::string(table3_segment) + "' is not a Table 3 segment");
   const char side = key.front() == 'r' ? 'R' : 'L';
   const std::string part = key.substr(key.find('_') + 1);
   if (part == "thigh" || part == "patella") return std::string{side} + "TH";  // posed_bone.h
@@ -216,7 +216,7 @@ BoneAssignment parse_bone_assignment(const std::vector<std::string>& entries) {
       if (entry.empty()) continue;
       const std::size_t equals = entry.rfind('=');
       if (equals == std::string::npos || equals == 0 || equals + 1 == entry.size()) {
-        throw std::invalid_argument("--assign '" + entry + "': expected FILE=SEGMENT, e.g. bone07.stl=right_shank");
+        throw InputError("--assign '" + entry + "': expected FILE=SEGMENT, e.g. bone07.stl=right_shank");
       }
       const std::string segment = table3_segment_key(entry.substr(equals + 1));
       if (segment.empty()) {
@@ -225,8 +225,8 @@ BoneAssignment parse_bone_assignment(const std::vector<std::string>& entries) {
           list += ' ';
           list += s;
         }
-        throw std::invalid_argument("--assign '" + entry + "': '" + entry.substr(equals + 1) +
-                                    "' is not a Table 3 segment; expected one of" + list);
+        throw InputError("--assign '" + entry + "': '" + entry.substr(equals + 1) +
+                         "' is not a Table 3 segment; expected one of" + list);
       }
       result[entry.substr(0, equals)] = segment;
     }

@@ -44,15 +44,19 @@ std::vector<BonePlan> plan_bone_registration(const RegistrationTable& table, std
 
 std::vector<PosedBone> register_bones(const RegistrationTable& table, std::string_view subject,
                                       const std::vector<std::filesystem::path>& meshes,
-                                      const BoneAssignment& overrides) {
+                                      const BoneAssignment& overrides,
+                                      const std::function<void(std::size_t, std::size_t)>& progress) {
   std::vector<PosedBone> bones;
-  for (const BonePlan& plan : plan_bone_registration(table, subject, meshes, overrides)) {
+  const std::vector<BonePlan> plans = plan_bone_registration(table, subject, meshes, overrides);
+  if (progress) progress(0, plans.size());
+  for (const BonePlan& plan : plans) {
     PosedBone bone;
     bone.name = plan.name;
     bone.segment = plan.pgd_segment;
     bone.mesh = read_mesh(plan.file);
     for (Eigen::Vector3d& p : bone.mesh.vertices) p = plan.ct_to_kinematics(p);  // Eq. 9
     bones.push_back(std::move(bone));
+    if (progress) progress(bones.size(), plans.size());
   }
   return bones;
 }

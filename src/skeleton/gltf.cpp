@@ -2,6 +2,7 @@
 // accessors, §3.7 nodes and hierarchy, §3.11 animations, §4.4 GLB).
 #include "vakhum/skeleton/gltf.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -42,7 +43,8 @@ std::string json_float(float value) { return format_shortest(static_cast<double>
 
 class Builder {
  public:
-  Builder(const Animation& animation, AnimationStyle style) : a_(animation), style_(style) {}
+  Builder(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
+      : a_(animation), style_(style), scene_(scene) {}
 
   std::string glb() {
     const std::string json = document();
@@ -135,6 +137,27 @@ class Builder {
     return "{\"name\":" + json_string(joint.segment_name) + ",\"primitives\":[" + primitives + "]}";
   }
 
+  // The ground plane (ground_corners): one quad, its material double-sided.
+  std::string ground_mesh() {
+    std::vector<float> positions;
+    for (const Eigen::Vector3d& corner : ground_corners(a_)) {
+      for (int k = 0; k < 3; ++k) positions.push_back(static_cast<float>(corner[k] * metres_per_mm));
+    }
+    const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 2, 3};
+    const std::size_t position = add_floats(positions, "VEC3", 3, true, array_buffer);
+    const std::size_t index = add_accessor(add_view(indices, element_array_buffer), unsigned_int_type, indices.size(), "SCALAR");
+    const Eigen::Vector3d colour = scene_text::ground_colour();
+    // Emissive too: a side view sees the ground at a grazing angle to the light.
+    materials_.push_back("{\"name\":\"ground\",\"doubleSided\":true,\"emissiveFactor\":[" +
+                         format_rounded(0.6 * colour.x(), 3) + "," + format_rounded(0.6 * colour.y(), 3) + "," +
+                         format_rounded(0.6 * colour.z(), 3) + "],\"pbrMetallicRoughness\":{\"baseColorFactor\":[" +
+                         format_rounded(colour.x(), 3) + "," + format_rounded(colour.y(), 3) + "," +
+                         format_rounded(colour.z(), 3) + ",1],\"metallicFactor\":0,\"roughnessFactor\":1}}");
+    return "{\"name\":\"ground\",\"primitives\":[{\"attributes\":{\"POSITION\":" + std::to_string(position) +
+           "},\"indices\":" + std::to_string(index) + ",\"material\":" + std::to_string(materials_.size() - 1) +
+           ",\"mode\":4}]}";
+  }
+
   std::size_t material_of(const AnimationJoint& joint) {
     const Eigen::Vector3d colour = scene_text::shape_colour(joint, style_ == AnimationStyle::bones);
     std::string material = "{\"name\":\"" + std::string(style_ == AnimationStyle::bones ? "bone" : "segment") +
@@ -208,6 +231,25 @@ class Builder {
       }
     }
 
+    // The scene's other roots: the ground (SceneOptions::ground) and the
+    // camera of side_view (glTF cameras look along their node's -z, y up).
+    std::string roots = "0";
+    if (scene_.ground) {
+      meshes.push_back(ground_mesh());
+      nodes.push_back("{\"name\":\"ground\",\"mesh\":" + std::to_string(meshes.size() - 1) + "}");
+      roots += "," + std::to_string(nodes.size() - 1);
+    }
+    const SideView view = side_view(a_);
+    const Eigen::Vector3d eye = view.position * metres_per_mm;
+    const Eigen::AlignedBox3d box = animation_bounds(a_);
+    const double reach = (eye - box.center() * metres_per_mm).norm() + box.sizes().norm() * metres_per_mm;  // m
+    nodes.push_back("{\"name\":\"right_side_view\",\"camera\":0,\"translation\":[" + json_float(static_cast<float>(eye.x())) +
+                    "," + json_float(static_cast<float>(eye.y())) + "," + json_float(static_cast<float>(eye.z())) + "]}");
+    roots += "," + std::to_string(nodes.size() - 1);
+    const std::string camera = "{\"name\":\"right side, the whole motion\",\"type\":\"perspective\",\"perspective\":{\"yfov\":" +
+                               json_float(static_cast<float>(view.field_of_view)) + ",\"znear\":0.01,\"zfar\":" +
+                               json_float(static_cast<float>(std::max(10.0, 4.0 * reach))) + "}}";
+
     const auto list = [](const std::vector<std::string>& items) {
       std::string text = "[";
       for (std::size_t i = 0; i < items.size(); ++i) {
@@ -217,8 +259,8 @@ class Builder {
       return text + "]";
     };
     std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"vakhum animate\"},";
-    json += "\"scene\":0,\"scenes\":[{\"name\":" + json_string(a_.name) + ",\"nodes\":[0]}],";
-    json += "\"nodes\":" + list(nodes) + ",";
+    json += "\"scene\":0,\"scenes\":[{\"name\":" + json_string(a_.name) + ",\"nodes\":[" + roots + "]}],";
+    json += "\"nodes\":" + list(nodes) + ",\"cameras\":[" + camera + "],";
     if (!meshes.empty()) json += "\"meshes\":" + list(meshes) + ",\"materials\":" + list(materials_) + ",";
     if (!channels.empty()) {
       json += "\"animations\":[{\"name\":" + json_string(a_.name) + ",\"samplers\":[" + samplers +
@@ -231,6 +273,7 @@ class Builder {
 
   const Animation& a_;
   AnimationStyle style_;
+  SceneOptions scene_;
   std::string bin_;
   std::vector<std::string> views_;
   std::vector<std::string> accessors_;
@@ -239,11 +282,14 @@ class Builder {
 
 }  // namespace
 
-std::string gltf_binary(const Animation& animation, AnimationStyle style) { return Builder(animation, style).glb(); }
+std::string gltf_binary(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
+  return Builder(animation, style, scene).glb();
+}
 
-void write_gltf_binary(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
+void write_gltf_binary(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+                       const SceneOptions& scene) {
   check_animation_meshes(animation, path);
-  write_file_atomically(path, gltf_binary(animation, style));
+  write_file_atomically(path, gltf_binary(animation, style, scene));
 }
 
 }  // namespace vakhum

@@ -167,7 +167,8 @@ void append_shape(std::string& out, const AnimationShape& shape, const Eigen::Ve
 
 class Writer {
  public:
-  Writer(const Animation& animation, AnimationStyle style) : a_(animation), bones_(style == AnimationStyle::bones) {}
+  Writer(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
+      : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
 
   std::string text() {
     out_ += "#VRML V2.0 utf8\n";
@@ -176,9 +177,13 @@ class Writer {
     out_ += hanim_protos;
     out_ += "\nWorldInfo { title " + vrml_string(a_.name) + " info [ \"vakhum animate: PGD kinematics (guide chapter VI)\" ] }\n";
     out_ += "NavigationInfo { type [ \"EXAMINE\" \"ANY\" ] headlight TRUE }\n";
-    out_ += "Viewpoint { description \"right side\" position ";
+    // Bound first: the whole motion seen from the right side (side_view).
+    out_ += "Viewpoint { description \"right side, the whole motion\" position ";
     append_numbers(out_, scene_text::side_viewpoint(a_));
+    out_ += " orientation 0 0 1 0 fieldOfView ";
+    append_number(out_, side_view(a_).field_of_view);
     out_ += " }\n\n";
+    if (scene_.ground) append_ground();
     out_ += "DEF hanim_humanoid Humanoid {\n  name " + vrml_string(a_.name) + "\n  version \"1.1\"\n";
     out_ += "  info [ \"humanoidVersion=1.1\" \"authorName=vakhum\" ]\n  humanoidBody [\n";
     for (std::size_t j = 0; j < a_.joints.size(); ++j) {
@@ -304,8 +309,24 @@ class Writer {
     out_ += routes;
   }
 
+  // ground_corners, drawn from both sides.
+  void append_ground() {
+    out_ += "DEF vakhum_ground Shape {\n  appearance Appearance { material Material { diffuseColor ";
+    append_numbers(out_, scene_text::ground_colour(), 3);
+    out_ += " emissiveColor ";  // lit by itself: a side view sees it at a grazing angle
+    append_numbers(out_, Eigen::Vector3d(0.6 * scene_text::ground_colour()), 3);
+    out_ += " } }\n  geometry IndexedFaceSet {\n    solid FALSE\n    coord Coordinate { point [ ";
+    const auto corners = ground_corners(a_);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      if (i > 0) out_ += ", ";
+      append_numbers(out_, Eigen::Vector3d(corners[i] * metres_per_mm));
+    }
+    out_ += " ] }\n    coordIndex [ 0 1 2 3 -1 ]\n  }\n}\n\n";
+  }
+
   const Animation& a_;
   bool bones_;
+  SceneOptions scene_;
   std::string out_;
   std::vector<std::string> joint_defs_;
   std::vector<std::string> segment_defs_;
@@ -314,11 +335,14 @@ class Writer {
 
 }  // namespace
 
-std::string hanim_vrml_text(const Animation& animation, AnimationStyle style) { return Writer(animation, style).text(); }
+std::string hanim_vrml_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
+  return Writer(animation, style, scene).text();
+}
 
-void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
+void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+                      const SceneOptions& scene) {
   check_animation_meshes(animation, path);
-  write_file_atomically(path, hanim_vrml_text(animation, style));
+  write_file_atomically(path, hanim_vrml_text(animation, style, scene));
 }
 
 }  // namespace vakhum

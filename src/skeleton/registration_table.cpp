@@ -269,4 +269,21 @@ std::vector<std::string> table_subjects(const RegistrationTable& table) {
   return subjects;
 }
 
+std::string choose_subject(const RegistrationTable& table, std::string_view requested, const std::string& file) {
+  const std::vector<std::string> subjects = table_subjects(table);
+  if (subjects.empty()) throw InputError(file + ": the registration table holds no subject");
+  std::string list;
+  for (const std::string& s : subjects) list += " " + s;
+  if (requested.empty()) {
+    if (subjects.size() == 1) return subjects.front();
+    throw InputError(file + " holds several subjects (" + list.substr(1) + "): choose one with --subject");
+  }
+  const std::string key = subject_key(requested);
+  if (std::find(subjects.begin(), subjects.end(), key) == subjects.end()) {
+    const std::string spelled = key == requested ? std::string() : " (given as " + std::string(requested) + ")";
+    throw InputError(file + ": no subject " + key + spelled + " in the registration table; its subjects:" + list);
+  }
+  return key;
+}
+
 }  // namespace vakhum

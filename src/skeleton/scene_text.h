@@ -41,16 +41,14 @@ void append_numbers(std::string& out, const Vector& values, int max_decimals = d
   }
 }
 
-/// A side view from the right (+z, the default VRML/X3D view direction
-/// -z, y up) that frames the whole motion: position in metres.
+/// side_view (animation.h): from the right (+z, the default VRML/X3D view
+/// direction -z, y up), framing the whole motion; position in metres.
 inline Eigen::Vector3d side_viewpoint(const Animation& animation) {
-  const Eigen::AlignedBox3d box = animation_bounds(animation);
-  const Eigen::Vector3d centre = box.center() * metres_per_mm;
-  const Eigen::Vector3d size = box.sizes() * metres_per_mm;
-  const double half_field = 0.3927;  // half of the default fieldOfView, 0.7854 rad
-  const double distance = 0.5 * std::max(size.x(), size.y()) / std::tan(half_field) * 1.15 + 0.5 * size.z();
-  return {centre.x(), centre.y(), centre.z() + distance};
+  return side_view(animation).position * metres_per_mm;
 }
+
+/// The ground's grey.
+inline Eigen::Vector3d ground_colour() { return {0.55, 0.57, 0.52}; }
 
 /// Diffuse colour of a joint's shapes: right side warm, left side cool,
 /// pelvis and bones bone-white.

@@ -4,6 +4,8 @@
 #include "vakhum/skeleton/skeleton_vrml.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "vakhum/geometry/rotation_vector.h"
@@ -45,6 +47,34 @@ std::string relative_url(const std::filesystem::path& file, const std::filesyste
   return url;
 }
 
+// The NavigationInfo and Viewpoint that frame the whole skeleton from the
+// subject's right side, in the upper CT frame (mm): the CT's long axis is z;
+// "up" is the side of z where the upper dataset lies (DICOM's +z, superior,
+// with one dataset only); the front is -y (y posterior, the patient supine,
+// DICOM); the subject's right is front x up. The camera looks from the right
+// with the front to the right of the picture, as in the animations.
+std::string side_viewpoint_text(const Eigen::AlignedBox3d& up_box, const Eigen::AlignedBox3d& low_box) {
+  Eigen::AlignedBox3d box = up_box;
+  box.extend(low_box);
+  const double up_sign = !up_box.isEmpty() && !low_box.isEmpty() && up_box.center().z() < low_box.center().z() ? -1.0 : 1.0;
+  const Eigen::Vector3d front(0, -1, 0), up(0, 0, up_sign);
+  const Eigen::Vector3d right = front.cross(up);
+  Eigen::Matrix3d camera;  // columns: the picture's x (right), y (up), z (towards the viewer)
+  camera.col(0) = front;
+  camera.col(1) = up;
+  camera.col(2) = right;
+  const Eigen::Vector3d size = box.sizes();
+  constexpr double field_of_view = 0.7853981633974483;  // pi/4, the VRML default
+  const double across = std::max(std::abs(size.dot(front)), std::abs(size.dot(up)));
+  const double depth = std::abs(size.dot(right));
+  const double distance = 0.5 * across / std::tan(0.5 * field_of_view) * 1.15 + 0.5 * depth;
+  const Eigen::Vector3d position = box.center() + right * distance;
+  return "\n# The whole skeleton seen from the subject's right side\n"
+         "NavigationInfo { type [ \"EXAMINE\" \"ANY\" ] headlight TRUE }\n"
+         "Viewpoint {\n  description \"right side, the whole skeleton\"\n  position " + numbers(position) +
+         "\n  orientation " + numbers(axis_angle(camera)) + "\n  fieldOfView " + format_shortest(field_of_view) + "\n}\n";
+}
+
 }  // namespace
 
 VrmlTransformFields vrml_transform_fields(const Eigen::Matrix4d& matrix, bool rigid) {
@@ -78,17 +108,25 @@ std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::fi
                                                        const std::filesystem::path& output,
                                                        const SkeletonVrmlOptions& options) {
   // 1. Every check first: nothing is written for bad input.
+  // Errors about C name the alignment's file, not the output.
+  const std::string alignment_name = alignment.source.empty() ? std::string("the alignment") : alignment.source;
   const bool rigid = is_rigid(rigidity(alignment.matrix));
-  if (!rigid && !options.allow_nonrigid) rigid_alignment(alignment.matrix, output.string());  // throws, with numbers
+  if (!rigid && !options.allow_nonrigid) rigid_alignment(alignment.matrix, alignment_name);  // throws, with numbers
   const Eigen::Matrix4d matrix = [&] {
     if (!rigid) return alignment.matrix;
-    const RigidTransform c = rigid_alignment(alignment.matrix, output.string());
+    const RigidTransform c = rigid_alignment(alignment.matrix, alignment_name);
     Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
     m.topLeftCorner<3, 3>() = c.rotation;
     m.topRightCorner<3, 1>() = c.translation;
     return m;
   }();
-  const VrmlTransformFields transform = vrml_transform_fields(matrix, rigid);
+  const VrmlTransformFields transform = [&] {
+    try {
+      return vrml_transform_fields(matrix, rigid);
+    } catch (const InputError& error) {  // a mirroring C
+      throw InputError(alignment_name + ": " + error.what());
+    }
+  }();
   std::string stem = output.filename().string();
   stem = stem.substr(0, stem.find('.'));
   const std::filesystem::path converted_folder = output.parent_path() / (stem + "_bones");
@@ -96,13 +134,14 @@ std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::fi
     std::filesystem::path file;       // what the Inline names
     std::filesystem::path source;     // the input
     bool convert = false;
+    TriMesh mesh;                     // read once: for the Viewpoint, and converted
   };
   const auto plan = [&](const std::vector<std::filesystem::path>& files) {
     std::vector<Bone> bones;
     for (const std::filesystem::path& file : files) {
       if (!is_input_file(file)) throw InputError(file.string() + ": no such bone file");
       // A viewer cannot Inline an archive member: members are converted too.
-      Bone bone{file, file, archive_location(file) || detect_mesh_format(file) != MeshFormat::vrml};
+      Bone bone{file, file, archive_location(file) || detect_mesh_format(file) != MeshFormat::vrml, read_mesh(file)};
       if (bone.convert) {
         std::string name = file.filename().string();
         bone.file = converted_folder / (name.substr(0, name.find('.')) + ".wrl");
@@ -114,6 +153,17 @@ std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::fi
   const std::vector<Bone> up_bones = plan(up);
   const std::vector<Bone> low_bones = plan(low);
   if (up_bones.empty() && low_bones.empty()) throw InputError(output.string() + ": no bone files given");
+  const auto skeleton_viewpoint = [](const std::vector<Bone>& upper, const std::vector<Bone>& lower,
+                                     const Eigen::Matrix4d& c) {
+    Eigen::AlignedBox3d up_box, low_box;
+    for (const Bone& bone : upper) {
+      for (const Eigen::Vector3d& p : bone.mesh.vertices) up_box.extend(p);
+    }
+    for (const Bone& bone : lower) {
+      for (const Eigen::Vector3d& p : bone.mesh.vertices) low_box.extend(c.topLeftCorner<3, 3>() * p + c.topRightCorner<3, 1>());
+    }
+    return side_viewpoint_text(up_box, low_box);
+  };
 
   // 2. The scene text.
   std::string text = "#VRML V2.0 utf8\n"
@@ -135,18 +185,22 @@ std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::fi
     text += "  scale " + numbers(transform.scale) + "\n  scaleOrientation " + numbers(transform.scale_orientation) + "\n";
   }
   text += "  children [\n" + inlines(low_bones, "    ") + "  ]\n}\n";
+  text += skeleton_viewpoint(up_bones, low_bones, matrix);
 
-  // 3. Converted bones, then the scene.
+  // 3. Converted bones, then the scene, committed together: a failure
+  // leaves neither the scene nor any converted bone (io/atomic_output.h).
+  OutputSet outputs;
+  const std::filesystem::path scene = outputs.add(output);
   std::vector<std::filesystem::path> written;
   for (const auto* bones : {&up_bones, &low_bones}) {
     for (const Bone& bone : *bones) {
       if (!bone.convert) continue;
-      std::filesystem::create_directories(converted_folder);
-      write_mesh(read_mesh(bone.source), bone.file);
+      write_mesh(bone.mesh, outputs.add(bone.file, {.create_parents = true}));
       written.push_back(bone.file);
     }
   }
-  write_file_atomically(output, text);
+  write_file_atomically(scene, text);
+  outputs.commit();
   written.push_back(output);
   return written;
 }

@@ -14,7 +14,8 @@ using scene_text::append_numbers;
 
 class Writer {
  public:
-  Writer(const Animation& animation, AnimationStyle style) : a_(animation), bones_(style == AnimationStyle::bones) {}
+  Writer(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
+      : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
 
   std::string text() {
     out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -24,9 +25,13 @@ class Writer {
     out_ += "  <meta name=\"generator\" content=\"vakhum animate (guide chapter VI); metres; y up, x anterior, z right\"/>\n";
     out_ += "</head>\n<Scene>\n";
     out_ += "  <NavigationInfo type='\"EXAMINE\" \"ANY\"'/>\n";
-    out_ += "  <Viewpoint description=\"right side\" position=\"";
+    // Bound first: the whole motion seen from the right side (side_view).
+    out_ += "  <Viewpoint description=\"right side, the whole motion\" position=\"";
     append_numbers(out_, scene_text::side_viewpoint(a_));
+    out_ += "\" orientation=\"0 0 1 0\" fieldOfView=\"";
+    append_number(out_, side_view(a_).field_of_view);
     out_ += "\"/>\n";
+    if (scene_.ground) append_ground();
     out_ += "  <HAnimHumanoid DEF=\"hanim_humanoid\" name=\"" + xml_escaped(a_.name) +
             "\" version=\"2.0\" info='\"humanoidVersion=2.0\" \"authorName=vakhum\"'>\n";
     for (std::size_t j = 0; j < a_.joints.size(); ++j) {
@@ -157,8 +162,24 @@ class Writer {
     out_ += routes;
   }
 
+  // ground_corners, drawn from both sides.
+  void append_ground() {
+    out_ += "  <Shape DEF=\"vakhum_ground\">\n    <Appearance><Material diffuseColor=\"";
+    append_numbers(out_, scene_text::ground_colour(), 3);
+    out_ += "\" emissiveColor=\"";  // lit by itself: a side view sees it at a grazing angle
+    append_numbers(out_, Eigen::Vector3d(0.6 * scene_text::ground_colour()), 3);
+    out_ += "\"/></Appearance>\n    <IndexedFaceSet solid=\"false\" coordIndex=\"0 1 2 3 -1\">\n      <Coordinate point=\"";
+    const auto corners = ground_corners(a_);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      if (i > 0) out_ += ", ";
+      append_numbers(out_, Eigen::Vector3d(corners[i] * metres_per_mm));
+    }
+    out_ += "\"/>\n    </IndexedFaceSet>\n  </Shape>\n";
+  }
+
   const Animation& a_;
   bool bones_;
+  SceneOptions scene_;
   std::string out_;
   std::vector<std::string> joint_defs_;
   std::vector<std::string> segment_defs_;
@@ -167,11 +188,14 @@ class Writer {
 
 }  // namespace
 
-std::string x3d_text(const Animation& animation, AnimationStyle style) { return Writer(animation, style).text(); }
+std::string x3d_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
+  return Writer(animation, style, scene).text();
+}
 
-void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path) {
+void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+               const SceneOptions& scene) {
   check_animation_meshes(animation, path);
-  write_file_atomically(path, x3d_text(animation, style));
+  write_file_atomically(path, x3d_text(animation, style, scene));
 }
 
 }  // namespace vakhum

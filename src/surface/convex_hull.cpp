@@ -5,6 +5,7 @@
 // shared with faces it does not see) is joined to the point. O(n^2) for n
 // points, meant for the tens of points of a landmark set.
 #include "vakhum/surface/convex_hull.h"
+#include "vakhum/io/parse_error.h"
 
 #include <Eigen/Geometry>
 #include <array>
@@ -58,7 +59,7 @@ std::array<std::size_t, 4> initial_tetrahedron(const std::vector<Eigen::Vector3d
       c = i;
     }
   }
-  if (c == a) throw std::invalid_argument("convex hull: the points lie on one line");
+  if (c == a) throw InputError("convex hull: the points lie on one line");
   const Eigen::Vector3d normal = (p[b] - p[a]).cross(p[c] - p[a]).normalized();
   std::size_t d = a;
   farthest = tolerance;
@@ -69,7 +70,7 @@ std::array<std::size_t, 4> initial_tetrahedron(const std::vector<Eigen::Vector3d
       d = i;
     }
   }
-  if (d == a) throw std::invalid_argument("convex hull: the points lie on one plane");
+  if (d == a) throw InputError("convex hull: the points lie on one plane");
   return {a, b, c, d};
 }
 
@@ -77,7 +78,7 @@ std::array<std::size_t, 4> initial_tetrahedron(const std::vector<Eigen::Vector3d
 
 TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points) {
   if (points.size() < 4) {
-    throw std::invalid_argument("convex hull: needs 4 points spanning a volume, got " + std::to_string(points.size()));
+    throw InputError("convex hull: needs 4 points spanning a volume, got " + std::to_string(points.size()));
   }
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : points) box.extend(p);

@@ -42,8 +42,8 @@ MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
   if (extension == ".gz" && lower(path.stem().extension().string()) == ".wrl") return MeshFormat::vrml;
   if (extension == ".obj") return MeshFormat::obj;
   if (extension == ".ply") return MeshFormat::ply;
-  throw std::invalid_argument(path.string() + ": unknown surface format '" + extension +
-                              "': expected .stl, .surf, .wrl, .wrl.gz, .obj or .ply");
+  throw InputError(path.string() + ": unknown surface format '" + extension +
+                   "': expected .stl, .surf, .wrl, .wrl.gz, .obj or .ply");
 }
 
 MeshFormat detect_mesh_format(const std::filesystem::path& path) {
@@ -73,7 +73,7 @@ std::vector<std::filesystem::path> mesh_files(const std::vector<std::filesystem:
       try {
         mesh_format_from_extension(file);
         files.push_back(file);
-      } catch (const std::invalid_argument&) {  // not a surface file
+      } catch (const InputError&) {  // not a surface file
       }
     }
     if (files.size() == before) {

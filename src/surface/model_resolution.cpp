@@ -1,5 +1,6 @@
 // Table 2 of the guide (§3.3): facets of the full, medium and small models.
 #include "vakhum/surface/model_resolution.h"
+#include "vakhum/io/parse_error.h"
 
 #include <algorithm>
 #include <cctype>
@@ -116,17 +117,17 @@ const BoneResolutions& find_bone_resolutions(std::string_view bone) {
   }
   if (key == "phalanx" || key == "phalanges" || key == "phalange" || key == "proximal phalanx" ||
       key == "proximal phalanges")
-    throw std::invalid_argument("bone \"" + std::string(bone) +
-                                "\" is ambiguous: Table 2 has Proximal phalanx (a), Proximal phalanx (b), Medium "
+    throw InputError("bone \"" + std::string(bone) +
+                     "\" is ambiguous: Table 2 has Proximal phalanx (a), Proximal phalanx (b), Medium "
                                 "phalanx and Distal phalanx");
-  throw std::invalid_argument("bone \"" + std::string(bone) + "\" is not in Table 2; expected one of: " + row_names());
+  throw InputError("bone \"" + std::string(bone) + "\" is not in Table 2; expected one of: " + row_names());
 }
 
 ModelResolution parse_model_resolution(std::string_view text) {
   const std::string key = normalise(text);
   if (key == "medium") return ModelResolution::medium;
   if (key == "small") return ModelResolution::small;
-  throw std::invalid_argument("resolution \"" + std::string(text) + "\": expected medium or small (Table 2)");
+  throw InputError("resolution \"" + std::string(text) + "\": expected medium or small (Table 2)");
 }
 
 std::string_view to_string(ModelResolution resolution) {
@@ -137,8 +138,8 @@ std::size_t model_resolution_facets(std::string_view bone, ModelResolution resol
   const BoneResolutions& row = find_bone_resolutions(bone);
   const std::optional<std::size_t>& facets = resolution == ModelResolution::medium ? row.medium : row.small;
   if (!facets)
-    throw std::invalid_argument("Table 2 gives no " + std::string(to_string(resolution)) + " model of " +
-                                std::string(row.bone) + " (NA)");
+    throw InputError("Table 2 gives no " + std::string(to_string(resolution)) + " model of " + std::string(row.bone) +
+                     " (NA)");
   return *facets;
 }
 

@@ -2,6 +2,7 @@
 // (vertices on the plane) broken by symbolic perturbation, as in
 // H. Edelsbrunner and E. P. Mücke, "Simulation of simplicity", ACM TOG 9(1), 1990.
 #include "vakhum/surface/plane_section.h"
+#include "vakhum/io/parse_error.h"
 
 #include <cstdint>
 #include <stdexcept>
@@ -23,7 +24,7 @@ struct Segment {
 }  // namespace
 
 std::vector<PlaneContour> plane_section(const TriMesh& mesh, const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
-  if (!(normal.norm() > 0) || !normal.allFinite()) throw std::invalid_argument("plane_section: zero plane normal");
+  if (!(normal.norm() > 0) || !normal.allFinite()) throw InputError("plane_section: zero plane normal");
   const Eigen::Vector3d n = normal.normalized();
   std::vector<double> distance(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) distance[i] = (mesh.vertices[i] - point).dot(n);
@@ -32,6 +33,10 @@ std::vector<PlaneContour> plane_section(const TriMesh& mesh, const Eigen::Vector
   // triangles of the edge give the same point.
   const auto crossing = [&](std::uint32_t a, std::uint32_t b) {
     if (a > b) std::swap(a, b);
+    // A vertex on the plane is the crossing of each of its crossed edges,
+    // exactly, so that the duplicates are found by equality below.
+    if (distance[a] == 0.0) return mesh.vertices[a];
+    if (distance[b] == 0.0) return mesh.vertices[b];
     const double t = distance[a] / (distance[a] - distance[b]);
     return Eigen::Vector3d(mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * t);
   };
@@ -70,15 +75,20 @@ std::vector<PlaneContour> plane_section(const TriMesh& mesh, const Eigen::Vector
   std::vector<PlaneContour> contours;
   const auto follow = [&](std::size_t first) {
     PlaneContour contour;
+    // Where the plane passes through a vertex, every crossed edge of that
+    // vertex gives the vertex itself: one point, not a run of equal ones.
+    const auto add = [&contour](const Eigen::Vector3d& p) {
+      if (contour.points.empty() || contour.points.back() != p) contour.points.push_back(p);
+    };
     std::size_t current = first;
     while (true) {
       Segment& s = segments[current];
       s.used = true;
-      contour.points.push_back(s.start);
+      add(s.start);
       const auto next = starting_at.find(s.to);
       if (next == starting_at.end()) {  // an open end: add the last point
         const auto a = static_cast<std::uint32_t>(s.to >> 32), b = static_cast<std::uint32_t>(s.to & 0xffffffffu);
-        contour.points.push_back(crossing(a, b));
+        add(crossing(a, b));
         break;
       }
       if (next->second == first) {
@@ -88,7 +98,11 @@ std::vector<PlaneContour> plane_section(const TriMesh& mesh, const Eigen::Vector
       if (segments[next->second].used) break;  // a non-manifold edge: stop here
       current = next->second;
     }
-    contours.push_back(std::move(contour));
+    if (contour.closed && contour.points.size() > 1 && contour.points.back() == contour.points.front()) {
+      contour.points.pop_back();
+    }
+    // A plane that only touches a vertex gives a loop of that one point: no contour.
+    if (contour.points.size() > 1) contours.push_back(std::move(contour));
   };
   // Open chains first, from their starts (a `from` edge no segment ends at), then loops.
   for (std::size_t i = 0; i < segments.size(); ++i) {

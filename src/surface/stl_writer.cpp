@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/parse_error.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/surface/stl.h"
@@ -33,8 +34,8 @@ Eigen::Vector3d facet_normal(const TriMesh& mesh, const std::array<std::uint32_t
 
 void write_binary(const TriMesh& mesh, AtomicOutput& out) {
   if (mesh.triangles.size() > std::numeric_limits<std::uint32_t>::max()) {
-    throw std::invalid_argument(out.destination().string() + ": " + std::to_string(mesh.triangles.size()) +
-                                " triangles do not fit a binary STL's 32-bit count");
+    throw InputError(out.destination().string() + ": " + std::to_string(mesh.triangles.size()) +
+                     " triangles do not fit a binary STL's 32-bit count");
   }
   // Not "solid ...": naive readers take that for ASCII.
   unsigned char header[84];

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/parse_error.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/surface/surf.h"
@@ -72,13 +73,13 @@ void append_big_endian(std::string& out, std::uint32_t value) {
 
 void check_binary_limits(const TriMesh& mesh, const std::filesystem::path& path) {
   if (mesh.vertices.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
-    throw std::invalid_argument(path.string() + ": cannot write mesh: more vertices than a 32-bit index can number");
+    throw InputError(path.string() + ": cannot write mesh: more vertices than a 32-bit index can number");
   }
   constexpr double float_max = std::numeric_limits<float>::max();
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (mesh.vertices[i].cwiseAbs().maxCoeff() > float_max) {
-      throw std::invalid_argument(path.string() + ": cannot write mesh: vertex " + std::to_string(i) +
-                                  " exceeds the float32 range of binary SURF");
+      throw InputError(path.string() + ": cannot write mesh: vertex " + std::to_string(i) +
+                       " exceeds the float32 range of binary SURF");
     }
   }
 }

@@ -13,8 +13,11 @@
 // Every other node is parsed and ignored.
 #include <Eigen/Geometry>
 #include <cmath>
+#include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
@@ -27,9 +30,17 @@
 namespace vakhum {
 namespace {
 
-/// Most vertices plus triangles one scene may instantiate: DEF/USE and
-/// Inline can multiply a small file without bound.
-constexpr std::size_t max_instanced_elements = std::size_t{1} << 27;
+/// Most vertices plus face indices (coordIndex entries; primitives: their
+/// vertices and triangles) one scene may instantiate: DEF/USE and Inline can
+/// multiply a small file without bound. 2^27 is about 3 GiB of mesh at most
+/// (24 bytes a vertex, 16 a triangle), 30 times the largest VAKHUM model; it
+/// is checked on the scene graph before anything is expanded.
+constexpr std::uint64_t max_instanced_elements = std::uint64_t{1} << 27;
+
+/// Coordinate nodes followed one by one in a transform (a Coordinate shared
+/// by several face sets under one transform gives its points once); past
+/// this many, points are counted for each face set that uses them.
+constexpr std::size_t max_tracked_coordinates = 64;
 
 using Matrix = Eigen::Affine3d;
 
@@ -37,7 +48,37 @@ struct LoadedFile {
   std::string name;
   std::unique_ptr<std::string> text;  // the tree's string_views point into it
   std::vector<VrmlNodePtr> roots;
+  std::vector<VrmlField::NodeSite> root_sites;
 };
+
+// What drawing a node once adds to the mesh, counted on the scene graph,
+// where a DEF'd node is one node however often it is USEd: the sizes of the
+// nodes a USE shares are counted once and added as often as they are used,
+// so that 30 levels that each USE the level below twice cost 30 additions,
+// not 2^30 visits.
+struct InstancedSize {
+  /// Face indices and primitives, and the points of Coordinates drawn under
+  /// transforms of their own.
+  std::uint64_t elements = 0;
+  /// The Coordinates drawn under this node's transform: their points are
+  /// added once each, as add_points does (coordinate_offset).
+  std::vector<const VrmlNode*> coordinates;
+};
+
+bool is_transform(const VrmlNode& node) {
+  return node.type == "Transform" || node.type == "Joint" || node.type == "Site" || node.type == "Humanoid";
+}
+
+std::uint64_t point_count(const VrmlNode& coordinate) {
+  const VrmlField* point = coordinate.field("point");
+  return point == nullptr ? 0 : point->numbers.size() / 3;
+}
+
+std::uint64_t total_size(const InstancedSize& size) {
+  std::uint64_t total = size.elements;
+  for (const VrmlNode* coordinate : size.coordinates) total += point_count(*coordinate);
+  return total;
+}
 
 class SceneBuilder {
  public:
@@ -45,6 +86,12 @@ class SceneBuilder {
     const LoadedFile& file = load(path, path.string());
     std::error_code error;
     inlining_.insert(std::filesystem::weakly_canonical(path, error));
+    // 1. The size of the whole scene, before anything is expanded.
+    InstancedSize scene;
+    for (std::size_t i = 0; i < file.roots.size(); ++i) {
+      add_size(scene, *file.roots[i], instanced(*file.roots[i], path, file.name, 0), file.root_sites[i], file.name);
+    }
+    // 2. The expansion.
     for (const VrmlNodePtr& node : file.roots) visit(*node, Matrix::Identity(), path, file.name, 0);
     // A single unnamed Shape is an unlabelled mesh: what write_vrml makes of one.
     if (mesh_.patches.size() == 1 && mesh_.patches.front().name.empty()) {
@@ -63,7 +110,7 @@ class SceneBuilder {
     LoadedFile file;
     file.name = name;
     file.text = std::make_unique<std::string>(load_vrml_text(path));
-    file.roots = parse_vrml_scene(*file.text, name);
+    file.roots = parse_vrml_scene(*file.text, name, &file.root_sites);
     return files_.emplace(error ? path : key, std::move(file)).first->second;
   }
 
@@ -119,6 +166,99 @@ class SceneBuilder {
     return m;
   }
 
+  // Adds `child`'s size, drawn at `site`, to `into`; fails at the site when
+  // the sum passes max_instanced_elements.
+  static void add_size(InstancedSize& into, const VrmlNode& child, const InstancedSize& size,
+                       const VrmlField::NodeSite& site, const std::string& file) {
+    if (is_transform(child)) {
+      into.elements += total_size(size);  // its Coordinates are drawn under another transform
+    } else {
+      into.elements += size.elements;
+      for (const VrmlNode* coordinate : size.coordinates) {
+        if (std::find(into.coordinates.begin(), into.coordinates.end(), coordinate) != into.coordinates.end()) continue;
+        if (into.coordinates.size() < max_tracked_coordinates) {
+          into.coordinates.push_back(coordinate);
+        } else {
+          into.elements += point_count(*coordinate);
+        }
+      }
+    }
+    if (total_size(into) > max_instanced_elements) {
+      fail(file, site.line, std::string(site.is_use ? "USE" : "node") + " " + std::string(child.type) +
+                                (child.def_name.empty() ? "" : " '" + std::string(child.def_name) + "'") +
+                                " brings the scene to more than " + std::to_string(max_instanced_elements) +
+                                " vertices and face indices (2^27; DEF/USE or Inline repeated too often)");
+    }
+  }
+
+  // Adds the sizes of the nodes of `field` of `node`.
+  void add_field_sizes(InstancedSize& into, const VrmlNode& node, std::string_view field, const std::filesystem::path& path,
+                       const std::string& file, std::size_t depth) {
+    if (const VrmlField* f = node.field(field)) {
+      for (std::size_t i = 0; i < f->nodes.size(); ++i) {
+        add_size(into, *f->nodes[i], instanced(*f->nodes[i], path, file, depth + 1), f->node_sites[i], file);
+      }
+    }
+  }
+
+  // What drawing `node` once adds: visit() without drawing, each node
+  // computed once (sizes_).
+  const InstancedSize& instanced(const VrmlNode& node, const std::filesystem::path& path, const std::string& file,
+                                 std::size_t depth) {
+    if (depth > vrml_max_nesting) fail(file, node.line, "scene graph deeper than " + std::to_string(vrml_max_nesting) + " levels");
+    if (const auto found = sizes_.find(&node); found != sizes_.end()) return found->second;
+    InstancedSize size;
+    const std::string_view type = node.type;
+    if (type == "Transform" || type == "Joint" || type == "Site" || type == "Group" || type == "Anchor" ||
+        type == "Collision" || type == "Billboard" || type == "Segment") {
+      add_field_sizes(size, node, "children", path, file, depth);
+    } else if (type == "Humanoid") {
+      add_field_sizes(size, node, "humanoidBody", path, file, depth);
+    } else if (type == "Switch") {
+      const double which = scalar(node, "whichChoice", -1.0, file);
+      const VrmlField* choice = node.field("choice");
+      if (choice != nullptr && which >= 0.0 && which < static_cast<double>(choice->nodes.size())) {
+        const auto i = static_cast<std::size_t>(which);
+        add_size(size, *choice->nodes[i], instanced(*choice->nodes[i], path, file, depth + 1), choice->node_sites[i], file);
+      }
+    } else if (type == "LOD") {
+      const VrmlField* level = node.field("level");
+      if (level != nullptr && !level->nodes.empty()) {
+        add_size(size, *level->nodes.front(), instanced(*level->nodes.front(), path, file, depth + 1), level->node_sites.front(), file);
+      }
+    } else if (type == "Inline") {
+      if (const auto target = inline_target(node, path, file)) {
+        const std::filesystem::path canonical = enter_inline(node, *target, file);
+        const LoadedFile& inlined = load(target->resolved, target->resolved.string());
+        for (std::size_t i = 0; i < inlined.roots.size(); ++i) {
+          add_size(size, *inlined.roots[i], instanced(*inlined.roots[i], target->resolved, inlined.name, depth + 1),
+                   inlined.root_sites[i], inlined.name);
+        }
+        inlining_.erase(canonical);
+      }
+    } else if (type == "Shape") {
+      const VrmlField* geometry = node.field("geometry");
+      if (geometry != nullptr && !geometry->nodes.empty()) {
+        const VrmlNode& g = *geometry->nodes.front();
+        if (g.type == "IndexedFaceSet") {
+          const VrmlField* coord = g.field("coord");
+          const VrmlField* index = g.field("coordIndex");
+          if (coord != nullptr && !coord->nodes.empty() && index != nullptr) {
+            size.elements += index->numbers.size();
+            if (coord->nodes.front()->type == "Coordinate") size.coordinates.push_back(coord->nodes.front().get());
+          }
+        } else if (g.type == "Box" || g.type == "Cone" || g.type == "Cylinder" || g.type == "Sphere") {
+          const PrimitiveMesh piece = primitive(g, file);
+          size.elements += piece.points.size() + piece.triangles.size();
+        }
+      }
+      if (total_size(size) > max_instanced_elements) {
+        fail(file, node.line, "Shape of more than " + std::to_string(max_instanced_elements) + " vertices and face indices");
+      }
+    }
+    return sizes_.emplace(&node, std::move(size)).first->second;
+  }
+
   void visit_children(const VrmlNode& node, std::string_view field, const Matrix& m,
                       const std::filesystem::path& path, const std::string& file, std::size_t depth) {
     if (const VrmlField* f = node.field(field)) {
@@ -153,10 +293,17 @@ class SceneBuilder {
     }
   }
 
-  void visit_inline(const VrmlNode& node, const Matrix& m, const std::filesystem::path& path, const std::string& file,
-                    std::size_t depth) {
+  struct InlineTarget {
+    std::string entry;              ///< the url entry, as written
+    std::filesystem::path resolved;  ///< the file it names
+  };
+
+  // The file an Inline draws: the first of its url entries that names an
+  // existing local file; nullopt for an Inline without url.
+  static std::optional<InlineTarget> inline_target(const VrmlNode& node, const std::filesystem::path& path,
+                                                           const std::string& file) {
     const VrmlField* url = node.field("url");
-    if (url == nullptr || url->strings.empty()) return;
+    if (url == nullptr || url->strings.empty()) return std::nullopt;
     for (const std::string& entry : url->strings) {
       std::string target = entry.substr(0, entry.find('#'));
       if (target.rfind("file://", 0) == 0) target.erase(0, 7);
@@ -167,20 +314,32 @@ class SceneBuilder {
       if (const auto location = archive_location(path)) {
         if (!resolved.string().starts_with(location->archive.string() + "/")) continue;
       }
-      if (!is_input_file(resolved)) continue;
-      std::error_code error;
-      const std::filesystem::path canonical = std::filesystem::weakly_canonical(resolved, error);
-      if (inlining_.count(canonical) != 0) {
-        fail(file, node.line, "Inline url '" + entry + "' includes a file that is already being read (recursion)");
-      }
-      inlining_.insert(canonical);
-      const LoadedFile& inlined = load(resolved, resolved.string());
-      for (const VrmlNodePtr& child : inlined.roots) visit(*child, m, resolved, inlined.name, depth + 1);
-      inlining_.erase(canonical);
-      return;
+      if (is_input_file(resolved)) return InlineTarget{entry, resolved};
     }
     fail(file, url->line, "Inline: none of its url entries names an existing local file (first: '" +
                               url->strings.front() + "', relative to " + path.parent_path().string() + ")");
+  }
+
+  // Marks the file of an Inline as being read (its canonical path, for
+  // erasing after); fails if it already is: a file that includes itself.
+  std::filesystem::path enter_inline(const VrmlNode& node, const InlineTarget& target, const std::string& file) {
+    std::error_code error;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(target.resolved, error);
+    if (inlining_.count(canonical) != 0) {
+      fail(file, node.line, "Inline url '" + target.entry + "' includes a file that is already being read (recursion)");
+    }
+    inlining_.insert(canonical);
+    return canonical;
+  }
+
+  void visit_inline(const VrmlNode& node, const Matrix& m, const std::filesystem::path& path, const std::string& file,
+                    std::size_t depth) {
+    const auto target = inline_target(node, path, file);
+    if (!target) return;
+    const std::filesystem::path canonical = enter_inline(node, *target, file);
+    const LoadedFile& inlined = load(target->resolved, target->resolved.string());
+    for (const VrmlNodePtr& child : inlined.roots) visit(*child, m, target->resolved, inlined.name, depth + 1);
+    inlining_.erase(canonical);
   }
 
   void count_elements(std::size_t added, const std::string& file, std::size_t line) {
@@ -312,7 +471,8 @@ class SceneBuilder {
   std::map<std::filesystem::path, LoadedFile> files_;
   std::set<std::filesystem::path> inlining_;
   std::map<std::pair<const VrmlNode*, std::array<double, 12>>, std::uint32_t> coordinate_offsets_;
-  std::size_t instanced_ = 0;
+  std::unordered_map<const VrmlNode*, InstancedSize> sizes_;
+  std::uint64_t instanced_ = 0;
 };
 
 }  // namespace

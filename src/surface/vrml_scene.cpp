@@ -66,7 +66,7 @@ class SceneParser {
  public:
   SceneParser(std::string_view text, const std::string& name) : lexer_(text, name) {}
 
-  std::vector<VrmlNodePtr> parse() {
+  std::vector<VrmlNodePtr> parse(std::vector<VrmlField::NodeSite>* sites) {
     std::vector<VrmlNodePtr> roots;
     while (lexer_.peek().kind != VrmlTokenKind::end) {
       const VrmlToken token = lexer_.next();
@@ -74,7 +74,10 @@ class SceneParser {
       if (token.kind != VrmlTokenKind::word) {
         fail(token.line, "expected a node, PROTO or ROUTE, found " + describe(token));
       }
-      if (VrmlNodePtr node = parse_node_statement(token, 0)) roots.push_back(std::move(node));
+      if (VrmlNodePtr node = parse_node_statement(token, 0)) {
+        roots.push_back(std::move(node));
+        if (sites != nullptr) sites->push_back({token.line, token.text == "USE"});
+      }
     }
     return roots;
   }
@@ -242,7 +245,10 @@ class SceneParser {
         lexer_.peek().kind != VrmlTokenKind::open_brace) {
       fail(word.line, "field '" + std::string(field.name) + "': expected a value, found " + describe(word));
     }
-    if (VrmlNodePtr node = parse_node_statement(word, depth + 1)) field.nodes.push_back(std::move(node));
+    if (VrmlNodePtr node = parse_node_statement(word, depth + 1)) {
+      field.nodes.push_back(std::move(node));
+      field.node_sites.push_back({word.line, word.text == "USE"});
+    }
   }
 
   // A field's value: "[ elements ]", a run of scalars, or one node.
@@ -274,7 +280,8 @@ class SceneParser {
 
 }  // namespace
 
-std::vector<VrmlNodePtr> parse_vrml_scene(std::string_view text, const std::string& name) {
+std::vector<VrmlNodePtr> parse_vrml_scene(std::string_view text, const std::string& name,
+                                          std::vector<VrmlField::NodeSite>* root_sites) {
   std::string_view body = text;
   if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);  // UTF-8 byte order mark
   if (body.substr(0, 10) == "#VRML V1.0") {
@@ -283,7 +290,7 @@ std::vector<VrmlNodePtr> parse_vrml_scene(std::string_view text, const std::stri
   if (body.substr(0, 10) != "#VRML V2.0") {
     throw ParseError(name, 1, "expected the VRML97 header '#VRML V2.0 utf8' on the first line");
   }
-  return SceneParser(body, name).parse();
+  return SceneParser(body, name).parse(root_sites);
 }
 
 }  // namespace vakhum

@@ -29,6 +29,12 @@ struct VrmlField {
   std::vector<std::string_view> words;  ///< TRUE / FALSE
   std::vector<std::string> strings;     ///< unescaped SFString/MFString values
   std::vector<VrmlNodePtr> nodes;       ///< SFNode/MFNode values (NULL left out)
+  /// Where each of `nodes` is written: the line of its USE, or of its DEF or type name.
+  struct NodeSite {
+    std::size_t line = 0;
+    bool is_use = false;
+  };
+  std::vector<NodeSite> node_sites;     ///< parallel to `nodes`
 
   /// The line on which numbers[index] stands.
   std::size_t line_of_number(std::size_t index) const;
@@ -53,6 +59,8 @@ constexpr std::size_t vrml_max_nesting = 256;
 /// line where it started), a USE of an undefined name, a token that fits
 /// nowhere, nesting deeper than vrml_max_nesting.
 /// @param text  the file's text; the tree refers into it, keep it alive
-std::vector<VrmlNodePtr> parse_vrml_scene(std::string_view text, const std::string& name);
+/// @param root_sites  if given, receives where each root is written (parallel to the result)
+std::vector<VrmlNodePtr> parse_vrml_scene(std::string_view text, const std::string& name,
+                                          std::vector<VrmlField::NodeSite>* root_sites = nullptr);
 
 }  // namespace vakhum

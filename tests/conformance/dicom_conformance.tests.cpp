@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "../test_support/skip.h"
 #include "../imaging/python_check.h"
 #include "../surface/scratch_directory.h"
 #include "vakhum/imaging/ct_dataset.h"
@@ -23,7 +24,7 @@ namespace {
 const std::filesystem::path dicom_dir = std::filesystem::path(VAKHUM_REFERENCE_DIR) / "dicom";
 
 #define REQUIRE_REFERENCE()                                                         \
-  if (!std::filesystem::exists(dicom_dir)) GTEST_SKIP() << dicom_dir << " is absent"
+  if (!std::filesystem::exists(dicom_dir)) VAKHUM_SKIP_OR_FAIL(dicom_dir << " is absent (../shared/reference)")
 
 std::vector<std::int16_t> decode(const DicomSlice& slice) {
   std::vector<std::int16_t> hu(std::size_t{slice.rows} * slice.columns);
@@ -93,7 +94,7 @@ TEST(DicomConformanceStack, the_three_ge_slices_without_meta_header_stack_by_pos
 
 TEST(DicomConformanceStack, every_pixel_equals_pydicoms_modality_lut_output) {
   REQUIRE_REFERENCE();
-  if (!test::python_has("pydicom")) GTEST_SKIP() << "python3-pydicom is not installed";
+  if (!test::python_has("pydicom")) VAKHUM_SKIP_OR_FAIL("python3-pydicom is not installed");
   ScratchDirectory scratch;
   const DicomScan scan = scan_dicom(dicom_dir);
   ASSERT_EQ(scan.slices.size(), 4u);

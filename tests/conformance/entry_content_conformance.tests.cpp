@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/skip.h"
 #include "vakhum/io/input_file.h"
 
 namespace vakhum {
@@ -27,7 +28,7 @@ class EntryContentOfReferenceFiles : public testing::TestWithParam<ReferenceKind
 TEST_P(EntryContentOfReferenceFiles, the_kind_and_format_come_from_the_content) {
   const ReferenceKind& r = GetParam();
   const std::filesystem::path path = reference_dir / r.file;
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (../shared/reference)";
+  if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   NameFacts misleading;
   misleading.section = "vakhum_pgd_invivo";  // where none of these belongs
   const EntryContent content = read_entry_content(path, read_file(path), misleading);

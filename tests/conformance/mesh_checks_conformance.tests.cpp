@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../test_support/skip.h"
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
 #include "vakhum/surface/stl.h"
@@ -40,7 +41,7 @@ class BoneChecks : public testing::TestWithParam<Bone> {};
 TEST_P(BoneChecks, a_bone_is_closed_manifold_oriented_with_the_components_and_volume_of_sources_md) {
   const Bone& bone = GetParam();
   const std::filesystem::path path = reference_dir / bone.path;
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+  if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const MeshReport report = check_mesh(read_stl(path));
   EXPECT_EQ(report.triangle_count, bone.triangles);
   EXPECT_EQ(report.boundary_edge_count, 0u);
@@ -64,7 +65,7 @@ INSTANTIATE_TEST_SUITE_P(ReferenceBones, BoneChecks, testing::ValuesIn(bones), [
 
 TEST(BoneDistance, the_vakhum_femur_is_at_distance_zero_from_itself_and_a_translation_away_from_a_moved_copy) {
   const std::filesystem::path path = reference_dir / "bones/vakhum_s6/femur_r.stl";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+  if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const TriMesh femur = read_stl(path);
   DistanceOptions options;
   options.samples = 200000;

@@ -7,8 +7,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
+#include "../test_support/skip.h"
 #include "vakhum/geometry/aabb_tree.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/skeleton/bone_registration.h"
@@ -17,18 +17,6 @@ namespace vakhum {
 namespace {
 
 const std::filesystem::path bones_dir = std::filesystem::path(VAKHUM_REFERENCE_DIR) / "bones/vakhum_s6";
-
-std::string seed_table3() {
-  std::ifstream in(std::filesystem::path(VAKHUM_SEED_DIR) / "000_94877b2e59114233.txt");
-  std::string line, block;
-  bool inside = false;
-  while (std::getline(in, line)) {
-    if (!inside && line.find("Subject001") != std::string::npos && line.find("Subject006") != std::string::npos) inside = true;
-    if (inside && line.rfind("Table 3.", 0) == 0) break;
-    if (inside) block += line + "\n";
-  }
-  return block;
-}
 
 Eigen::Vector3d centroid(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -56,11 +44,11 @@ Eigen::Vector3d long_axis(const std::vector<Eigen::Vector3d>& points) {
 }
 
 TEST(SkeletonConformance, s6_bones_with_table3_subject006_form_a_coherent_right_leg) {
-  const std::string table3 = seed_table3();
-  if (!std::filesystem::exists(bones_dir / "femur_r.stl") || table3.empty()) {
-    GTEST_SKIP() << "reference bones or seed absent: " << bones_dir;
+  if (!std::filesystem::exists(bones_dir / "femur_r.stl")) {
+    VAKHUM_SKIP_OR_FAIL("the reference bones are absent: " << bones_dir << " (../shared/reference)");
   }
-  const RegistrationTable table = parse_registration_table(table3, "table3.txt");
+  // Table 3 as typed into tests/data (guide §6.4).
+  const RegistrationTable table = read_registration_table(std::filesystem::path(VAKHUM_TEST_DATA_DIR) / "table3.tsv");
   const std::vector<PosedBone> bones =
       register_bones(table, "subject006",
                      {bones_dir / "femur_r.stl", bones_dir / "tibia_r.stl", bones_dir / "patella_r.stl",

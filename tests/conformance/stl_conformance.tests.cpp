@@ -15,6 +15,7 @@
 #include <optional>
 #include <sstream>
 
+#include "../test_support/skip.h"
 #include "vakhum/surface/stl.h"
 
 namespace vakhum {
@@ -109,7 +110,7 @@ class StlConformance : public ::testing::TestWithParam<Expected> {};
 TEST_P(StlConformance, reads_the_counts_volume_and_box_other_readers_find) {
   const Expected& e = GetParam();
   const auto path = reference_dir / e.path;
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (../shared/reference)";
+  if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const TriMesh mesh = read_stl(path);
   EXPECT_EQ(mesh.triangles.size(), e.triangles);
   EXPECT_EQ(mesh.vertices.size(), e.vertices);
@@ -119,7 +120,7 @@ TEST_P(StlConformance, reads_the_counts_volume_and_box_other_readers_find) {
 
   if (!e.meshio_reads_it) return;
   const std::optional<MeshioResult> meshio = run_meshio(path);
-  if (!meshio) GTEST_SKIP() << "python3-meshio is not importable or could not read " << path;
+  if (!meshio) VAKHUM_SKIP_OR_FAIL("python3-meshio is not importable or could not read " << path);
   const MeshioResult& r = *meshio;
   EXPECT_EQ(mesh.vertices.size(), r.points);
   EXPECT_EQ(mesh.triangles.size(), r.triangles);

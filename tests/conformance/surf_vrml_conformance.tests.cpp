@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <set>
 
+#include "../test_support/skip.h"
 #include "../surface/scratch_directory.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/surf.h"
@@ -21,7 +22,7 @@ const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
 
 #define SKIP_WITHOUT_REFERENCE()                                                  \
   if (!std::filesystem::is_directory(reference_dir)) {                            \
-    GTEST_SKIP() << "no reference data at " << reference_dir;                     \
+    VAKHUM_SKIP_OR_FAIL("no reference data at " << reference_dir);                \
   }
 
 struct SurfExpectation {

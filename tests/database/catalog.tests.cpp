@@ -302,7 +302,7 @@ TEST(Catalog, filters_take_the_spellings_of_names_and_the_full_text_search_finds
   EXPECT_TRUE(catalog.entries(normalised_filter(left)).empty());
   EntryFilter bad;
   bad.side = "up";
-  EXPECT_THROW(normalised_filter(bad), std::invalid_argument);
+  EXPECT_THROW(normalised_filter(bad), InputError);
 }
 
 TEST(Catalog, a_catalog_of_a_newer_schema_or_not_a_catalog_is_refused) {

@@ -104,7 +104,7 @@ TEST(Reslice, oblique_planes_from_a_normal_or_three_points_agree_and_cut_the_sph
     }
   }
   EXPECT_GT(sphere_pixels, 100u);
-  EXPECT_THROW(plane_through(volume, {0, 0, 0}, {1, 1, 1}, {2, 2, 2}), std::invalid_argument);
+  EXPECT_THROW(plane_through(volume, {0, 0, 0}, {1, 1, 1}, {2, 2, 2}), InputError);
 }
 
 TEST(Reslice, a_thick_slab_shows_the_maximum_or_the_mean_across_its_thickness) {
@@ -127,8 +127,8 @@ TEST(Reslice, a_plane_that_misses_the_volume_or_a_tiny_pixel_is_refused) {
   const Volume& volume = synthetic_volume();
   EXPECT_THROW(reslice(volume, standard_plane(volume, PlaneKind::axial, 500.0)), InputError);
   EXPECT_THROW(reslice(volume, standard_plane(volume, PlaneKind::axial, 10.0), {1e-4}), InputError);
-  EXPECT_THROW(reslice(volume, standard_plane(volume, PlaneKind::axial, 10.0), {-1}), std::invalid_argument);
-  EXPECT_THROW(parse_plane_kind("transverse"), std::invalid_argument);
+  EXPECT_THROW(reslice(volume, standard_plane(volume, PlaneKind::axial, 10.0), {-1}), InputError);
+  EXPECT_THROW(parse_plane_kind("transverse"), InputError);
 }
 
 TEST(Reslice, resampling_onto_a_uniform_grid_keeps_the_frame_and_the_values) {

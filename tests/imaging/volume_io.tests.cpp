@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <png.h>
 
+#include "../test_support/skip.h"
 #include "../surface/scratch_directory.h"
 #include "python_check.h"
 #include "vakhum/imaging/nifti.h"
@@ -54,7 +55,7 @@ TEST(VolumeIo, nrrd_round_trips_with_its_geometry) {
 }
 
 TEST(VolumeIo, nrrd_export_reads_back_in_vtk_with_the_same_geometry) {
-  if (!test::python_has("vtkmodules.vtkIOImage")) GTEST_SKIP() << "python3-vtk9 is not installed";
+  if (!test::python_has("vtkmodules.vtkIOImage")) VAKHUM_SKIP_OR_FAIL("python3-vtk9 is not installed");
   ScratchDirectory scratch;
   Volume volume = test_volume();
   volume.direction.setIdentity();  // vtkImageData (VTK 9.1) has no direction matrix
@@ -90,7 +91,7 @@ TEST(VolumeIo, nifti_round_trips_plain_and_gzipped) {
 }
 
 TEST(VolumeIo, nifti_export_has_the_ras_affine_in_nibabel) {
-  if (!test::python_has("nibabel")) GTEST_SKIP() << "python3-nibabel is not installed";
+  if (!test::python_has("nibabel")) VAKHUM_SKIP_OR_FAIL("python3-nibabel is not installed");
   ScratchDirectory scratch;
   const Volume volume = test_volume();
   write_nifti(volume, scratch / "v.nii.gz");
@@ -186,8 +187,8 @@ TEST(SliceOutput, windows_map_hu_to_grey_and_pngs_read_back) {
   EXPECT_DOUBLE_EQ(bone.centre, 400);
   EXPECT_DOUBLE_EQ(bone.width, 1800);
   EXPECT_DOUBLE_EQ(parse_window("-600, 1500").centre, -600);
-  EXPECT_THROW(parse_window("brain"), std::invalid_argument);
-  EXPECT_THROW(parse_window("40,0"), std::invalid_argument);
+  EXPECT_THROW(parse_window("brain"), InputError);
+  EXPECT_THROW(parse_window("40,0"), InputError);
   const std::vector<float> hu{-1000, -500, 400, 1300, 3000, 0};
   EXPECT_EQ(apply_window(hu, bone), (std::vector<std::uint8_t>{0, 0, 128, 255, 255, 71}));
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/guide_data.h"
+
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/segment_motion.h"
@@ -14,9 +16,13 @@ TEST(ExampleTrial, is_canonical_and_carries_the_guide_example) {
   const Trial trial = example_trial();
   EXPECT_EQ(format_pgd(trial), std::string(example_trial_text()));
   const RigidTransform pose = segment_motion(trial, "RTH", 173);
-  EXPECT_NEAR(pose.translation.x(), 1821.202924, 1e-4);
-  EXPECT_NEAR(pose.translation.y(), -0.063822, 1e-4);
-  EXPECT_NEAR(pose.translation.z(), 25.479140, 1e-4);
+  const test::GuideQuantities& printed = test::guide_example_6_2_6_3();  // §6.3, ERRATA-corrected
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(pose.translation[k], printed.vector("d_rthigh174")[k], printed.tolerance("d_rthigh174")) << k;
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_NEAR(pose.rotation(k, j), printed.matrix("R_rthigh174")(k, j), printed.tolerance("R_rthigh174"));
+    }
+  }
 }
 
 TEST(ExampleTrial, has_all_seven_segments_with_their_landmarks) {

@@ -1,21 +1,49 @@
 #pragma once
-// The §6.2-6.3 example as PGD text: URPRTH and a 174-frame DOFRTH whose
-// frames 1, 2, 173 and 174 are the rows the guide prints (the rows in
-// between, which the guide elides, repeat frame 2).
+// The §6.2-6.3 example as PGD text, built from tests/data/guide_example_6_2_6_3.tsv:
+// URPRTH and a 174-frame DOFRTH whose frames 1, 2, 173 and 174 are the rows
+// the guide prints (the rows in between, which the guide elides, repeat
+// frame 2). The lines are the guide's, character for character.
 
 #include <string>
+#include <vector>
+
+#include "../test_support/guide_data.h"
 
 namespace vakhum::testing {
 
 inline std::string guide_example_pgd() {
-  std::string text = "!URPRTH -3 -2\n1.057835 -13.833795 2.395315 -46.152181 -521.877798 98.028080\n";
-  text += "!DOFRTH -3 -2;174; 0.010; 3.020\n";
-  text += " 6.112831 -7.009994 22.348749 115.525369 -485.816173 73.284135\n";
-  for (int frame = 2; frame <= 172; ++frame) {
-    text += " 6.134987 -6.881068 21.554710 121.827937 -485.868031 74.007106\n";
+  const test::GuideQuantities& example = test::guide_example_6_2_6_3();
+  const auto joined = [&](const std::string& name) {
+    std::string line;
+    for (const std::string& value : example.at(name).text) {
+      if (!line.empty()) line += ' ';
+      line += value;
+    }
+    return line;
+  };
+  // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "literal" + std::string&&.
+  std::string text = "!URPRTH ";
+  text += joined("URPRTH.header");
+  text += '\n';
+  text += joined("URPRTH");
+  text += "\n!DOFRTH ";
+  text += joined("DOFRTH.header");
+  text += ';';
+  text += joined("DOFRTH.frames");
+  text += "; ";
+  text += joined("DOFRTH.interval_s");
+  text += "; ";
+  text += joined("DOFRTH.start");
+  text += '\n';
+  const int frames = static_cast<int>(example.values("DOFRTH.frames", 1)[0]);
+  for (int frame = 1; frame <= frames; ++frame) {
+    const int printed = frame == 1 || frame >= frames - 1 ? frame : 2;
+    std::string row = "DOFRTH.";
+    row += std::to_string(printed);
+    text += ' ';
+    text += joined(row);
+    text += '\n';
   }
-  text += " 7.180192 -8.968958 -5.947205 1701.579097 -518.151016 69.901975\n";
-  text += " 6.644667 -9.409499 -5.690935 1714.160635 -520.214528 71.098829\n";
   return text;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "guide_example.h"
+#include "vakhum/io/gzip.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -138,8 +139,31 @@ INSTANTIATE_TEST_SUITE_P(
         Malformed{"bad_count", "!DOFRTH;-4; 0.01; 0\n", 1, "frame count '-4'"},
         Malformed{"bad_header", "!DOFRTH -3 -2;174; 0.010\n", 1, ";count; interval; t"},
         Malformed{"huge_count", "!DOFRTH;999999999999; 0.01; 0\n 1 2 3 4 5 6\n", 1, "only 1 rows"},
-        Malformed{"extra_cal_line", "!CALRIT\n1 2 3\n4 5 6\n", 3, "unexpected extra data line"}),
+        Malformed{"extra_cal_line", "!CALRIT\n1 2 3\n4 5 6\n", 3, "unexpected extra data line"},
+        // Not a PGD file at all: the first record decides.
+        Malformed{"empty_file", "", 1, "not a PGD file: expected a '!' record, found an empty file"},
+        Malformed{"blank_lines_only", "\n  \n\t\n", 1, "not a PGD file: expected a '!' record"},
+        Malformed{"plain_text", "hello world\n", 1, "not a PGD file: expected a '!' record (!CAL, !URP, !DOF ...), "
+                                                     "found 'hello world'"},
+        Malformed{"binary", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), 2, "not a PGD file: binary data (byte 0x1a)"},
+        Malformed{"binary_after_text", std::string("text\n\x7f" "ELF\x02\x01\n!CALRIT\n1 2 3\n"), 2, "binary data (byte 0x7f)"},
+        Malformed{"first_tag_not_a_word", "!<arch>\ndebian-binary\n", 1, "record tag of letters and digits"}),
     [](const auto& test) { return std::string(test.param.name); });
+
+TEST(Pgd, a_preamble_of_text_before_the_first_record_is_kept) {
+  const Trial trial = parse_pgd("exported by GaitLab 2.1\n\n!CALRIT\n1 2 3\n", "lab.pgd");
+  EXPECT_EQ(trial.preamble, (std::vector<std::string>{"exported by GaitLab 2.1"}));
+  EXPECT_EQ(calibration_landmarks(trial).size(), 1u);
+}
+
+TEST(Pgd, a_gzip_compressed_file_reads_as_the_plain_one) {
+  const std::string plain = testing::guide_example_pgd();
+  const Trial trial = parse_pgd(gzip_compress(plain), "guide.pgd.gz");
+  EXPECT_EQ(format_pgd(trial), format_pgd(parse_pgd(plain, "guide.pgd")));
+  std::string damaged = gzip_compress(plain);
+  damaged.resize(damaged.size() / 2);
+  EXPECT_THROW(parse_pgd(damaged, "cut.pgd.gz"), ParseError);
+}
 
 TEST(Pgd, write_is_atomic_and_read_names_a_missing_file) {
   const auto folder = std::filesystem::temp_directory_path() / ("vakhum_pgd_write_test_" + std::to_string(::getpid()));

@@ -6,6 +6,7 @@
 
 #include "vakhum/kinematics/anatomical_segment.h"
 #include "vakhum/kinematics/pgd.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -31,8 +32,8 @@ TEST(SegmentCodes, overrides_win_over_the_default_rule) {
   EXPECT_EQ(segment_of_landmark("RAC", overrides), "RTH");
   EXPECT_EQ(segment_of_landmark("RP1", overrides), "RTH");
   EXPECT_EQ(segment_of_landmark("LAC", overrides), "IPE");
-  EXPECT_THROW(parse_landmark_assignment("RAC"), std::invalid_argument);
-  EXPECT_THROW(parse_landmark_assignment("=RTH"), std::invalid_argument);
+  EXPECT_THROW(parse_landmark_assignment("RAC"), InputError);
+  EXPECT_THROW(parse_landmark_assignment("=RTH"), InputError);
 }
 
 TEST(AnatomicalSegment, all_option_keeps_the_guide_order_then_the_file_order) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/guide_data.h"
 #include "guide_example.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"
@@ -22,29 +23,43 @@ class GuideExample : public ::testing::Test {
   Trial trial = parse_pgd(testing::guide_example_pgd(), "guide_example.pgd");
 };
 
-TEST_F(GuideExample, r_urprth_of_section_6_2) {
-  Eigen::Matrix3d printed;
-  printed << 0.9701, -0.0436, -0.2386, 0.0392, 0.9990, -0.0233, 0.2394, 0.0133, 0.9708;
-  expect_matrix_near(reference_pose(trial, "RTH").rotation, printed, 1e-4);
-  EXPECT_EQ(reference_pose(trial, "RTH").translation, Eigen::Vector3d(-46.152181, -521.877798, 98.028080));
+// The printed values of §6.2-6.3 come from tests/data/guide_example_6_2_6_3.tsv
+// (with the ERRATA corrections), each checked to the precision the guide prints it.
+
+TEST_F(GuideExample, theta_and_r_urprth_of_section_6_2) {
+  const test::GuideQuantities& printed = test::guide_example_6_2_6_3();
+  const UrpRecord* urp = find_urp(trial, "RTH");
+  ASSERT_NE(urp, nullptr);
+  // ERRATA: the third component is +0.0418 (printed -0.0418).
+  const Eigen::Vector3d theta_rad = urp->rotation_vector * degrees_to_radians(1.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(theta_rad[k], printed.vector("theta_URPRTH_rad")[k], printed.tolerance("theta_URPRTH_rad")) << k;
+  }
+  expect_matrix_near(reference_pose(trial, "RTH").rotation, printed.matrix("R_URPRTH"), printed.tolerance("R_URPRTH"));
+  EXPECT_EQ(reference_pose(trial, "RTH").translation, printed.vector("d_URPRTH"));
 }
 
-TEST_F(GuideExample, r_dofrth174_and_r_rthigh174_of_section_6_3) {
+TEST_F(GuideExample, r_dofrth174_and_r_rthigh174_d_rthigh174_of_section_6_3) {
+  const test::GuideQuantities& printed = test::guide_example_6_2_6_3();
   const DofRecord* dof = find_dof(trial, "RTH");
   ASSERT_NE(dof, nullptr);
   ASSERT_EQ(dof->frame_count(), 174u);
-  Eigen::Matrix3d printed_dof;  // ERRATA: [1][0] is -0.1080
-  printed_dof << 0.9817, 0.0890, -0.1686, -0.1080, 0.9884, -0.1069, 0.1571, 0.1231, 0.9799;
-  expect_matrix_near(technical_to_global(dof->rows.data() + 6 * 173).rotation, printed_dof, 1e-4);
+  const RigidTransform dof174 = technical_to_global(dof->rows.data() + 6 * 173);
+  // ERRATA: [1][0] is -0.1080 (printed -0.0180 and -0.01080).
+  expect_matrix_near(dof174.rotation, printed.matrix("R_DOFRTH174"), printed.tolerance("R_DOFRTH174"));
+  EXPECT_EQ(dof174.translation, printed.vector("d_DOFRTH174"));
+  const double* row174 = dof->rows.data() + 6 * 173;
+  const Eigen::Vector3d theta_rad = Eigen::Vector3d(row174[0], row174[1], row174[2]) * degrees_to_radians(1.0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(theta_rad[k], printed.vector("theta_DOFRTH174_rad")[k], printed.tolerance("theta_DOFRTH174_rad")) << k;
+  }
 
   const RigidTransform pose = segment_motion(trial, "RTH", 173);  // frame #174
-  Eigen::Matrix3d printed_rthigh;
-  printed_rthigh << 0.9887, 0.1313, 0.0725, -0.1223, 0.9856, -0.1165, -0.0868, 0.1063, 0.9905;
-  expect_matrix_near(pose.rotation, printed_rthigh, 1e-4);
-  // ERRATA: (1821.202924, -0.063822, 25.479140) in double precision.
-  EXPECT_NEAR(pose.translation.x(), 1821.202924, 1e-4);
-  EXPECT_NEAR(pose.translation.y(), -0.063822, 1e-4);
-  EXPECT_NEAR(pose.translation.z(), 25.479140, 1e-4);
+  expect_matrix_near(pose.rotation, printed.matrix("R_rthigh174"), printed.tolerance("R_rthigh174"));
+  // ERRATA: (1821.202924, -0.063822, 25.479140) in double precision (printed 1821.202923, -0.063823, 25.479136).
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(pose.translation[k], printed.vector("d_rthigh174")[k], printed.tolerance("d_rthigh174")) << k;
+  }
 }
 
 TEST_F(GuideExample, every_frame_matches_the_single_frame_form) {

@@ -12,6 +12,7 @@
 #include <variant>
 
 #include "../imaging/python_check.h"
+#include "../test_support/skip.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
@@ -67,7 +68,7 @@ struct FiltfiltCase {
 class ButterworthFiltfiltAgainstScipy : public ::testing::TestWithParam<FiltfiltCase> {};
 
 TEST_P(ButterworthFiltfiltAgainstScipy, matches_scipy_signal_filtfilt_to_1e_6) {
-  if (!test::python_has("scipy.signal")) GTEST_SKIP() << "/usr/bin/python3 has no scipy";
+  if (!test::python_has("scipy.signal")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no scipy (Debian python3-scipy)");
   const FiltfiltCase c = GetParam();
   const std::vector<double> x = test_series(c.samples);
   bool ok = false;

@@ -1,7 +1,14 @@
 #pragma once
-// The landmark tables printed in the guide (seed), cut out of the seed text:
-// from the header line above the caption "Table N." / "**Table N." down to
-// the line before the caption. Tests call GTEST_SKIP() when the seed is absent.
+// The landmark tables of the guide (Tables 4, 6, 7, 8).
+//
+// guide_table(N) reads tests/data/tableN.tsv, the table typed in from the
+// guide (tests/data/README.md): what the tests compare with, on any clone.
+//
+// The seed (../shared/seed, the guide's text) is read only by the
+// conformance checks of the printed-layout reader: printed_table_text(N)
+// cuts the printed block out of it, from the header line above the caption
+// "Table N." / "**Table N." down to the line before the caption. Tests that
+// need it call VAKHUM_SKIP_OR_FAIL when it is absent.
 
 #include <filesystem>
 #include <fstream>
@@ -9,15 +16,24 @@
 #include <string>
 #include <vector>
 
+#include "../test_support/guide_data.h"
 #include "vakhum/landmarks/landmark_table_io.h"
 
 namespace vakhum::testing {
+
+/// tests/data/tableN.tsv, N = 4, 6, 7 or 8.
+inline std::filesystem::path guide_table_file(int number) {
+  return test::test_data_dir() / ("table" + std::to_string(number) + ".tsv");
+}
+
+/// Table `number` (4, 6, 7 or 8) as typed into tests/data.
+inline LandmarkTable guide_table(int number) { return read_landmark_table(guide_table_file(number)); }
 
 inline std::filesystem::path seed_file() { return std::filesystem::path(VAKHUM_SEED_DIR) / "000_94877b2e59114233.txt"; }
 
 inline bool seed_available() { return std::filesystem::exists(seed_file()); }
 
-/// The printed block of Table `number` (4, 6, 7 or 8), "" if not found.
+/// The printed block of Table `number` (4, 6, 7 or 8) in the seed, "" if not found.
 inline std::string printed_table_text(int number) {
   std::ifstream in(seed_file(), std::ios::binary);
   std::vector<std::string> lines;
@@ -39,7 +55,7 @@ inline std::string printed_table_text(int number) {
   return "";
 }
 
-/// The printed Table `number` parsed with the printed-layout reader.
+/// The seed's printed Table `number` parsed with the printed-layout reader.
 inline LandmarkTable printed_table(int number) {
   return parse_landmark_table(printed_table_text(number), "Table " + std::to_string(number));
 }

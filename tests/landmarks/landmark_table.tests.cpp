@@ -4,16 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
+#include "../test_support/skip.h"
 #include "guide_tables.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/landmarks/landmark_table_io.h"
 
 namespace vakhum {
 namespace {
-
-#define SKIP_WITHOUT_SEED() \
-  if (!testing::seed_available()) GTEST_SKIP() << "seed not found: " << testing::seed_file()
 
 const std::string canonical =
     "N\tName\tB\tS\tX\tY\tZ\n"
@@ -59,12 +59,11 @@ TEST(LandmarkTable, columns_may_come_in_any_order_and_the_writer_sorts_by_number
             "N\tName\tB\tX\tY\tZ\n2\tLAS\t1\t4\t5\t6\n3\tRPS\t1\t7\t8\t9\n5\tRAS\t1\t1\t2\t3\n");
 }
 
-TEST(LandmarkTable, printed_tables_4_6_7_8_read_with_every_row) {
-  SKIP_WITHOUT_SEED();
-  const LandmarkTable table4 = testing::printed_table(4);
-  const LandmarkTable table6 = testing::printed_table(6);
-  const LandmarkTable table7 = testing::printed_table(7);
-  const LandmarkTable table8 = testing::printed_table(8);
+TEST(LandmarkTable, typed_in_tables_4_6_7_8_have_every_row) {
+  const LandmarkTable table4 = testing::guide_table(4);
+  const LandmarkTable table6 = testing::guide_table(6);
+  const LandmarkTable table7 = testing::guide_table(7);
+  const LandmarkTable table8 = testing::guide_table(8);
   EXPECT_TRUE(table4.has_status);
   EXPECT_FALSE(table6.has_status);
   EXPECT_FALSE(table7.has_status);
@@ -76,7 +75,7 @@ TEST(LandmarkTable, printed_tables_4_6_7_8_read_with_every_row) {
   for (const LandmarkTable* table : {&table4, &table6, &table7, &table8}) {
     for (std::size_t i = 0; i < table->rows.size(); ++i) EXPECT_EQ(table->rows[i].number, static_cast<int>(i) + 1);
   }
-  // Rows 31 and 62 follow the header names on Table 4's first line.
+  // Rows 31 and 62 follow the header names on Table 4's first printed line.
   const LandmarkRow& r31 = row_number(table4, 31);
   EXPECT_EQ(r31.name, "RMI");
   EXPECT_EQ(r31.body, 3);
@@ -85,7 +84,7 @@ TEST(LandmarkTable, printed_tables_4_6_7_8_read_with_every_row) {
   EXPECT_EQ(row_number(table4, 62).name, "LLM");
   EXPECT_EQ(row_number(table4, 23).status, 2);
   EXPECT_EQ(row_number(table4, 77).position, Eigen::Vector3d(41.79497, 17.78458, 98.25528));
-  // Table 7: row 61 is on a line that starts with empty cells.
+  // Table 7: row 61 is printed on a line that starts with empty cells.
   const LandmarkRow& r61 = row_number(table7, 61);
   EXPECT_EQ(r61.name, "LMM");
   EXPECT_EQ(r61.body, 7);
@@ -94,22 +93,74 @@ TEST(LandmarkTable, printed_tables_4_6_7_8_read_with_every_row) {
   EXPECT_EQ(row_number(table8, 62).position, Eigen::Vector3d(0, -7.83955, -30.4956));
 }
 
-TEST(LandmarkTable, printed_tables_written_and_read_back_keep_every_field) {
-  SKIP_WITHOUT_SEED();
+TEST(LandmarkTable, typed_in_tables_are_canonical_and_write_back_byte_for_byte) {
+  for (int number : {4, 6, 7, 8}) {
+    const std::string text = test::test_data_text("table" + std::to_string(number) + ".tsv");
+    EXPECT_EQ(format_landmark_table(testing::guide_table(number)), text) << "Table " << number;
+  }
+}
+
+// The guide's printed layout: `groups` groups of columns side by side on a
+// line, column c holding the rows from starts[c]; the header names, then the
+// first row of every column but the first, on the first line (as Tables 4
+// and 8 print them); empty cells where a column has run out (Table 7).
+std::string side_by_side(const LandmarkTable& table, const std::vector<std::size_t>& starts) {
+  const auto group = [&](const LandmarkRow& r) {
+    std::ostringstream out;
+    out << std::setprecision(15) << r.number << "\t" << (table.has_status ? "" : r.name + "\t") << r.body << "\t";
+    if (table.has_status) out << r.status << "\t" << r.name << "\t";
+    out << r.position.x() << "\t" << r.position.y() << "\t" << r.position.z();
+    return out.str();
+  };
+  const std::string empty_group = table.has_status ? "\t\t\t\t\t\t" : "\t\t\t\t\t";
+  std::string text = table.has_status ? "N\tB\tS\tAcr\tX\tY\tZ" : "N\tName\tB\tX\tY\tZ";
+  for (std::size_t c = 1; c < starts.size(); ++c) text += "\t" + group(table.rows[starts[c]]);
+  text += "\n";
+  for (std::size_t line = 0;; ++line) {
+    std::string fields;
+    bool any = false;
+    for (std::size_t c = 0; c < starts.size(); ++c) {
+      const std::size_t row = starts[c] + (c == 0 ? line : line + 1);
+      const std::size_t end = c + 1 < starts.size() ? starts[c + 1] : table.rows.size();
+      const bool has_row = row < end;
+      any = any || has_row;
+      fields += (c == 0 ? "" : "\t") + (has_row ? group(table.rows[row]) : empty_group);
+    }
+    if (!any) break;
+    text += fields + "\n";
+  }
+  return text;
+}
+
+TEST(LandmarkTable, the_printed_layout_of_three_groups_side_by_side_reads_back_as_the_table) {
+  for (int number : {4, 7}) {
+    const LandmarkTable typed = testing::guide_table(number);
+    // Table 4 prints rows 1-30, 31-61 and 62-77 side by side; Table 7 rows 1-30, 31-61, 62-78.
+    const std::string printed = side_by_side(typed, {0, 30, 61});
+    const LandmarkTable back = parse_landmark_table(printed, "side_by_side.tsv");
+    ASSERT_EQ(back.rows.size(), typed.rows.size()) << printed;
+    EXPECT_EQ(back.has_status, typed.has_status);
+    EXPECT_EQ(format_landmark_table(back), format_landmark_table(typed)) << printed;
+  }
+}
+
+// Conformance: the seed's printed Tables 4, 6, 7, 8 (three groups side by
+// side, data on the header line, empty cells) read with the printed-layout
+// reader give the tables typed into tests/data, field for field.
+TEST(LandmarkTableConformance, the_seeds_printed_tables_read_as_the_tables_typed_into_tests_data) {
+  if (!testing::seed_available()) VAKHUM_SKIP_OR_FAIL("the seed is absent: " << testing::seed_file());
   for (int number : {4, 6, 7, 8}) {
     const LandmarkTable printed = testing::printed_table(number);
-    const std::string text = format_landmark_table(printed);
-    const LandmarkTable back = parse_landmark_table(text, "back.tsv");
-    ASSERT_EQ(back.rows.size(), printed.rows.size());
-    EXPECT_EQ(back.has_status, printed.has_status);
-    for (std::size_t i = 0; i < back.rows.size(); ++i) {
-      EXPECT_EQ(back.rows[i].number, printed.rows[i].number);
-      EXPECT_EQ(back.rows[i].name, printed.rows[i].name);
-      EXPECT_EQ(back.rows[i].body, printed.rows[i].body);
-      EXPECT_EQ(back.rows[i].status, printed.rows[i].status);
-      EXPECT_EQ(back.rows[i].position, printed.rows[i].position);
+    const LandmarkTable typed = testing::guide_table(number);
+    ASSERT_EQ(printed.rows.size(), typed.rows.size()) << "Table " << number;
+    EXPECT_EQ(printed.has_status, typed.has_status) << "Table " << number;
+    for (std::size_t i = 0; i < typed.rows.size(); ++i) {
+      EXPECT_EQ(printed.rows[i].number, typed.rows[i].number) << "Table " << number << " row " << i;
+      EXPECT_EQ(printed.rows[i].name, typed.rows[i].name) << "Table " << number << " N=" << typed.rows[i].number;
+      EXPECT_EQ(printed.rows[i].body, typed.rows[i].body) << "Table " << number << " N=" << typed.rows[i].number;
+      EXPECT_EQ(printed.rows[i].status, typed.rows[i].status) << "Table " << number << " N=" << typed.rows[i].number;
+      EXPECT_EQ(printed.rows[i].position, typed.rows[i].position) << "Table " << number << " N=" << typed.rows[i].number;
     }
-    EXPECT_EQ(format_landmark_table(back), text);
   }
 }
 
@@ -126,8 +177,7 @@ TEST(LandmarkTable, write_is_atomic_and_read_names_a_missing_file) {
 }
 
 TEST(LandmarkTable, find_landmark_tells_own_rows_from_a_neighbours) {
-  SKIP_WITHOUT_SEED();
-  const LandmarkTable table4 = testing::printed_table(4);
+  const LandmarkTable table4 = testing::guide_table(4);
   // The shank (body 3) holds two RMI rows: 31 (its malleoli) and 34 (the
   // thigh's epicondyles, after the status-2 rows 32 and 33).
   EXPECT_EQ(find_landmark(table4, "RMI", 3)->number, 31);

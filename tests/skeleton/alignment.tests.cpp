@@ -2,9 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
 #include "../surface/scratch_directory.h"
 #include "../surface/test_meshes.h"
 #include "vakhum/geometry/rotation_vector.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/skeleton/skeleton_vrml.h"
 #include "vakhum/surface/mesh_io.h"
@@ -182,6 +188,7 @@ TEST(SkeletonVrml, reading_full_wrl_gives_the_upper_bones_unchanged_and_the_lowe
   const TriMesh femur_read = read_vrml(dir / "up/femur_r.wrl");
   const TriMesh tibia_read = read_mesh(dir / "tibia_r.stl");  // float32 STL
   const Alignment c = example_alignment();
+  std::filesystem::create_directories(dir / "out");  // outputs create no folders but their own (full_bones/)
   const auto written = write_skeleton_vrml({dir / "up/femur_r.wrl"}, {dir / "tibia_r.stl"}, c, dir / "out/full.wrl");
   ASSERT_EQ(written.size(), 2u);
   EXPECT_EQ(written[0], dir / "out/full_bones/tibia_r.wrl");
@@ -205,6 +212,73 @@ TEST(SkeletonVrml, non_rigid_c_is_refused_and_nothing_is_written) {
   c.matrix(1, 1) *= 1.05;
   EXPECT_THROW(write_skeleton_vrml({}, {dir / "tibia_r.wrl"}, c, dir / "full.wrl"), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "full.wrl"));
+}
+
+TEST(SkeletonVrml, a_non_rigid_c_is_refused_naming_the_alignment_file_not_the_output) {
+  ScratchDirectory dir;
+  write_vrml(box(), dir / "tibia_r.wrl");
+  Alignment c = example_alignment();
+  c.matrix(1, 1) *= 1.05;
+  write_alignment(c, dir / "stretched_c.txt");
+  const Alignment read = read_alignment(dir / "stretched_c.txt");
+  EXPECT_EQ(read.source, (dir / "stretched_c.txt").string());
+  try {
+    write_skeleton_vrml({}, {dir / "tibia_r.wrl"}, read, dir / "full.wrl");
+    ADD_FAILURE() << "a non-rigid C was accepted";
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind((dir / "stretched_c.txt").string() + ": the alignment is not rigid", 0), 0u) << message;
+    EXPECT_EQ(message.find("full.wrl"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "full.wrl"));
+}
+
+// The numbers after "position" and "orientation" of the scene's Viewpoint.
+std::pair<Eigen::Vector3d, Eigen::Vector4d> viewpoint_of(const std::string& text) {
+  const std::size_t at = text.find("Viewpoint {");
+  EXPECT_NE(at, std::string::npos) << text;
+  std::istringstream position(text.substr(text.find("position", at) + 8));
+  std::istringstream orientation(text.substr(text.find("orientation", at) + 11));
+  Eigen::Vector3d p;
+  Eigen::Vector4d r;
+  position >> p.x() >> p.y() >> p.z();
+  orientation >> r[0] >> r[1] >> r[2] >> r[3];
+  return {p, r};
+}
+
+TEST(SkeletonVrml, a_viewpoint_frames_every_bone_from_the_subjects_right_with_the_upper_dataset_up) {
+  ScratchDirectory dir;
+  // Upper dataset at z 0..400 (DICOM: +z superior), lower at z -450..-50: up is +z, the right -x.
+  write_vrml(box({-50, -30, 0}, {50, 30, 400}), dir / "femur_r.wrl");
+  write_vrml(box({-40, -30, -450}, {40, 30, -50}), dir / "tibia_r.wrl");
+  Alignment identity;
+  write_skeleton_vrml({dir / "femur_r.wrl"}, {dir / "tibia_r.wrl"}, identity, dir / "full.wrl");
+  const auto [p, r] = viewpoint_of(read_file(dir / "full.wrl"));
+  const Eigen::Matrix3d camera = Eigen::AngleAxisd(r[3], r.head<3>().normalized()).toRotationMatrix();
+  EXPECT_LT((camera * Eigen::Vector3d(0, 1, 0) - Eigen::Vector3d(0, 0, 1)).norm(), 1e-9) << "the picture's up is +z";
+  EXPECT_LT((camera * Eigen::Vector3d(0, 0, -1) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-9) << "looking from -x to +x";
+  EXPECT_LT((camera * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(0, -1, 0)).norm(), 1e-9) << "the front (-y) to the right";
+  EXPECT_NEAR(p.y(), 0.0, 1e-9);
+  EXPECT_NEAR(p.z(), -25.0, 1e-9);  // the centre of z -450..400
+  // Every corner in the field of view (pi/4 on the picture's smaller side).
+  for (const double y : {-30.0, 30.0}) {
+    for (const double z : {-450.0, 400.0}) {
+      const double depth = -50.0 - p.x();  // to the nearer face x = -50
+      ASSERT_GT(depth, 0.0);
+      EXPECT_LE(std::abs(z - p.z()) / depth, std::tan(std::numbers::pi / 8));
+      EXPECT_LE(std::abs(y - p.y()) / depth, std::tan(std::numbers::pi / 8));
+    }
+  }
+  // A scan whose z points to the feet (the upper dataset at lower z): up is -z, the right +x.
+  write_vrml(box({-50, -30, -400}, {50, 30, 0}), dir / "femur_r.wrl");
+  write_vrml(box({-40, -30, 50}, {40, 30, 450}), dir / "tibia_r.wrl");
+  write_skeleton_vrml({dir / "femur_r.wrl"}, {dir / "tibia_r.wrl"}, identity, dir / "full.wrl");
+  const auto [q, s] = viewpoint_of(read_file(dir / "full.wrl"));
+  const Eigen::Matrix3d flipped = Eigen::AngleAxisd(s[3], s.head<3>().normalized()).toRotationMatrix();
+  EXPECT_LT((flipped * Eigen::Vector3d(0, 1, 0) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-9);
+  EXPECT_GT(q.x(), 50.0);
+  // The bones still read back through the scene, the Viewpoint aside.
+  EXPECT_EQ(read_vrml(dir / "full.wrl").triangles.size(), 24u);
 }
 
 TEST(SkeletonVrml, allowed_non_rigid_c_is_carried_exactly_by_scale_and_scale_orientation) {

@@ -2,20 +2,41 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <nlohmann/json.hpp>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "animation_test_support.h"
 #include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/reference_posture.h"
 #include "vakhum/kinematics/segment_motion.h"
+#include "vakhum/kinematics/simulation.h"
+#include "vakhum/skeleton/gltf.h"
+#include "vakhum/skeleton/hanim_vrml.h"
 #include "vakhum/skeleton/segment_mesh.h"
+#include "vakhum/skeleton/x3d.h"
 #include "vakhum/surface/convex_hull.h"
 
 namespace vakhum {
 namespace {
 
 using testing::angle_between_degrees;
+
+// The three numbers after `key` in `text` (a Viewpoint's position), NaN when absent.
+Eigen::Vector3d numbers_after(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return Eigen::Vector3d::Constant(std::nan(""));
+  std::istringstream in(text.substr(at + key.size(), 200));
+  Eigen::Vector3d v;
+  in >> v.x() >> v.y() >> v.z();
+  return in ? v : Eigen::Vector3d::Constant(std::nan(""));
+}
 
 std::size_t joint_index(const Animation& animation, std::string_view name) {
   for (std::size_t j = 0; j < animation.joints.size(); ++j) {
@@ -118,6 +139,132 @@ TEST(Animation, a_missing_shank_hangs_the_ankle_from_the_hip) {
   for (const AnimationJoint& joint : animation.joints) EXPECT_NE(joint.name, "r_knee");
 }
 
+TEST(MissingMotion, a_segment_without_its_dof_record_is_named_once_with_its_landmarks) {
+  EXPECT_TRUE(segments_without_motion(example_trial()).empty());
+  Trial trial = example_trial();
+  std::erase_if(trial.records, [](const PgdRecord& record) {
+    const auto* dof = std::get_if<DofRecord>(&record);
+    return dof != nullptr && (dof->segment == "RSH" || dof->segment == "LFO");
+  });
+  const std::vector<MissingMotion> missing = segments_without_motion(trial);
+  ASSERT_EQ(missing.size(), 2u);
+  EXPECT_EQ(missing[0].segment, "RSH");  // Eq. 6 order
+  EXPECT_EQ(missing[1].segment, "LFO");
+  EXPECT_TRUE(missing[0].has_urp);
+  EXPECT_FALSE(missing[0].has_dof);
+  EXPECT_GE(missing[0].landmarks.size(), 7u);
+  const std::string text = describe_missing_motion(missing[0]);
+  EXPECT_EQ(text.rfind("segment RSH (right shank) has no DOF record (its landmarks R", 0), 0u) << text;
+  // Without its URP the segment cannot move either; a landmark names its segment too.
+  const std::vector<MissingMotion> no_urp = segments_without_motion(testing::trial_without("RSH"));
+  ASSERT_EQ(no_urp.size(), 1u);
+  EXPECT_FALSE(no_urp[0].has_urp || no_urp[0].has_dof);
+  EXPECT_NE(describe_missing_motion(no_urp[0]).find("has no URP or DOF record"), std::string::npos);
+}
+
+TEST(MissingMotion, the_landmark_simulation_leaves_such_a_segment_out_and_lists_it) {
+  Trial trial = example_trial();
+  std::erase_if(trial.records, [](const PgdRecord& record) {
+    const auto* urp = std::get_if<UrpRecord>(&record);
+    return urp != nullptr && urp->segment == "RSH";  // DOF kept: was an error, now left out
+  });
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "vakhum_missing_motion_test.csv";
+  const SimulationSummary summary = write_landmark_trajectories_csv(trial, SegmentLandmarks::all, {}, csv);
+  std::filesystem::remove(csv);
+  ASSERT_EQ(summary.without_motion.size(), 1u);
+  EXPECT_EQ(summary.without_motion[0].segment, "RSH");
+  EXPECT_TRUE(std::find(summary.segments.begin(), summary.segments.end(), "RSH") == summary.segments.end());
+  EXPECT_EQ(summary.segments.size(), 6u);
+}
+
+// The .glb's JSON chunk (glTF 2.0 §4.4: it follows the 12-byte header and its 8-byte chunk header).
+nlohmann::json glb_json(const std::string& glb) {
+  std::uint32_t length = 0;
+  for (int k = 3; k >= 0; --k) length = length << 8 | static_cast<unsigned char>(glb[12 + static_cast<std::size_t>(k)]);
+  return nlohmann::json::parse(glb.substr(20, length));
+}
+
+TEST(SceneView, the_side_view_sees_every_vertex_of_every_frame_from_the_right) {
+  const Animation animation = segment_animation(example_trial(), "walking");
+  const SideView view = side_view(animation);
+  EXPECT_DOUBLE_EQ(view.field_of_view, std::numbers::pi / 4);
+  const double limit = std::tan(view.field_of_view / 2);
+  double widest = 0.0;
+  std::size_t seen = 0;
+  for (const AnimationJoint& joint : animation.joints) {
+    for (const AnimationShape& shape : joint.shapes) {
+      for (const RigidTransform& pose : joint.global) {
+        for (const Eigen::Vector3d& reference : shape.mesh.vertices) {
+          const Eigen::Vector3d d = pose(reference) - view.position;  // Eq. 4, then seen from the camera
+          ASSERT_LT(d.z(), 0.0) << "behind the camera: the camera is on the right (+z) of everything";
+          widest = std::max({widest, std::abs(d.x() / d.z()), std::abs(d.y() / d.z())});
+          ++seen;
+        }
+      }
+    }
+  }
+  EXPECT_GT(seen, 174u * 7u);
+  EXPECT_LE(widest, limit) << "a vertex falls outside the field of view";
+  EXPECT_GT(widest, 0.7 * limit) << "the motion fills the picture, not a corner of it";
+  // The first frame alone would fit in a much narrower view: the camera frames the whole walk.
+  EXPECT_GT(animation_bounds(animation).sizes().x(), 1000.0);
+}
+
+TEST(SceneView, the_ground_lies_under_every_frame_and_faces_up) {
+  const Animation animation = segment_animation(example_trial(), "walking");
+  const Eigen::AlignedBox3d box = animation_bounds(animation);
+  const std::array<Eigen::Vector3d, 4> ground = ground_corners(animation);
+  for (const Eigen::Vector3d& corner : ground) EXPECT_DOUBLE_EQ(corner.y(), box.min().y() - 1.0);
+  EXPECT_GT((ground[1] - ground[0]).cross(ground[2] - ground[0]).y(), 0.0) << "counter-clockwise seen from above";
+  EXPECT_LE(ground[0].x(), box.min().x() - 250.0);
+  EXPECT_GE(ground[2].x(), box.max().x() + 250.0);
+  EXPECT_LE(ground[0].z(), box.min().z() - 250.0);
+  EXPECT_GE(ground[2].z(), box.max().z() + 250.0);
+}
+
+TEST(SceneView, every_writer_puts_the_side_camera_in_its_file_and_the_ground_when_asked) {
+  const Animation animation = segment_animation(example_trial(), "walking");
+  const Eigen::Vector3d eye = side_view(animation).position * metres_per_mm;
+  // glTF: a perspective camera on a root node at the eye, looking along its -z (no rotation).
+  for (const bool ground : {false, true}) {
+    const nlohmann::json j = glb_json(gltf_binary(animation, AnimationStyle::segments, {.ground = ground}));
+    ASSERT_EQ(j["cameras"].size(), 1u);
+    EXPECT_EQ(j["cameras"][0]["type"], "perspective");
+    EXPECT_NEAR(j["cameras"][0]["perspective"]["yfov"].get<double>(), std::numbers::pi / 4, 1e-6);
+    std::size_t camera_node = 0, ground_node = 0, cameras = 0, grounds = 0;
+    for (std::size_t n = 0; n < j["nodes"].size(); ++n) {
+      if (j["nodes"][n].contains("camera")) {
+        camera_node = n;
+        ++cameras;
+      }
+      if (j["nodes"][n].value("name", "") == "ground") {
+        ground_node = n;
+        ++grounds;
+      }
+    }
+    ASSERT_EQ(cameras, 1u);
+    EXPECT_FALSE(j["nodes"][camera_node].contains("rotation"));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(j["nodes"][camera_node]["translation"][k].get<double>(), eye[k], 1e-6);
+    const auto& roots = j["scenes"][0]["nodes"];
+    EXPECT_NE(std::find(roots.begin(), roots.end(), camera_node), roots.end()) << "the camera is in the scene";
+    EXPECT_EQ(grounds, ground ? 1u : 0u);
+    if (ground) {
+      EXPECT_NE(std::find(roots.begin(), roots.end(), ground_node), roots.end());
+    }
+  }
+  // VRML and X3D: the Viewpoint at the eye, the ground Shape only when asked.
+  for (const bool ground : {false, true}) {
+    const std::string vrml = hanim_vrml_text(animation, AnimationStyle::segments, {.ground = ground});
+    EXPECT_LT((numbers_after(vrml, "Viewpoint { description \"right side, the whole motion\" position ") - eye).norm(), 1e-7);
+    EXPECT_NE(vrml.find(" orientation 0 0 1 0 fieldOfView 0.78539816 }"), std::string::npos);
+    EXPECT_EQ(vrml.find("DEF vakhum_ground Shape") != std::string::npos, ground);
+    std::string x3d = x3d_text(animation, AnimationStyle::segments, {.ground = ground});
+    std::replace(x3d.begin(), x3d.end(), '"', ' ');
+    EXPECT_LT((numbers_after(x3d, "<Viewpoint description= right side, the whole motion  position= ") - eye).norm(), 1e-7);
+    EXPECT_EQ(x3d.find("<Shape DEF= vakhum_ground >") != std::string::npos, ground);
+  }
+}
+
 TEST(Animation, without_a_pelvis_the_root_stands_still) {
   const Animation animation = segment_animation(testing::trial_without("IPE"), "walking");
   EXPECT_EQ(animation.joints[0].name, "HumanoidRoot");
@@ -207,9 +354,9 @@ TEST(ConvexHull, a_cube_with_inner_points_gives_its_8_corners_and_12_triangles) 
 }
 
 TEST(ConvexHull, flat_or_too_few_points_are_refused) {
-  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), std::invalid_argument);
-  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), std::invalid_argument);
-  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}), std::invalid_argument);
+  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), InputError);
+  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}), InputError);
+  EXPECT_THROW(convex_hull({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}), InputError);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "../imaging/python_check.h"
+#include "../test_support/skip.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
@@ -124,7 +125,7 @@ TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
 }
 
 TEST(BakeVertices, numpy_reads_the_file_with_the_snippet_of_docs_bake_format) {
-  if (!test::python_has("numpy")) GTEST_SKIP() << "/usr/bin/python3 has no numpy";
+  if (!test::python_has("numpy")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no numpy (Debian python3-numpy)");
   const auto folder = scratch_folder("numpy");
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
@@ -192,7 +193,7 @@ TEST(BakeVertices, vtk_series_is_a_pvd_collection_of_one_vtp_per_frame_that_vtk_
   for (const auto& entry : std::filesystem::directory_iterator(folder)) entries += entry.exists();
   EXPECT_EQ(entries, 1u);
 
-  if (!test::python_has("vtk")) GTEST_SKIP() << "/usr/bin/python3 has no vtk";
+  if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (Debian python3-vtk9)");
   const Eigen::Vector3d expected = segment_motion(trial, "RTH", 150)(bones[0].mesh.vertices[3]);
   const std::string script = R"(import vtk
 import xml.etree.ElementTree as ET

@@ -83,8 +83,8 @@ TEST(BoneNames, overrides_match_the_file_its_name_or_its_stem) {
   EXPECT_EQ(table3_segment_of_file("bone08.wrl", overrides), "left_foot");
   EXPECT_EQ(table3_segment_of_file("a/b/femur_r.stl", overrides), "left_thigh");
   EXPECT_EQ(table3_segment_of_file("c/femur_r.stl", overrides), "right_thigh");
-  EXPECT_THROW(parse_bone_assignment({"bone07.stl"}), std::invalid_argument);
-  EXPECT_THROW(parse_bone_assignment({"bone07.stl=arm"}), std::invalid_argument);
+  EXPECT_THROW(parse_bone_assignment({"bone07.stl"}), InputError);
+  EXPECT_THROW(parse_bone_assignment({"bone07.stl=arm"}), InputError);
 }
 
 }  // namespace

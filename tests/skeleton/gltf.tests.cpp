@@ -1,28 +1,70 @@
+// The .glb against the glTF 2.0 specification and against values computed
+// here, never against the library that wrote it: the GLB container and the
+// accessors as the specification lays them out (§4.4 GLB, §5 properties),
+// node motions against Eq. 5 computed in the test from the PGD numbers
+// (tests/test_support/reference_kinematics.h) and against the guide's
+// printed R_rthigh174 and d_rthigh174 (tests/data), positions' bounds
+// against Eq. 1 applied to the landmarks, and the file once more through
+// Python's json and struct.
 #include "vakhum/skeleton/gltf.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
+#include "../imaging/python_check.h"
 #include "../surface/scratch_directory.h"
+#include "../test_support/guide_data.h"
+#include "../test_support/reference_kinematics.h"
+#include "../test_support/skip.h"
 #include "animation_test_support.h"
+#include "guide_animation.h"
 #include "vakhum/io/input_file.h"
-#include "vakhum/kinematics/segment_motion.h"
 
 namespace vakhum {
 namespace {
 
-using testing::angle_between_degrees;
-
 std::uint32_t u32(const std::string& bytes, std::size_t offset) {
   std::uint32_t value = 0;
-  for (int k = 3; k >= 0; --k) value = value << 8 | static_cast<unsigned char>(bytes[offset + static_cast<std::size_t>(k)]);
+  for (int k = 3; k >= 0; --k)
+    value = value << 8 | static_cast<unsigned char>(bytes[offset + static_cast<std::size_t>(k)]);
   return value;
 }
 
-// A .glb split into its JSON document and binary chunk.
+// glTF 2.0 §3.6.2: component types and the number of components of each type.
+std::size_t component_size(int component_type) {
+  switch (component_type) {
+    case 5120:
+    case 5121:
+      return 1;  // BYTE, UNSIGNED_BYTE
+    case 5122:
+    case 5123:
+      return 2;  // SHORT, UNSIGNED_SHORT
+    case 5125:
+    case 5126:
+      return 4;  // UNSIGNED_INT, FLOAT
+    default:
+      return 0;
+  }
+}
+
+std::size_t components_of(const std::string& type) {
+  static const std::map<std::string, std::size_t> count = {{"SCALAR", 1}, {"VEC2", 2}, {"VEC3", 3}, {"VEC4", 4},
+                                                           {"MAT2", 4},   {"MAT3", 9}, {"MAT4", 16}};
+  const auto it = count.find(type);
+  return it == count.end() ? 0 : it->second;
+}
+
+// A .glb split into its JSON document and binary chunk, each checked against
+// the specification's layout (§4.4): a 12-byte header (magic "glTF",
+// version 2, total length), a JSON chunk padded with spaces to 4 bytes, a
+// BIN chunk padded with zeros to 4 bytes, nothing after it.
 struct Glb {
   nlohmann::json json;
   std::string bin;
@@ -32,101 +74,257 @@ struct Glb {
     EXPECT_EQ(u32(bytes, 4), 2u);
     EXPECT_EQ(u32(bytes, 8), bytes.size());
     const std::uint32_t json_length = u32(bytes, 12);
-    EXPECT_EQ(bytes.substr(16, 4), "JSON");
+    EXPECT_EQ(u32(bytes, 16), 0x4E4F534Au);  // "JSON"
     EXPECT_EQ(json_length % 4, 0u);
-    json = nlohmann::json::parse(bytes.substr(20, json_length));
+    const std::string text = bytes.substr(20, json_length);
+    json = nlohmann::json::parse(text);
+    const std::size_t end_of_json = text.find_last_of('}') + 1;
+    EXPECT_EQ(text.substr(end_of_json), std::string(json_length - end_of_json, ' ')) << "JSON padding is spaces";
     const std::size_t bin_header = 20 + json_length;
-    EXPECT_EQ(bytes.substr(bin_header + 4, 4), std::string("BIN\0", 4));
-    bin = bytes.substr(bin_header + 8, u32(bytes, bin_header));
+    const std::uint32_t bin_length = u32(bytes, bin_header);
+    EXPECT_EQ(u32(bytes, bin_header + 4), 0x004E4942u);  // "BIN\0"
+    EXPECT_EQ(bin_length % 4, 0u);
+    EXPECT_EQ(bin_header + 8 + bin_length, bytes.size()) << "nothing after the BIN chunk";
+    bin = bytes.substr(bin_header + 8, bin_length);
   }
 
   std::vector<float> floats(std::size_t accessor) const {
     const nlohmann::json& a = json["accessors"][accessor];
     const nlohmann::json& view = json["bufferViews"][a["bufferView"].get<std::size_t>()];
     EXPECT_EQ(a["componentType"], 5126);
-    std::vector<float> values(view["byteLength"].get<std::size_t>() / 4);
-    std::memcpy(values.data(), bin.data() + view["byteOffset"].get<std::size_t>(), values.size() * 4);
+    std::vector<float> values(a["count"].get<std::size_t>() * components_of(a["type"]));
+    std::memcpy(values.data(), bin.data() + view["byteOffset"].get<std::size_t>() + a.value("byteOffset", 0u),
+                values.size() * 4);
     return values;
+  }
+
+  std::size_t node(const std::string& name) const {
+    for (std::size_t i = 0; i < json["nodes"].size(); ++i) {
+      if (json["nodes"][i].value("name", "") == name) return i;
+    }
+    ADD_FAILURE() << "no node named " << name;
+    return 0;
   }
 };
 
-TEST(Gltf, node_animation_of_the_example_composes_to_eq5_at_every_frame) {
-  const Trial trial = example_trial();
-  const Animation animation = segment_animation(trial, "walking");
-  const Glb glb(gltf_binary(animation, AnimationStyle::segments));
-  const nlohmann::json& nodes = glb.json["nodes"];
-  ASSERT_EQ(nodes.size(), animation.joints.size());
-  EXPECT_EQ(glb.json["scenes"][0]["nodes"], nlohmann::json::array({0}));
-
-  // Each node's rotation (xyzw) and translation at each frame, from its channels.
-  std::vector<std::vector<float>> rotations(nodes.size());
-  std::vector<std::vector<float>> translations(nodes.size());
-  const nlohmann::json& gltf_animation = glb.json["animations"][0];
-  for (const nlohmann::json& channel : gltf_animation["channels"]) {
-    const nlohmann::json& sampler = gltf_animation["samplers"][channel["sampler"].get<std::size_t>()];
-    EXPECT_EQ(sampler["interpolation"], "LINEAR");
-    const std::vector<float> times = glb.floats(sampler["input"]);
-    ASSERT_EQ(times.size(), 174u);
-    EXPECT_FLOAT_EQ(times[173], 1.73f);
-    const std::size_t node = channel["target"]["node"];
-    (channel["target"]["path"] == "rotation" ? rotations : translations)[node] = glb.floats(sampler["output"]);
+// Every buffer view inside the buffer, every accessor inside its view, the
+// bounds the specification requires (§5.1.1: POSITION and animation input
+// accessors have min and max), index values below the vertex count.
+void expect_valid_structure(const Glb& glb) {
+  const nlohmann::json& j = glb.json;
+  EXPECT_EQ(j["asset"]["version"], "2.0");
+  ASSERT_EQ(j["buffers"].size(), 1u);
+  const std::size_t buffer_length = j["buffers"][0]["byteLength"];
+  EXPECT_LE(buffer_length, glb.bin.size());
+  EXPECT_GE(buffer_length + 3, glb.bin.size()) << "the BIN chunk pads the buffer by 3 bytes at most";
+  for (const nlohmann::json& view : j["bufferViews"]) {
+    EXPECT_EQ(view["buffer"], 0);
+    EXPECT_LE(view["byteOffset"].get<std::size_t>() + view["byteLength"].get<std::size_t>(), buffer_length);
+    EXPECT_EQ(view["byteOffset"].get<std::size_t>() % 4, 0u);
   }
-  std::vector<std::size_t> parent(nodes.size(), AnimationJoint::no_parent);
-  for (std::size_t j = 0; j < nodes.size(); ++j) {
-    EXPECT_EQ(nodes[j]["name"], animation.joints[j].name);
-    if (nodes[j].contains("children")) {
-      for (const std::size_t c : nodes[j]["children"]) parent[c] = j;
+  for (const nlohmann::json& a : j["accessors"]) {
+    const nlohmann::json& view = j["bufferViews"][a["bufferView"].get<std::size_t>()];
+    const std::size_t element = component_size(a["componentType"]) * components_of(a["type"]);
+    ASSERT_GT(element, 0u) << a.dump();
+    EXPECT_LE(a.value("byteOffset", 0u) + a["count"].get<std::size_t>() * element,
+              view["byteLength"].get<std::size_t>());
+  }
+  std::vector<std::size_t> inputs;
+  for (const nlohmann::json& animation : j.value("animations", nlohmann::json::array())) {
+    for (const nlohmann::json& sampler : animation["samplers"]) inputs.push_back(sampler["input"]);
+  }
+  for (const std::size_t input : inputs) {
+    EXPECT_TRUE(j["accessors"][input].contains("min") && j["accessors"][input].contains("max")) << "input " << input;
+  }
+  for (const nlohmann::json& mesh : j.value("meshes", nlohmann::json::array())) {
+    for (const nlohmann::json& primitive : mesh["primitives"]) {
+      const nlohmann::json& position = j["accessors"][primitive["attributes"]["POSITION"].get<std::size_t>()];
+      EXPECT_TRUE(position.contains("min") && position.contains("max"));
+      EXPECT_EQ(position["type"], "VEC3");
+      const nlohmann::json& indices = j["accessors"][primitive["indices"].get<std::size_t>()];
+      EXPECT_EQ(indices["componentType"], 5125);
+      EXPECT_EQ(indices["count"].get<std::size_t>() % 3, 0u);
+      const nlohmann::json& view = j["bufferViews"][indices["bufferView"].get<std::size_t>()];
+      const std::size_t vertices = position["count"];
+      for (std::size_t i = 0; i < indices["count"].get<std::size_t>(); ++i) {
+        std::uint32_t index = 0;
+        std::memcpy(&index, glb.bin.data() + view["byteOffset"].get<std::size_t>() + 4 * i, 4);
+        ASSERT_LT(index, vertices) << "index " << i;
+      }
     }
   }
+}
+
+// Each node's local transform at each frame (§5.25: its TRS properties, or
+// the values of its animation channels), composed down the node tree.
+struct NodeMotion {
+  std::vector<std::size_t> parent;                          // nodes.size() for a root
+  std::vector<std::vector<float>> rotations, translations;  // per node, 4 or 3 floats per frame; empty: TRS
+  std::vector<float> times;
+
+  explicit NodeMotion(const Glb& glb) {
+    const nlohmann::json& nodes = glb.json["nodes"];
+    parent.assign(nodes.size(), nodes.size());
+    rotations.resize(nodes.size());
+    translations.resize(nodes.size());
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      for (const std::size_t c : nodes[n].value("children", std::vector<std::size_t>{})) parent[c] = n;
+    }
+    const nlohmann::json& animation = glb.json["animations"][0];
+    for (const nlohmann::json& channel : animation["channels"]) {
+      const nlohmann::json& sampler = animation["samplers"][channel["sampler"].get<std::size_t>()];
+      EXPECT_EQ(sampler["interpolation"], "LINEAR");
+      times = glb.floats(sampler["input"]);
+      const std::size_t node = channel["target"]["node"];
+      (channel["target"]["path"] == "rotation" ? rotations : translations)[node] = glb.floats(sampler["output"]);
+    }
+  }
+
+  test::ReferencePose local(const Glb& glb, std::size_t node, std::size_t frame) const {
+    const nlohmann::json& n = glb.json["nodes"][node];
+    const std::vector<float> rest_q = n.value("rotation", std::vector<float>{0, 0, 0, 1});
+    const std::vector<float> rest_t = n.value("translation", std::vector<float>{0, 0, 0});
+    const float* q = rotations[node].empty() ? rest_q.data() : &rotations[node][4 * frame];
+    const float* t = translations[node].empty() ? rest_t.data() : &translations[node][3 * frame];
+    EXPECT_NEAR(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]), 1.0, 1e-6) << "unit quaternion";
+    test::ReferencePose pose;
+    pose.rotation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();  // x y z w
+    pose.translation = Eigen::Vector3d(t[0], t[1], t[2]) * 1000.0;                               // m -> mm
+    return pose;
+  }
+
+  test::ReferencePose global(const Glb& glb, std::size_t node, std::size_t frame) const {
+    const test::ReferencePose mine = local(glb, node, frame);
+    if (parent[node] == parent.size()) return mine;
+    const test::ReferencePose up = global(glb, parent[node], frame);
+    return {up.rotation * mine.rotation, up.rotation * mine.translation + up.translation};
+  }
+};
+
+// float32 metres resolve 2^-24 of the 1.8 m of d_rthigh174: 1.1e-4 mm.
+constexpr double float_mm = 2e-4;
+
+TEST(Gltf, the_guide_example_at_frame_174_holds_the_printed_r_rthigh174_and_d_rthigh174) {
+  const Trial trial = test::guide_trial_with_thigh_landmarks();
+  const Glb glb(gltf_binary(segment_animation(trial, "guide"), AnimationStyle::segments));
+  expect_valid_structure(glb);
+  const NodeMotion motion(glb);
+  const test::GuideQuantities& printed = test::guide_example_6_2_6_3();
+
+  // The time accessor: frames (n - 1) * interval, 174 of them, 0 to 1.73 s.
+  const double frames = printed.values("DOFRTH.frames", 1)[0];
+  const double interval = printed.values("DOFRTH.interval_s", 1)[0];
+  ASSERT_EQ(motion.times.size(), static_cast<std::size_t>(frames));
+  for (std::size_t n = 0; n < motion.times.size(); ++n) {
+    EXPECT_FLOAT_EQ(motion.times[n], static_cast<float>(static_cast<double>(n) * interval)) << "frame " << n + 1;
+  }
+  const nlohmann::json& time =
+      glb.json["accessors"][glb.json["animations"][0]["samplers"][0]["input"].get<std::size_t>()];
+  EXPECT_FLOAT_EQ(time["min"][0].get<float>(), 0.0f);
+  EXPECT_FLOAT_EQ(time["max"][0].get<float>(), static_cast<float>((frames - 1) * interval));
+
+  const std::size_t hip = glb.node("r_hip");
+  const test::ReferencePose at174 = motion.global(glb, hip, 173);
+  const Eigen::Matrix3d r = printed.matrix("R_rthigh174");
+  const Eigen::Vector3d d = printed.vector("d_rthigh174");
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(at174.rotation(i, k), r(i, k), printed.tolerance("R_rthigh174")) << i << k;
+    EXPECT_NEAR(at174.translation[i], d[i], std::max(printed.tolerance("d_rthigh174"), float_mm)) << i;
+  }
+}
+
+TEST(Gltf, the_guide_example_positions_are_eq1_landmarks_in_metres_with_their_exact_bounds) {
+  const Trial trial = test::guide_trial_with_thigh_landmarks();
+  const Glb glb(gltf_binary(segment_animation(trial, "guide"), AnimationStyle::segments));
+  const nlohmann::json& hip = glb.json["nodes"][glb.node("r_hip")];
+  ASSERT_TRUE(hip.contains("mesh"));
+  const nlohmann::json& primitive = glb.json["meshes"][hip["mesh"].get<std::size_t>()]["primitives"][0];
+  const std::size_t accessor = primitive["attributes"]["POSITION"];
+
+  // The thigh is drawn as the hull of octahedra of radius 6 mm round its
+  // landmarks in the reference posture (Eq. 1: R_URP A + d_URP), so its box
+  // is theirs grown by 6 mm.
+  const test::GuideQuantities& printed = test::guide_example_6_2_6_3();
+  const test::ReferencePose urp = test::pgd_pose(printed.values("URPRTH", 6).data());
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(INFINITY), high = -low;
+  for (const Eigen::Vector3d& landmark : test::guide_thigh_landmarks()) {
+    low = low.cwiseMin(urp(landmark));
+    high = high.cwiseMax(urp(landmark));
+  }
+  const std::vector<float> positions = glb.floats(accessor);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(glb.json["accessors"][accessor]["min"][k].get<double>(), (low[k] - 6.0) / 1000.0, 1e-6) << k;
+    EXPECT_NEAR(glb.json["accessors"][accessor]["max"][k].get<double>(), (high[k] + 6.0) / 1000.0, 1e-6) << k;
+    float data_low = INFINITY, data_high = -INFINITY;
+    for (std::size_t i = static_cast<std::size_t>(k); i < positions.size(); i += 3) {
+      data_low = std::min(data_low, positions[i]);
+      data_high = std::max(data_high, positions[i]);
+    }
+    EXPECT_EQ(glb.json["accessors"][accessor]["min"][k].get<float>(), data_low) << "§5.1.1: min is the data's";
+    EXPECT_EQ(glb.json["accessors"][accessor]["max"][k].get<float>(), data_high) << "§5.1.1: max is the data's";
+  }
+}
+
+TEST(Gltf, every_joint_of_the_example_trial_composes_to_eq5_computed_from_the_pgd_numbers) {
+  const Trial trial = example_trial();
+  const Glb glb(gltf_binary(segment_animation(trial, "walking"), AnimationStyle::segments));
+  expect_valid_structure(glb);
+  EXPECT_NE(
+      std::find(glb.json["scenes"][0]["nodes"].begin(), glb.json["scenes"][0]["nodes"].end(), glb.node("HumanoidRoot")),
+      glb.json["scenes"][0]["nodes"].end());
+  const NodeMotion motion(glb);
   double worst_mm = 0.0;
   double worst_degrees = 0.0;
-  for (std::size_t n = 0; n < animation.frames; ++n) {
-    std::vector<RigidTransform> global(nodes.size());
-    for (std::size_t j = 0; j < nodes.size(); ++j) {
-      RigidTransform local;
-      if (!rotations[j].empty()) {
-        const float* q = &rotations[j][4 * n];
-        local.rotation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
-        local.translation = Eigen::Vector3d(translations[j][3 * n], translations[j][3 * n + 1], translations[j][3 * n + 2]);
-      }
-      global[j] = parent[j] == AnimationJoint::no_parent ? local : compose(global[parent[j]], local);
-      const RigidTransform eq5 = segment_motion(trial, animation.joints[j].segment_code, n);
-      worst_mm = std::max(worst_mm, (global[j].translation / metres_per_mm - eq5.translation).norm());
-      worst_degrees = std::max(worst_degrees, angle_between_degrees(global[j].rotation, eq5.rotation));
+  for (const auto& [joint, segment] : test::joint_segments()) {
+    const UrpRecord* urp = find_urp(trial, segment);
+    const DofRecord* dof = find_dof(trial, segment);
+    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
+    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
+                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
+    const std::size_t node = glb.node(joint);
+    ASSERT_EQ(motion.times.size(), dof->frame_count());
+    for (std::size_t n = 0; n < dof->frame_count(); ++n) {
+      const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data() + 6 * n);
+      const test::ReferencePose file = motion.global(glb, node, n);
+      worst_mm = std::max(worst_mm, (file.translation - eq5.translation).norm());
+      worst_degrees = std::max(worst_degrees, test::angle_degrees(file.rotation, eq5.rotation));
     }
   }
-  EXPECT_LT(worst_mm, 0.01);
-  EXPECT_LT(worst_degrees, 0.01);
+  EXPECT_LT(worst_mm, 0.01);  // float32 metres, composed down 4 joints
+  EXPECT_LT(worst_degrees, 0.001);
 }
 
-TEST(Gltf, positions_are_metres_with_exact_bounds_and_indices_fit) {
-  const Animation animation = segment_animation(example_trial(), "walking");
-  const Glb glb(gltf_binary(animation, AnimationStyle::segments));
-  const nlohmann::json& primitive = glb.json["meshes"][0]["primitives"][0];
-  const std::size_t accessor = primitive["attributes"]["POSITION"];
-  const std::vector<float> positions = glb.floats(accessor);
-  const TriMesh& pelvis = animation.joints[1].shapes[0].mesh;
-  ASSERT_EQ(positions.size(), 3 * pelvis.vertices.size());
-  EXPECT_FLOAT_EQ(positions[0], static_cast<float>(pelvis.vertices[0].x() * 0.001));
-  for (int k = 0; k < 3; ++k) {
-    float low = positions[static_cast<std::size_t>(k)];
-    float high = low;
-    for (std::size_t i = static_cast<std::size_t>(k); i < positions.size(); i += 3) {
-      low = std::min(low, positions[i]);
-      high = std::max(high, positions[i]);
-    }
-    EXPECT_EQ(glb.json["accessors"][accessor]["min"][k].get<float>(), low);
-    EXPECT_EQ(glb.json["accessors"][accessor]["max"][k].get<float>(), high);
-  }
-  EXPECT_EQ(glb.json["accessors"][primitive["indices"].get<std::size_t>()]["count"], 3 * pelvis.triangles.size());
-  EXPECT_EQ(glb.json["buffers"][0]["byteLength"], glb.bin.size());
-}
-
-TEST(Gltf, write_is_atomic_and_matches_the_bytes) {
+TEST(Gltf, the_written_file_reads_in_pythons_json_and_struct_and_nothing_else_is_left) {
   const Animation animation = segment_animation(example_trial(), "walking");
   ScratchDirectory scratch;
+  const std::filesystem::path folder = (scratch / "walking_seg.glb").parent_path();
   write_gltf_binary(animation, AnimationStyle::segments, scratch / "walking_seg.glb");
-  EXPECT_EQ(read_file(scratch / "walking_seg.glb"), gltf_binary(animation, AnimationStyle::segments));
+  std::size_t entries = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(folder)) ++entries;
+  EXPECT_EQ(entries, 1u) << "no temporary file left";
+  expect_valid_structure(Glb(read_file(scratch / "walking_seg.glb")));
+
+  if (!test::python_has("json, struct")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 is not installed (Debian python3)");
+  const std::string script = R"(import json, struct, sys
+data = open(")" + (scratch / "walking_seg.glb").string() +
+                             R"(", "rb").read()
+magic, version, length = struct.unpack_from("<4sII", data, 0)
+assert magic == b"glTF" and version == 2 and length == len(data), (magic, version, length)
+json_length, json_type = struct.unpack_from("<II", data, 12)
+assert json_type == 0x4E4F534A and json_length % 4 == 0
+doc = json.loads(data[20:20 + json_length].decode("utf-8"))
+bin_length, bin_type = struct.unpack_from("<II", data, 20 + json_length)
+assert bin_type == 0x004E4942 and 28 + json_length + bin_length == len(data)
+assert doc["asset"]["version"] == "2.0"
+names = [n.get("name") for n in doc["nodes"]]
+channels = doc["animations"][0]["channels"]
+print(len(channels), ",".join(sorted(set(names[c["target"]["node"]] for c in channels))))
+)";
+  bool ok = false;
+  const std::string out = test::run_python(folder, script, ok);
+  ASSERT_TRUE(ok) << out;
+  // Every joint that moves relative to its parent has a rotation and a translation channel.
+  EXPECT_EQ(out, "14 HumanoidRoot,l_ankle,l_hip,l_knee,r_ankle,r_hip,r_knee\n");
 }
 
 }  // namespace

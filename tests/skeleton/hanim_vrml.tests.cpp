@@ -11,6 +11,7 @@
 #include "vakhum/io/input_file.h"
 #include "vakhum/kinematics/segment_motion.h"
 #include "vakhum/surface/vrml.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -161,7 +162,7 @@ TEST(HanimVrml, a_bad_mesh_writes_nothing) {
   Animation animation = segment_animation(example_trial(), "walking");
   animation.joints[1].shapes[0].mesh.triangles.push_back({{0, 1, 100000}});
   ScratchDirectory scratch;
-  EXPECT_THROW(write_hanim_vrml(animation, AnimationStyle::segments, scratch / "bad.wrl"), std::invalid_argument);
+  EXPECT_THROW(write_hanim_vrml(animation, AnimationStyle::segments, scratch / "bad.wrl"), InputError);
   EXPECT_FALSE(std::filesystem::exists(scratch / "bad.wrl"));
 }
 

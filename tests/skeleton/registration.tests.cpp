@@ -5,6 +5,8 @@
 
 #include "../surface/scratch_directory.h"
 #include "../surface/test_meshes.h"
+#include "../test_support/guide_data.h"
+#include "../test_support/skip.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/skeleton/bone_registration.h"
@@ -15,8 +17,12 @@ namespace vakhum {
 namespace {
 using test::box;
 
+// Table 3 as typed into tests/data (guide §6.4; tests/data/README.md).
+RegistrationTable typed_table3() { return read_registration_table(test::test_data_dir() / "table3.tsv"); }
+
 // Table 3 as the seed prints it: from the line of subject names to the
-// line before the caption; empty if the seed is absent.
+// line before the caption; empty if the seed is absent. Read only to check
+// the printed-layout reader against the typed-in table.
 std::string seed_table3() {
   std::ifstream in(std::filesystem::path(VAKHUM_SEED_DIR) / "000_94877b2e59114233.txt");
   std::string line;
@@ -38,10 +44,8 @@ const std::string small_tsv =
     "subject006\tpelvis\t69.2822\t-69.2822\t69.2822\t184.717\t-1483\t-220.116\n"
     "Subject006\tRightShank\t-137.9453\t139.2437\t-135.8641\t195.047\t-1994.72\t-257.861\n";
 
-TEST(RegistrationTable, seed_table3_reads_every_subject_and_segment) {
-  const std::string text = seed_table3();
-  if (text.empty()) GTEST_SKIP() << "seed absent: " << VAKHUM_SEED_DIR;
-  const RegistrationTable table = parse_registration_table(text, "table3.txt");
+TEST(RegistrationTable, table3_has_every_subject_and_segment) {
+  const RegistrationTable table = typed_table3();
   EXPECT_EQ(table_subjects(table), (std::vector<std::string>{"subject001", "subject003", "subject004", "subject006"}));
   EXPECT_EQ(table.entries.size(), 4u * table3_segments.size());
   for (const auto& subject : table_subjects(table)) {
@@ -58,21 +62,19 @@ TEST(RegistrationTable, seed_table3_reads_every_subject_and_segment) {
   EXPECT_EQ(foot->translation, Eigen::Vector3d(184.025, -426.889, -293.725));
 }
 
-// §6.4 example with ERRATA.md: Eq. 2 in double precision gives small
-// entries of +-2.93e-6 where the guide prints +-2.26e-6.
+// §6.4 example (tests/data/guide_example_6_4.tsv) with ERRATA.md: Eq. 2 in
+// double precision gives small entries of +-2.93e-6 where the guide prints
+// +-2.26e-6; the printed matrix still agrees to 1e-5.
 TEST(RegistrationTable, subject006_pelvis_gives_the_guide_r_ct_and_d_ct) {
-  const std::string text = seed_table3();
-  if (text.empty()) GTEST_SKIP() << "seed absent: " << VAKHUM_SEED_DIR;
-  const RegistrationTable table = parse_registration_table(text, "table3.txt");
-  const RigidTransform eq9 = ct_to_kinematics(table, "subject006", "pelvis");
-  Eigen::Matrix3d printed;
-  printed << -0.00000226384129, -0.99999999999487, 0.00000226384642,  //
-      -0.00000226384642, -0.00000226384129, -0.99999999999487,        //
-      0.99999999999487, -0.00000226384642, -0.00000226384129;
-  EXPECT_LT((eq9.rotation - printed).cwiseAbs().maxCoeff(), 1e-5);
-  EXPECT_NEAR(eq9.rotation(0, 0), -2.92686479e-6, 1e-13);  // ERRATA: +-2.93e-6
-  EXPECT_NEAR(eq9.rotation(0, 2), 2.92687335e-6, 1e-13);
-  EXPECT_EQ(eq9.translation, Eigen::Vector3d(184.717, -1483, -220.116));
+  const test::GuideQuantities& example = test::guide_example_6_4();
+  const SegmentRegistration* pelvis = find_registration(typed_table3(), "subject006", "pelvis");
+  ASSERT_NE(pelvis, nullptr);
+  EXPECT_EQ(pelvis->theta, example.vector("theta_CT_deg"));
+  EXPECT_EQ(pelvis->translation, example.vector("d_CT"));
+  const RigidTransform eq9 = ct_to_kinematics(typed_table3(), "subject006", "pelvis");
+  EXPECT_LT((eq9.rotation - example.matrix("R_CT")).cwiseAbs().maxCoeff(), example.tolerance("R_CT"));
+  EXPECT_LT((eq9.rotation - example.matrix("R_CT.printed")).cwiseAbs().maxCoeff(), example.tolerance("R_CT.printed"));
+  EXPECT_EQ(eq9.translation, example.vector("d_CT"));
 }
 
 TEST(RegistrationTable, tsv_reads_and_writes_back_the_same_table) {
@@ -88,15 +90,29 @@ TEST(RegistrationTable, tsv_reads_and_writes_back_the_same_table) {
   }
 }
 
-TEST(RegistrationTable, seed_table3_and_its_tsv_agree) {
-  const std::string text = seed_table3();
-  if (text.empty()) GTEST_SKIP() << "seed absent";
-  const RegistrationTable printed = parse_registration_table(text, "table3.txt");
-  const RegistrationTable tsv = parse_registration_table(format_registration_table_tsv(printed), "table3.tsv");
-  ASSERT_EQ(tsv.entries.size(), printed.entries.size());
+TEST(RegistrationTable, table3_written_as_tsv_reads_back_the_same) {
+  const RegistrationTable typed = typed_table3();
+  const RegistrationTable tsv = parse_registration_table(format_registration_table_tsv(typed), "table3.tsv");
+  ASSERT_EQ(tsv.entries.size(), typed.entries.size());
   for (std::size_t i = 0; i < tsv.entries.size(); ++i) {
-    EXPECT_EQ(tsv.entries[i].theta, printed.entries[i].theta);
-    EXPECT_EQ(tsv.entries[i].translation, printed.entries[i].translation);
+    EXPECT_EQ(tsv.entries[i].theta, typed.entries[i].theta);
+    EXPECT_EQ(tsv.entries[i].translation, typed.entries[i].translation);
+  }
+}
+
+// Conformance: the seed's Table 3, in the printed layout (the subjects side
+// by side, a (mm) and a (deg) line per segment), reads as the typed-in table.
+TEST(RegistrationTableConformance, the_seeds_printed_table3_reads_as_the_table_typed_into_tests_data) {
+  const std::string text = seed_table3();
+  if (text.empty()) VAKHUM_SKIP_OR_FAIL("the seed is absent: " << VAKHUM_SEED_DIR);
+  const RegistrationTable printed = parse_registration_table(text, "table3.txt");
+  const RegistrationTable typed = typed_table3();
+  ASSERT_EQ(printed.entries.size(), typed.entries.size());
+  for (const SegmentRegistration& entry : typed.entries) {
+    const SegmentRegistration* found = find_registration(printed, entry.subject, entry.segment);
+    ASSERT_NE(found, nullptr) << entry.subject << " " << entry.segment;
+    EXPECT_EQ(found->theta, entry.theta) << entry.subject << " " << entry.segment;
+    EXPECT_EQ(found->translation, entry.translation) << entry.subject << " " << entry.segment;
   }
 }
 
@@ -121,6 +137,30 @@ struct MalformedTable {
 };
 
 class MalformedRegistrationTable : public testing::TestWithParam<MalformedTable> {};
+
+TEST(RegistrationTable, choose_subject_takes_the_only_subject_and_refuses_an_unknown_one_listing_the_subjects) {
+  const RegistrationTable one = parse_registration_table(small_tsv, "s6.tsv");
+  EXPECT_EQ(choose_subject(one, "", "s6.tsv"), "subject006");
+  EXPECT_EQ(choose_subject(one, "S6", "s6.tsv"), "subject006");
+  try {
+    choose_subject(one, "subject002", "s6.tsv");
+    ADD_FAILURE() << "subject002 is not in the table";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("s6.tsv: no subject subject002"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("its subjects: subject006"), std::string::npos) << error.what();
+  }
+  const RegistrationTable two = parse_registration_table(
+      small_tsv + "subject001\tpelvis\t0\t0\t0\t1\t2\t3\n", "two.tsv");
+  try {
+    choose_subject(two, "", "two.tsv");
+    ADD_FAILURE() << "two subjects, none chosen";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("two.tsv holds several subjects (subject006 subject001)"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(choose_subject(two, "1", "two.tsv"), "subject001");
+}
 
 TEST_P(MalformedRegistrationTable, gets_an_error_with_file_line_and_expectation) {
   const MalformedTable& c = GetParam();
@@ -169,9 +209,7 @@ TEST(BoneRegistration, eq9_puts_a_bone_where_r_ct_and_d_ct_say) {
 }
 
 TEST(BoneRegistration, a_patella_is_registered_with_its_own_row_and_moves_with_its_thigh) {
-  const std::string text = seed_table3();
-  if (text.empty()) GTEST_SKIP() << "seed absent";
-  const RegistrationTable table = parse_registration_table(text, "table3.txt");
+  const RegistrationTable table = typed_table3();
   const auto plans = plan_bone_registration(table, "subject001", {"patella_r.stl", "femur_r.stl"});
   EXPECT_EQ(plans[0].table3_segment, "right_patella");
   EXPECT_EQ(plans[0].pgd_segment, "RTH");

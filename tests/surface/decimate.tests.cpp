@@ -1,7 +1,9 @@
 #include "vakhum/surface/decimate.h"
+#include "vakhum/surface/decimate_shells.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -9,6 +11,7 @@
 #include "test_meshes.h"
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_topology.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -210,7 +213,79 @@ TEST(Decimate, vertices_on_a_non_manifold_edge_do_not_move) {
 TEST(Decimate, a_facet_that_refers_to_a_missing_vertex_is_rejected_before_any_work) {
   TriMesh mesh = test::icosphere(1);
   mesh.triangles[5][1] = 1000;
-  EXPECT_THROW(decimate_to(mesh, 10), std::invalid_argument);
+  EXPECT_THROW(decimate_to(mesh, 10), InputError);
+}
+
+// A tibia (large sphere) and a fibula (small sphere) in one file, as the
+// VAKHUM S6 tibia_r.stl holds them.
+TriMesh tibia_and_fibula() {
+  return test::combine(test::icosphere(5, 20.0), test::icosphere(4, 8.0, Eigen::Vector3d(60, 0, 0)));  // 20480 + 5120
+}
+
+TEST(DecimateShells, shells_without_bone_names_share_the_file_target_by_their_facets) {
+  const TriMesh pair = tibia_and_fibula();
+  const std::vector<ShellTarget> targets = shell_targets(pair, 3000, ModelResolution::small);
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].facets, 20480u);
+  EXPECT_EQ(targets[1].facets, 5120u);
+  EXPECT_EQ(targets[0].target_facets, 2400u);  // 3000 * 20480 / 25600
+  EXPECT_EQ(targets[1].target_facets, 600u);
+  EXPECT_TRUE(targets[0].bone.empty() && targets[1].bone.empty());
+  DecimateOptions options;
+  std::size_t last_done = 0, last_total = 0;
+  options.progress = [&](std::size_t done, std::size_t total) {
+    EXPECT_GE(done, last_done);
+    last_done = done;
+    last_total = total;
+  };
+  const ShellDecimation decimation = decimate_shells(pair, targets, options);
+  EXPECT_TRUE(decimation.result.target_reached);
+  EXPECT_EQ(decimation.shell_facets, (std::vector<std::size_t>{2400, 600}));
+  EXPECT_EQ(decimation.result.mesh.triangles.size(), 3000u);
+  EXPECT_EQ(decimation.result.input_facets, 25600u);
+  EXPECT_EQ(decimation.result.target_facets, 3000u);
+  expect_valid_closed_surface(decimation.result.mesh, 2);
+  EXPECT_EQ(last_done, 25600u - 3000u);
+  EXPECT_EQ(last_total, 25600u - 3000u);
+  // The shells stay where they were: the first about the origin, the second about x = 60.
+  const MeshComponents components = connected_components(decimation.result.mesh);
+  for (std::size_t f = 0; f < decimation.result.mesh.triangles.size(); ++f) {
+    const Eigen::Vector3d& p = decimation.result.mesh.vertices[decimation.result.mesh.triangles[f][0]];
+    EXPECT_EQ(components.triangle_component[f], f < 2400 ? 0u : 1u);
+    EXPECT_NEAR((p - (f < 2400 ? Eigen::Vector3d(0, 0, 0) : Eigen::Vector3d(60, 0, 0))).norm(), f < 2400 ? 20.0 : 8.0,
+                1.0);
+  }
+}
+
+TEST(DecimateShells, a_shell_whose_patch_names_a_bone_gets_that_bones_table_2_count) {
+  TriMesh pair = tibia_and_fibula();
+  pair.patches = {MeshPatch{"", "Tibia", "Exterior", 1}, MeshPatch{"", "Fibula", "Exterior", 2}};
+  pair.triangle_patch.assign(pair.triangles.size(), 0);
+  std::fill(pair.triangle_patch.begin() + 20480, pair.triangle_patch.end(), 1u);
+  const std::vector<ShellTarget> targets = shell_targets(pair, std::nullopt, ModelResolution::small);
+  ASSERT_EQ(targets.size(), 2u);
+  EXPECT_EQ(targets[0].bone, "Tibia");
+  EXPECT_EQ(targets[0].target_facets, 3000u);  // Table 2, small
+  EXPECT_EQ(targets[1].bone, "Fibula");
+  EXPECT_EQ(targets[1].target_facets, 2000u);
+  const ShellDecimation decimation = decimate_shells(pair, targets, DecimateOptions{});
+  EXPECT_EQ(decimation.shell_facets, (std::vector<std::size_t>{3000, 2000}));
+  ASSERT_EQ(decimation.result.mesh.triangle_patch.size(), 5000u);
+  for (std::size_t f = 0; f < 5000; ++f) EXPECT_EQ(decimation.result.mesh.triangle_patch[f], f < 3000 ? 0u : 1u);
+  // A shell with a patch that names no bone needs the file's target.
+  pair.patches[1].inner_region = "Inside";
+  EXPECT_THROW(shell_targets(pair, std::nullopt, ModelResolution::small), InputError);
+  EXPECT_EQ(shell_targets(pair, 1000, ModelResolution::small)[1].target_facets, 200u);
+  EXPECT_THROW(decimate_shells(pair, {targets[0]}, DecimateOptions{}), std::invalid_argument);
+}
+
+TEST(DecimateShells, a_single_shell_is_decimated_as_decimate_does) {
+  const TriMesh sphere = test::icosphere(4, 10.0);
+  const std::vector<ShellTarget> targets = shell_targets(sphere, 1000, ModelResolution::medium);
+  ASSERT_EQ(targets.size(), 1u);
+  EXPECT_EQ(targets[0].target_facets, 1000u);
+  const ShellDecimation shells = decimate_shells(sphere, targets, DecimateOptions{});
+  EXPECT_EQ(shells.result.mesh.vertices, decimate_to(sphere, 1000).mesh.vertices);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include "test_meshes.h"
 #include "vakhum/surface/mesh_topology.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -208,7 +209,7 @@ TEST(CheckMesh, unused_vertices_are_counted_and_do_not_make_components) {
 TEST(CheckMesh, a_facet_referring_to_a_missing_vertex_is_rejected) {
   TriMesh mesh = box();
   mesh.triangles.push_back({0, 1, 8});
-  EXPECT_THROW(check_mesh(mesh), std::invalid_argument);
+  EXPECT_THROW(check_mesh(mesh), InputError);
 }
 
 TEST(MeshTopology, the_edges_of_a_cube_are_eighteen_each_with_two_facets_in_opposite_directions) {

@@ -148,7 +148,7 @@ TEST(SurfaceDistance, a_mesh_without_area_is_rejected) {
 TEST(SurfaceDistance, a_facet_referring_to_a_missing_vertex_is_rejected) {
   TriMesh bad = icosphere(1);
   bad.triangles.push_back({0, 1, 1000});
-  EXPECT_THROW(surface_distance(bad, icosphere(1), few_samples()), std::invalid_argument);
+  EXPECT_THROW(surface_distance(bad, icosphere(1), few_samples()), InputError);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "vakhum/surface/obj.h"
 #include "vakhum/surface/ply.h"
 #include "vakhum/surface/stl.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -67,10 +68,10 @@ TEST(MeshIo, output_format_comes_from_the_extension) {
   EXPECT_EQ(mesh_format_from_extension("b.wrl.gz"), MeshFormat::vrml);
   EXPECT_EQ(mesh_format_from_extension("b.Obj"), MeshFormat::obj);
   EXPECT_EQ(mesh_format_from_extension("b.ply"), MeshFormat::ply);
-  EXPECT_THROW(mesh_format_from_extension("b.gz"), std::invalid_argument);
-  EXPECT_THROW(mesh_format_from_extension("b"), std::invalid_argument);
+  EXPECT_THROW(mesh_format_from_extension("b.gz"), InputError);
+  EXPECT_THROW(mesh_format_from_extension("b"), InputError);
   const ScratchDirectory dir;
-  EXPECT_THROW(write_mesh(octahedron(), dir / "mesh.vtk"), std::invalid_argument);
+  EXPECT_THROW(write_mesh(octahedron(), dir / "mesh.vtk"), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "mesh.vtk"));
 }
 

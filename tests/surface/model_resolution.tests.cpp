@@ -1,10 +1,13 @@
 #include "vakhum/surface/model_resolution.h"
+#include "vakhum/io/parse_error.h"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 #include <stdexcept>
 #include <string>
+
+#include "../test_support/guide_data.h"
 
 namespace vakhum {
 namespace {
@@ -19,6 +22,18 @@ TEST(Table2, has_its_26_rows_with_the_printed_counts_of_the_first_and_the_last) 
   EXPECT_EQ(table.back().bone, "Surgical pin");
   EXPECT_EQ(table.back().medium, 8000u);
   EXPECT_FALSE(table.back().small.has_value());
+}
+
+TEST(Table2, every_row_has_the_counts_typed_in_from_the_guide) {
+  const std::vector<test::Table2Row> typed = test::table2_rows();  // tests/data/table2.tsv
+  const auto table = table2_bone_resolutions();
+  ASSERT_EQ(table.size(), typed.size());
+  for (std::size_t i = 0; i < typed.size(); ++i) {
+    EXPECT_EQ(table[i].bone, typed[i].bone) << "row " << i + 1;
+    EXPECT_EQ(table[i].full_above, typed[i].full_above) << typed[i].bone;
+    EXPECT_EQ(table[i].medium.value_or(0), typed[i].medium) << typed[i].bone;
+    EXPECT_EQ(table[i].small.value_or(0), typed[i].small) << typed[i].bone;
+  }
 }
 
 struct Spelling {
@@ -36,7 +51,7 @@ TEST_P(BoneSpelling, names_its_table_2_row_and_its_medium_and_small_counts) {
   EXPECT_EQ(row.bone, s.row);
   EXPECT_EQ(model_resolution_facets(s.name, ModelResolution::medium), s.medium);
   if (s.small == 0) {
-    EXPECT_THROW(model_resolution_facets(s.name, ModelResolution::small), std::invalid_argument);
+    EXPECT_THROW(model_resolution_facets(s.name, ModelResolution::small), InputError);
   } else {
     EXPECT_EQ(model_resolution_facets(s.name, ModelResolution::small), s.small);
   }
@@ -71,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
 std::string message_of(const std::function<void()>& action) {
   try {
     action();
-  } catch (const std::invalid_argument& error) {
+  } catch (const InputError& error) {
     return error.what();
   }
   return "";

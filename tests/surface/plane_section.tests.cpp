@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numbers>
 
 #include "test_meshes.h"
 #include "vakhum/imaging/slice_overlay.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -58,7 +60,42 @@ TEST(PlaneSection, a_plane_through_vertices_or_missing_the_mesh_is_handled) {
   ASSERT_EQ(middle.size(), 1u);
   EXPECT_NEAR(std::abs(signed_area(middle[0], Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY())), 4.0, 1e-12);
   EXPECT_TRUE(plane_section(box, {0, 0, 5}, {0, 0, 1}).empty());
-  EXPECT_THROW(plane_section(box, {0, 0, 0}, {0, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(plane_section(box, {0, 0, 0}, {0, 0, 0}), InputError);
+}
+
+TEST(PlaneSection, a_plane_through_mesh_vertices_gives_each_vertex_once_with_no_consecutive_duplicates) {
+  // The icosphere's equator z = 0 holds vertices (those of the icosahedron's
+  // (+-1, +-phi, 0) and the midpoints of its edges between them).
+  const TriMesh sphere = test::icosphere(4, 10.0);
+  std::size_t on_plane = 0;
+  for (const auto& v : sphere.vertices) on_plane += v.z() == 0.0 ? 1 : 0;
+  ASSERT_GT(on_plane, 10u);
+  for (const double z : {0.0, 1e-3}) {
+    const auto contours = plane_section(sphere, {0, 0, z}, {0, 0, 1});
+    ASSERT_EQ(contours.size(), 1u) << z;
+    const PlaneContour& c = contours[0];
+    EXPECT_TRUE(c.closed);
+    for (std::size_t i = 0; i < c.points.size(); ++i) {
+      const Eigen::Vector3d& next = c.points[(i + 1) % c.points.size()];
+      EXPECT_GT((c.points[i] - next).norm(), 1e-6) << "z = " << z << ": points " << i << " and the next coincide";
+    }
+    if (z == 0.0) {
+      std::size_t vertices_in_contour = 0;
+      for (const auto& p : c.points) {
+        vertices_in_contour += std::count(sphere.vertices.begin(), sphere.vertices.end(), p) > 0 ? 1 : 0;
+      }
+      EXPECT_EQ(vertices_in_contour, on_plane);  // each vertex on the plane once
+    }
+  }
+  // A plane that touches the top vertex of a pyramid only: no contour.
+  TriMesh pyramid;
+  pyramid.vertices = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}};
+  pyramid.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {1, 4, 3}, {1, 3, 2}};
+  EXPECT_TRUE(plane_section(pyramid, {0, 0, 1}, {0, 0, 1}).empty());
+  // The base plane through four vertices: the square, four points.
+  const auto base = plane_section(pyramid, {0, 0, 0}, {0, 0, -1});
+  ASSERT_EQ(base.size(), 1u);
+  EXPECT_EQ(base[0].points.size(), 4u);
 }
 
 TEST(PlaneSection, an_open_mesh_gives_open_contours) {

@@ -143,8 +143,8 @@ TEST(Stl, a_failed_write_leaves_nothing_behind) {
   const ScratchDirectory dir;
   TriMesh mesh = tetrahedron();
   mesh.triangles.push_back({0, 1, 4});
-  EXPECT_THROW(write_stl(mesh, dir / "bad.stl"), std::invalid_argument);
-  EXPECT_THROW(write_stl(mesh, dir / "bad.stl", StlEncoding::ascii), std::invalid_argument);
+  EXPECT_THROW(write_stl(mesh, dir / "bad.stl"), InputError);
+  EXPECT_THROW(write_stl(mesh, dir / "bad.stl", StlEncoding::ascii), InputError);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / ""), {}), 0);
   EXPECT_THROW(read_stl(dir / "missing.stl"), std::runtime_error);
 }

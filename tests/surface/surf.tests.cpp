@@ -132,10 +132,10 @@ TEST(Surf, a_failed_write_leaves_no_file) {
   const ScratchDirectory dir;
   TriMesh mesh = two_patch_mesh();
   mesh.triangles[1][2] = 99;
-  EXPECT_THROW(write_surf(mesh, dir / "bad.surf", SurfEncoding::ascii), std::invalid_argument);
+  EXPECT_THROW(write_surf(mesh, dir / "bad.surf", SurfEncoding::ascii), InputError);
   mesh = two_patch_mesh();  // 1e300 is beyond float32
   mesh.vertices[2].y() = 1e300;
-  EXPECT_THROW(write_surf(mesh, dir / "big.surf", SurfEncoding::binary), std::invalid_argument);
+  EXPECT_THROW(write_surf(mesh, dir / "big.surf", SurfEncoding::binary), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(dir / ""));
 }
 

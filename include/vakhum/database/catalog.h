@@ -39,7 +39,7 @@ struct EntryFilter {
 };
 
 /// The filter with its values in the catalog's spellings; throws
-/// std::invalid_argument for a value that names nothing ("--side up").
+/// InputError (io/parse_error.h) for a value that names nothing ("--side up").
 EntryFilter normalised_filter(EntryFilter filter);
 
 /// What the last index run saw of a file on the file system (an archive, or

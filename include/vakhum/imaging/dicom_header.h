@@ -3,7 +3,8 @@
 // need (guide chapter II: "all in standard DICOM formats"), read with GDCM
 // without the pixel data. Part-10 files and bare data sets (no 128-byte
 // preamble, no "DICM", no group 0002, as old GE CT exports) are both read;
-// a bare data set is taken as implicit VR little endian.
+// a bare data set is taken as implicit VR little endian unless its first
+// element carries a VR (dicom_screen.h).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -46,12 +47,23 @@ struct DicomSlice {
   Eigen::Vector3d normal() const { return row_direction.cross(column_direction); }
 };
 
-/// Reads the header of one image file. Throws ParseError(file, 0, ...) for a
-/// file that is not DICOM, a DICOM object that is not a single-frame
-/// grey-level image (no Pixel Data, a structured report, a multi-frame or
-/// colour image), missing or malformed geometry (ImagePositionPatient,
-/// ImageOrientationPatient, PixelSpacing), or native pixel data cut short
-/// ("byte 1476: pixel data cut short: 524288 bytes expected, 298524 present").
+/// Largest magnitude accepted for RescaleSlope and RescaleIntercept: a CT
+/// rescale is 1 and -1024; beyond 10^6 every HU would be clamped to int16.
+constexpr double dicom_max_rescale = 1e6;
+
+/// Reads the header of one image file. The file is first screened
+/// (dicom_screen.h): its whole element stream, every length checked against
+/// the file, before GDCM reads it. Throws ParseError(file, 0, ...) for a
+/// file that is not DICOM, a malformed element stream ("byte 1720: (0010,0010)
+/// PN: value length 1426063360 goes past the end of the file (52 bytes left)"),
+/// a DICOM object that is not a single-frame grey-level image (no Pixel Data,
+/// a structured report, a multi-frame or colour image), BitsStored and
+/// HighBit outside BitsAllocated (PS3.3 C.7.6.3.1.1: HighBit below
+/// BitsStored - 1 is refused), a rescale of magnitude above
+/// dicom_max_rescale or a slope of 0, missing or malformed geometry
+/// (ImagePositionPatient, ImageOrientationPatient, PixelSpacing), or
+/// native pixel data cut short ("byte 1476: pixel data cut short: 524288
+/// bytes expected, 298524 present").
 DicomSlice read_dicom_header(const std::filesystem::path& file);
 
 /// The name of a transfer syntax UID ("JPEG Lossless, Non-Hierarchical, First-Order

@@ -16,7 +16,9 @@ namespace vakhum {
 /// decoded in place in `hu`; `buffer` is scratch space for 8-bit data,
 /// reused from one call to the next. Throws ParseError naming the file for
 /// pixel data that cannot be decoded (the transfer syntax is named), damaged
-/// data, or an image whose size differs from its header.
+/// data, an image whose size differs from its header, or BitsStored, HighBit
+/// and rescale outside what read_dicom_header accepts (checked again here:
+/// a shift or a cast out of them would wrap).
 void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<char>& buffer);
 
 }  // namespace vakhum

@@ -30,7 +30,7 @@ struct SlicePlane {
 
 enum class PlaneKind { axial, frontal, sagittal };
 
-/// "axial", "frontal" (or "coronal"), "sagittal"; std::invalid_argument otherwise.
+/// "axial", "frontal" (or "coronal"), "sagittal"; InputError (io/parse_error.h) otherwise.
 PlaneKind parse_plane_kind(const std::string& name);
 
 /// The standard plane at coordinate `at` (mm, CT frame) along the volume axis it
@@ -42,10 +42,10 @@ double centre_coordinate(const Volume& volume, PlaneKind kind);
 
 /// The plane through `point` normal to `normal`. v is the projection of -Z (head
 /// up) onto the plane, or of Y where the plane is nearly axial; u = v x normal.
-/// Throws std::invalid_argument for a zero normal.
+/// Throws InputError (io/parse_error.h) for a zero normal.
 SlicePlane oblique_plane(const Volume& volume, const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
 
-/// The plane through three points, normal (b - a) x (c - a); std::invalid_argument if collinear.
+/// The plane through three points, normal (b - a) x (c - a); InputError (io/parse_error.h) if collinear.
 SlicePlane plane_through(const Volume& volume, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                          const Eigen::Vector3d& c);
 
@@ -77,7 +77,7 @@ inline constexpr std::size_t max_slice_pixels = std::size_t{1} << 26;
 /// Samples `volume` on `plane` over the rectangle that holds the volume's
 /// projection onto the plane, every `options.pixel` mm. Throws InputError if
 /// the plane misses the volume or the image would exceed max_slice_pixels,
-/// std::invalid_argument for a non-positive pixel or negative slab.
+/// InputError (io/parse_error.h) for a non-positive pixel or negative slab.
 SliceImage reslice(const Volume& volume, const SlicePlane& plane, const ResliceOptions& options = {});
 
 }  // namespace vakhum

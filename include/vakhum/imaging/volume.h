@@ -62,7 +62,7 @@ inline std::size_t voxel_index(const Volume& volume, std::size_t column, std::si
 /// 0 otherwise (non-uniform stacking, or fewer than two slices).
 double uniform_slice_spacing(const Volume& volume, double tolerance = 1e-3);
 
-/// Throws std::invalid_argument naming `context` unless the sizes, spacings,
+/// Throws ParseError naming `context` (io/parse_error.h) unless the sizes, spacings,
 /// direction and offsets are consistent (every reader's result is checked).
 void check_volume(const Volume& volume, const std::string& context);
 

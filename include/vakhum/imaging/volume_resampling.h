@@ -12,7 +12,7 @@ namespace vakhum {
 
 /// The volume sampled every spacing.x() mm along the columns, spacing.y() along
 /// the rows and spacing.z() along the normal, from voxel (0,0,0) to the last one
-/// the extent holds. Throws std::invalid_argument for a non-positive spacing and
+/// the extent holds. Throws InputError (io/parse_error.h) for a non-positive spacing and
 /// InputError if the result would exceed 2^31 voxels.
 Volume resample_volume(const Volume& volume, const Eigen::Vector3d& spacing);
 

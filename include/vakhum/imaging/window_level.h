@@ -16,7 +16,7 @@ struct Window {
 
 /// A preset by name, or explicit numbers "CENTRE,WIDTH" (HU). Presets:
 ///   bone (400, 1800), soft (40, 400), lung (-600, 1500), full (1024, 4096).
-/// Throws std::invalid_argument for anything else or a width <= 0.
+/// Throws InputError (io/parse_error.h) for anything else or a width <= 0.
 Window parse_window(const std::string& text);
 
 /// The presets' names, for help texts: "bone, soft, lung, full".

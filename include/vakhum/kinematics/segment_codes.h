@@ -37,7 +37,7 @@ using LandmarkAssignment = std::map<std::string, std::string, std::less<>>;
 /// else the default rule above, else "" (unassigned).
 std::string segment_of_landmark(std::string_view landmark, const LandmarkAssignment& overrides = {});
 
-/// Parses "RAC=RTH,RP1=RTH" into overrides; throws std::invalid_argument.
+/// Parses "RAC=RTH,RP1=RTH" into overrides; throws InputError (io/parse_error.h).
 LandmarkAssignment parse_landmark_assignment(std::string_view text);
 
 }  // namespace vakhum

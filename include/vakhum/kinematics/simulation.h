@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vakhum/kinematics/anatomical_segment.h"
+#include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/trial.h"
 
 namespace vakhum {
@@ -33,13 +34,17 @@ struct SimulationSummary {
   std::vector<std::string> segments;       ///< segments moved, in Eq. 6 order
   std::size_t frames = 0;                  ///< largest frame count
   std::size_t rows = 0;                    ///< data rows written
-  std::vector<std::string> unmoved;        ///< landmarks whose segment has no DOF record
+  std::vector<std::string> unmoved;        ///< landmarks whose segment has no DOF (or no URP) record
   std::vector<std::string> unassigned;     ///< landmarks with no segment (see segment_codes.h)
+  std::vector<MissingMotion> without_motion;  ///< segments left out: no URP or DOF record (missing_motion.h)
 };
 
 /// Writes every landmark at every frame (Eq. 1 then Eq. 4):
 ///   frame,time,segment,landmark,x,y,z
-/// for every segment that has a DOF record and landmarks. Atomic.
+/// for every segment that has URP and DOF records and landmarks; the
+/// segments that lack one are left out and listed in `without_motion`
+/// (a caller that must not lose them checks segments_without_motion first).
+/// Atomic.
 SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLandmarks option,
                                                   const LandmarkAssignment& overrides,
                                                   const std::filesystem::path& path, const ProgressCallback& progress = {});

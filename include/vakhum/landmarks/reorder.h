@@ -39,8 +39,11 @@ const std::vector<ManualLayoutRow>& manual_layout();
 ///    status-2 rows and their status-0 midpoints are left out (the other
 ///    rows keep their numbers).
 /// Throws InputError naming the landmark when a status-1 landmark is missing,
-/// when either table has an S column (not the 9-body virtual layout), and when
-/// the AFs of `global` cannot be built (anatomical_frames).
+/// when either table has an S column (not the 9-body virtual layout), when
+/// `anatomical` is in one global frame or `global` in anatomical frames
+/// (require_landmark_frame, table_frame.h: the two tables swapped, or a
+/// Table 6 given for both), and when the AFs of `global` cannot be built
+/// (anatomical_frames).
 LandmarkTable reorder_to_manual_layout(const LandmarkTable& anatomical, const LandmarkTable* global = nullptr);
 
 }  // namespace vakhum

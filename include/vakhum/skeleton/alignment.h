@@ -27,6 +27,9 @@ struct Alignment {
   std::string to_frame = "up";     ///< the frame C maps to (the upper dataset)
   /// C_low->up, homogeneous, last row 0 0 0 1; translation in mm.
   Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+  /// The file it was read from, for messages (parse_alignment's `name`);
+  /// empty for an alignment made in code.
+  std::string source;
 };
 
 /// Reads an alignment file; ParseError "file:line: ..." for bad content.

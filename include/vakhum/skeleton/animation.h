@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -113,6 +114,32 @@ TransformFields transform_fields(const RigidTransform& local_motion, const Eigen
 /// Box holding every shape at every frame (each shape's reference box,
 /// its 8 corners moved), mm: to place a viewpoint.
 Eigen::AlignedBox3d animation_bounds(const Animation& animation);
+
+/// What the writers add around the humanoid (docs/animation.md).
+struct SceneOptions {
+  /// A ground plane: the rectangle of ground_corners, drawn from both sides.
+  bool ground = false;
+};
+
+/// The camera every writer puts in its file (an X3D/VRML Viewpoint, a glTF
+/// camera node): seen from the subject's right side (the frame's +z, z to
+/// the right), looking along -z with y up, x (the direction of progression)
+/// to the right of the picture, far enough that animation_bounds, the box of
+/// every frame, fits in the field of view with a 15 % margin, so that the
+/// walker stays in the picture from the first frame to the last. With the
+/// field of view on the smaller side of the picture (VRML's rule; glTF's
+/// yfov on a picture wider than high) the box fits whatever the aspect.
+struct SideView {
+  Eigen::Vector3d position;  ///< mm; the view axis passes through the box's centre
+  double field_of_view;      ///< rad, the VRML default pi/4
+};
+SideView side_view(const Animation& animation);
+
+/// The ground: a rectangle in the plane y = 1 mm below the lowest point of
+/// animation_bounds (the soles at their lowest), over the box's x and z
+/// extents and 250 mm beyond each side; corners counter-clockwise seen from
+/// above (+y), mm.
+std::array<Eigen::Vector3d, 4> ground_corners(const Animation& animation);
 
 /// check_tri_mesh on every shape, with the output's name in the message:
 /// the writers call it before they create their file.

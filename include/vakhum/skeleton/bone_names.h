@@ -61,7 +61,7 @@ using BoneAssignment = std::map<std::string, std::string, std::less<>>;
 
 /// Parses "FILE=SEGMENT" entries (one per element, or comma-separated); the
 /// segment in any spelling table3_segment_key accepts. Throws
-/// std::invalid_argument for a bad entry.
+/// InputError (io/parse_error.h) for a bad entry.
 BoneAssignment parse_bone_assignment(const std::vector<std::string>& entries);
 
 /// The Table 3 segment of a file: its override if one matches, else the

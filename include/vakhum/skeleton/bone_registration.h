@@ -5,6 +5,7 @@
 // segment that carries the bone (bone_names.h).
 
 #include <filesystem>
+#include <functional>
 #include <string_view>
 #include <vector>
 
@@ -37,9 +38,12 @@ std::vector<BonePlan> plan_bone_registration(const RegistrationTable& table, std
                                              const std::vector<std::filesystem::path>& meshes,
                                              const BoneAssignment& overrides = {});
 
-/// Reads each mesh (any surface format, read_mesh) and applies Eq. 9.
+/// Reads each mesh (any surface format, read_mesh) and applies Eq. 9;
+/// `progress` (may be empty) is called with the bones done and the total
+/// after each bone.
 std::vector<PosedBone> register_bones(const RegistrationTable& table, std::string_view subject,
                                       const std::vector<std::filesystem::path>& meshes,
-                                      const BoneAssignment& overrides = {});
+                                      const BoneAssignment& overrides = {},
+                                      const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 }  // namespace vakhum

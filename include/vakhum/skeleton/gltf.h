@@ -14,6 +14,12 @@
 //     (quaternion x y z w, signs made continuous frame to frame) and a
 //     translation channel (metres), LINEAR samplers sharing one time
 //     accessor t = (n - 1) * interval, s.
+//   - a camera (cameras[0], perspective, yfov pi/4) on a root node
+//     "right_side_view" at side_view's position: from the right side,
+//     looking along -z, framing the whole motion (glTF cameras look along
+//     their node's -z with +y up, as VRML's Viewpoint does);
+//   - with SceneOptions::ground, a root node "ground" with a one-quad mesh
+//     (ground_corners) and a double-sided grey material.
 // Accessors of POSITION and of animation input carry min/max, as the
 // specification requires; buffer views are 4-byte aligned.
 
@@ -25,9 +31,10 @@
 namespace vakhum {
 
 /// Writes the .glb (atomically).
-void write_gltf_binary(const Animation& animation, AnimationStyle style, const std::filesystem::path& path);
+void write_gltf_binary(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+                       const SceneOptions& scene = {});
 
 /// The .glb bytes, as write_gltf_binary writes them.
-std::string gltf_binary(const Animation& animation, AnimationStyle style);
+std::string gltf_binary(const Animation& animation, AnimationStyle style, const SceneOptions& scene = {});
 
 }  // namespace vakhum

@@ -7,7 +7,10 @@
 // Layout:
 //   - PROTO Humanoid/Joint/Segment/Site (H-Anim 1.1 interfaces, bodies as
 //     the specification's: Joint and Site a Transform, Segment a Group);
-//   - Viewpoint from the right side framing the motion;
+//   - Viewpoint from the right side framing the whole motion (side_view:
+//     the box of every frame), bound first;
+//   - with SceneOptions::ground, the ground plane (ground_corners) as
+//     DEF vakhum_ground Shape, an IndexedFaceSet drawn from both sides;
 //   - DEF hanim_<name> Humanoid { humanoidBody [ the joint tree ] joints [...]
 //     segments [...] sites [...] }: each Joint (DEF hanim_<joint>) has its
 //     centre in the reference posture; each Segment (DEF hanim_<segment>)
@@ -29,9 +32,10 @@
 namespace vakhum {
 
 /// Writes the humanoid (atomically: a temporary file renamed at the end).
-void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path);
+void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+                      const SceneOptions& scene = {});
 
 /// The file's text, as write_hanim_vrml writes it.
-std::string hanim_vrml_text(const Animation& animation, AnimationStyle style);
+std::string hanim_vrml_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene = {});
 
 }  // namespace vakhum

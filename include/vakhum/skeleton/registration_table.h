@@ -63,4 +63,13 @@ const SegmentRegistration* find_registration(const RegistrationTable& table, std
 /// The subjects of the table, in order of first appearance.
 std::vector<std::string> table_subjects(const RegistrationTable& table);
 
+/// The subject a command works on (the one rule of `--subject`):
+///  - `requested` given (any spelling subject_key accepts: "subject006",
+///    "S6", "6"): its subject_key, when the table has that subject;
+///  - `requested` empty: the table's only subject.
+/// Throws InputError, the message beginning with `file` and listing the
+/// table's subjects, when the table has no such subject, when it has no
+/// subject at all, or when `requested` is empty and it has several.
+std::string choose_subject(const RegistrationTable& table, std::string_view requested, const std::string& file);
+
 }  // namespace vakhum

@@ -38,7 +38,8 @@ struct SkeletonVrmlOptions {
 /// PLY) are converted into `<output stem>_bones/<stem>.wrl` next to
 /// `output`; Inline urls are relative to `output`'s folder. Checks every
 /// input (rigidity of C unless allowed, existence and format of every
-/// file) before it writes anything; each file is written atomically.
+/// file) before it writes anything; the files are committed together
+/// (OutputSet, io/atomic_output.h): on any error none is written.
 /// @return the files written, `output` last
 std::vector<std::filesystem::path> write_skeleton_vrml(const std::vector<std::filesystem::path>& up,
                                                        const std::vector<std::filesystem::path>& low,

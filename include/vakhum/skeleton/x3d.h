@@ -13,10 +13,13 @@
 
 namespace vakhum {
 
-/// Writes the X3D file (atomically).
-void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path);
+/// Writes the X3D file (atomically). A Viewpoint frames the whole motion
+/// from the right side (side_view); scene.ground adds the ground plane
+/// (ground_corners) as a Shape DEF vakhum_ground.
+void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
+               const SceneOptions& scene = {});
 
 /// The file's text, as write_x3d writes it.
-std::string x3d_text(const Animation& animation, AnimationStyle style);
+std::string x3d_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene = {});
 
 }  // namespace vakhum

@@ -15,7 +15,7 @@ namespace vakhum {
 /// clockwise seen from outside; its vertices are the hull's extreme points,
 /// in the order of `points`. Points within 1e-9 of the bounding-box
 /// diagonal of a face's plane count as on it (they are left out).
-/// Throws std::invalid_argument if the points do not span a volume
+/// Throws InputError (io/parse_error.h) if the points do not span a volume
 /// (fewer than 4, or all on one plane).
 /// @param[in] points  #P positions (any unit)
 TriMesh convex_hull(const std::vector<Eigen::Vector3d>& points);

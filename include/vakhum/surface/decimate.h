@@ -66,7 +66,7 @@ struct DecimateResult {
 /// Vertices on non-manifold edges (more than two facets) or on degenerate
 /// facets are never moved. Facets keep their patch labels and their winding.
 ///
-/// Throws std::invalid_argument (check_tri_mesh, tri_mesh.h) when a facet
+/// Throws InputError (check_tri_mesh, tri_mesh.h) when a facet
 /// refers to a vertex that does not exist, a coordinate is not finite or the
 /// patch labels do not match the facets; InputError beyond 2^32 - 2 facets.
 DecimateResult decimate(const TriMesh& mesh, const DecimateOptions& options);

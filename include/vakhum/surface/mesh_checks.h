@@ -71,7 +71,7 @@ struct MeshReport {
 
 /// Measures and checks a mesh. O(F log F): edges by sorting, self-
 /// intersections through an AabbTree (candidate pairs whose boxes overlap).
-/// Throws std::invalid_argument (check_tri_mesh, tri_mesh.h) if a facet
+/// Throws InputError (check_tri_mesh, tri_mesh.h) if a facet
 /// refers to a vertex out of range or a coordinate is not finite.
 MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options = {});
 

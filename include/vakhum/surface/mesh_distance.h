@@ -61,7 +61,7 @@ struct SurfaceDistance {
 };
 
 /// Distances between two surfaces, both directions. Throws InputError
-/// (io/parse_error.h) if either mesh has no area, std::invalid_argument
+/// (io/parse_error.h) if either mesh has no area, InputError
 /// (check_tri_mesh, tri_mesh.h) if a facet refers to a vertex out of range
 /// or a coordinate is not finite.
 SurfaceDistance surface_distance(const TriMesh& a, const TriMesh& b, const DistanceOptions& options = {});

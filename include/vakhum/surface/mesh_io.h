@@ -3,6 +3,7 @@
 // from the content where the extension lies or is missing.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "vakhum/surface/tri_mesh.h"
@@ -16,8 +17,12 @@ enum class MeshFormat { stl, surf, vrml, obj, ply };
 MeshFormat detect_mesh_format(const std::filesystem::path& path);
 
 /// The format an output path asks for, from its extension (.stl .surf .wrl
-/// .wrl.gz .obj .ply); std::invalid_argument for anything else.
+/// .wrl.gz .obj .ply); InputError (io/parse_error.h) for anything else.
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path);
+
+/// The endings mesh_format_from_extension knows, for checking an output
+/// path before any work (io/atomic_output.h OutputRules::extensions).
+inline const std::vector<std::string> surface_extensions = {".stl", ".surf", ".wrl", ".vrml", ".wrl.gz", ".obj", ".ply"};
 
 TriMesh read_mesh(const std::filesystem::path& path);
 

@@ -27,16 +27,16 @@ std::span<const BoneResolutions> table2_bone_resolutions();
 /// "bone"/"os", and plurals; common spellings are accepted: "femur",
 /// "pelvis" / "hip bone" / "iliac", "fabella" (Table 2: "Fabela"), "l4",
 /// "cuneiform 2", "metatarsal", "trigone", "femoral component", "pin", ...
-/// Throws std::invalid_argument naming the bone and the accepted names for
+/// Throws InputError (io/parse_error.h) naming the bone and the accepted names for
 /// an unknown or ambiguous one ("phalanx": four rows).
 const BoneResolutions& find_bone_resolutions(std::string_view bone);
 
-/// "medium" or "small" (any case); std::invalid_argument otherwise.
+/// "medium" or "small" (any case); InputError (io/parse_error.h) otherwise.
 ModelResolution parse_model_resolution(std::string_view text);
 std::string_view to_string(ModelResolution resolution);
 
 /// The facet count Table 2 gives `bone` at `resolution`. Throws
-/// std::invalid_argument for an unknown bone, and for an NA entry
+/// InputError (io/parse_error.h) for an unknown bone, and for an NA entry
 /// ("Table 2 gives no small model of the sacrum (NA)").
 std::size_t model_resolution_facets(std::string_view bone, ModelResolution resolution);
 

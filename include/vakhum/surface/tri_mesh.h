@@ -35,7 +35,7 @@ struct TriMesh {
   std::string amira_parameters;
 };
 
-/// Throws std::invalid_argument, the message beginning with `context` (the
+/// Throws InputError (io/parse_error.h), the message beginning with `context` (the
 /// output's name), if a triangle corner is not an index into `vertices`, a
 /// coordinate is NaN or infinite, or `triangle_patch` is neither empty nor
 /// one index into `patches` per triangle. Every writer calls it before it

@@ -1,0 +1,233 @@
+#!/usr/bin/env bash
+# The libFuzzer harnesses of tests/fuzz/, built with clang under ASan + UBSan
+# in build-fuzz/ (VAKHUM_FUZZ=ON; the same folder runs the CTest suite under
+# the sanitizers).
+#
+#   scripts/fuzz.sh [SECONDS] [HARNESS...]   build, then fuzz each harness SECONDS (default 30)
+#   scripts/fuzz.sh --build-only             configure and build build-fuzz/ only
+#   scripts/fuzz.sh --replay [--build DIR] [HARNESS...]
+#                                            run every file of tests/fuzz/regressions/HARNESS/
+#                                            through its harness once (no build; CTest's
+#                                            fuzz-regression tests)
+#   scripts/fuzz.sh --minimize HARNESS FILE  minimise a crash into FILE.min
+#
+# HARNESS is a name without its fuzz_ prefix (pgd, stl, ..., name_facts);
+# none means all of them. A crash, leak, timeout (-timeout=10) or allocation
+# beyond 2 GiB fails the script and leaves its reproducer in
+# build-fuzz/crashes/HARNESS/; the log of each run is build-fuzz/fuzz-logs/HARNESS.log.
+# The corpora, build-fuzz/corpus/HARNESS/, keep what each run found: every
+# run adds the seeds again (scripts/fuzz.sh writes them, tests/fuzz/seeds/,
+# the test fixtures and ../shared/reference).
+#
+# Environment:
+#   VAKHUM_FUZZ_SKIP="dicom nifti"  harnesses neither fuzzed nor replayed
+#                                   (known defects being fixed); default none
+#   VAKHUM_FUZZ_JOBS=N              harnesses fuzzed at once (default: the cores)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+
+harnesses=(pgd stl surf vrml obj ply landmark_table registration_table alignment nrrd nifti dicom zip name_facts)
+
+# Largest input per format: a few KiB for the text formats, 64 KiB where a
+# valid file needs room (binary STL, DICOM, zip).
+max_len() {
+  case "$1" in
+    stl | dicom | zip) echo 65536 ;;
+    surf | ply | obj | pgd | vrml) echo 16384 ;;
+    nrrd | nifti | landmark_table | registration_table) echo 8192 ;;
+    alignment) echo 2048 ;;
+    name_facts) echo 512 ;;
+  esac
+}
+
+skipped() { [[ " ${VAKHUM_FUZZ_SKIP:-} " == *" $1 "* ]]; }
+
+known() {
+  local h
+  for h in "${harnesses[@]}"; do [[ $h == "$1" ]] && return 0; done
+  echo "fuzz.sh: unknown harness '$1' (known: ${harnesses[*]})" >&2
+  exit 2
+}
+
+# Sanitizer reports with stacks; UB is fatal (the build also says so).
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+libfuzzer_limits=(-rss_limit_mb=2048 -timeout=10)
+
+build_dir=build-fuzz
+
+build() {
+  scripts/setup.sh --fuzz
+  local launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DVAKHUM_FUZZ=ON "${launcher[@]}" >/dev/null
+  cmake --build "$build_dir" -j "$(nproc)"
+}
+
+harness_binary() { echo "$build_dir/tests/fuzz/fuzz_$1"; }
+
+# The harnesses write their inputs under $TMPDIR/vakhum-fuzz-PID; a crash leaves its folder there.
+scratch() {
+  export TMPDIR=$root/$build_dir/tmp
+  rm -rf "$TMPDIR"
+  mkdir -p "$TMPDIR"
+}
+
+replay() {
+  local failed=0 ran=0 name files
+  scratch
+  for name in "$@"; do
+    if skipped "$name"; then
+      echo "fuzz.sh: $name skipped (VAKHUM_FUZZ_SKIP)"
+      continue
+    fi
+    ran=$((ran + 1))
+    files=()
+    [[ -d tests/fuzz/regressions/$name ]] && mapfile -t files < <(find "tests/fuzz/regressions/$name" -type f | sort)
+    if [[ ${#files[@]} -eq 0 ]]; then
+      echo "fuzz.sh: $name: no regressions"
+      continue
+    fi
+    if "$(harness_binary "$name")" "${libfuzzer_limits[@]}" "${files[@]}" >"$TMPDIR/replay-$name.log" 2>&1; then
+      echo "fuzz.sh: $name: ${#files[@]} regression inputs pass"
+    else
+      echo "fuzz.sh: $name: a regression input crashes:" >&2
+      tail -n 40 "$TMPDIR/replay-$name.log" >&2
+      failed=1
+    fi
+  done
+  [[ $failed -eq 0 ]] || exit 1
+  [[ $ran -gt 0 ]] || exit 77  # every one asked for was skipped: CTest's SKIP_RETURN_CODE
+}
+
+# Seeds into build-fuzz/corpus/HARNESS/: written by fuzz_seeds, the text
+# seeds of tests/fuzz/seeds/, the fixtures, ../shared/reference (files under
+# 256 KiB: beyond -max_len a seed only costs time).
+seed_corpora() {
+  local corpus=$build_dir/corpus generated=$build_dir/seeds reference=../shared/reference
+  local guide=../shared/seed/000_94877b2e59114233.txt name f
+  rm -rf "$generated"
+  "$build_dir/tests/fuzz/fuzz_seeds" "$generated"
+  for name in "${harnesses[@]}"; do mkdir -p "$corpus/$name"; done
+  add() {  # add HARNESS FILE...: copies the files that exist and are small
+    local to=$corpus/$1 file
+    shift
+    for file in "$@"; do
+      [[ -f $file && $(stat -c %s "$file") -le 262144 ]] || continue
+      cp "$file" "$to/seed-$(basename "$(dirname "$file")")-$(basename "$file")"
+    done
+  }
+  for name in "${harnesses[@]}"; do
+    [[ -d $generated/$name ]] && add "$name" "$generated/$name"/*
+    [[ -d tests/fuzz/seeds/$name ]] && add "$name" "tests/fuzz/seeds/$name"/*
+  done
+  add pgd data/example/*.pgd
+  add landmark_table tests/data/table4.tsv tests/data/table6.tsv tests/data/table7.tsv tests/data/table8.tsv
+  add registration_table tests/data/table3.tsv
+  if [[ -d $reference ]]; then
+    add stl "$reference"/stl/* "$reference"/bones/*/*.stl
+    add surf "$reference"/surf/*
+    add vrml "$reference"/vrml/*
+    add dicom "$reference"/dicom/*.dcm "$reference"/dicom/*/*
+  fi
+  # VRML gzip-compressed too; the plain ones are compressed by the harness itself.
+  for f in "$corpus"/vrml/seed-*.wrl; do
+    [[ -f $f ]] && gzip -c "$f" >"$f.gz"
+  done
+  # The guide's tables as it prints them (the reader's printed layouts).
+  if [[ -f $guide ]]; then
+    for name in 4 6 7 8; do  # the block from its "N<TAB>" header line to the caption
+      awk -v caption="Table $name." 'index($0, "N\t") == 1 { block = ""; open = 1 }
+        open && (index($0, caption) == 1 || index($0, "**" caption) == 1) { printf "%s", block; exit }
+        open { block = block $0 "\n" }' "$guide" >"$corpus/landmark_table/seed-guide-table$name.txt"
+    done
+    awk 'index($0, "\t\tSubject") == 1 { block = ""; open = 1 }
+      open && index($0, "Table 3.") == 1 { printf "%s", block; exit }
+      open { block = block $0 "\n" }' "$guide" >"$corpus/registration_table/seed-guide-table3.txt"
+  fi
+}
+
+fuzz_one() {  # fuzz_one HARNESS SECONDS: 0 when clean
+  local name=$1 seconds=$2 crashes=$build_dir/crashes/$1 log=$build_dir/fuzz-logs/$1.log
+  rm -rf "$crashes"
+  mkdir -p "$crashes"
+  local start=$SECONDS status=0
+  "$(harness_binary "$name")" "${libfuzzer_limits[@]}" -max_len="$(max_len "$name")" \
+    -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$crashes/" \
+    "$build_dir/corpus/$name" >"$log" 2>&1 || status=$?
+  local runs
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  if [[ $status -eq 0 ]]; then
+    rmdir "$crashes"
+    printf 'fuzz.sh: %-20s clean  %4ss %10s runs %6s corpus files\n' "$name" $((SECONDS - start)) "${runs:-?}" \
+      "$(find "$build_dir/corpus/$name" -type f | wc -l)"
+    return 0
+  fi
+  {
+    printf 'fuzz.sh: %-20s CRASH  after %ss, reproducer: %s\n' "$name" $((SECONDS - start)) "$(find "$crashes" -type f | head -n 1)"
+    grep -m 1 -E 'ERROR: |runtime error:|^fuzz: |terminate called|deadly signal|out-of-memory|timeout' "$log" || true
+    grep -E '^ *#[0-9]+ ' "$log" | head -n 8 || true
+  } >&2
+  return 1
+}
+
+fuzz_all() {  # fuzz_all SECONDS HARNESS...: VAKHUM_FUZZ_JOBS at a time
+  local seconds=$1 jobs=${VAKHUM_FUZZ_JOBS:-$(nproc)} name failed=()
+  shift
+  local logs=$build_dir/fuzz-logs
+  mkdir -p "$logs"
+  for name in "$@"; do
+    rm -f "$logs/$name.failed"
+    if skipped "$name"; then
+      echo "fuzz.sh: $name skipped (VAKHUM_FUZZ_SKIP)"
+      continue
+    fi
+    while [[ $(jobs -rp | wc -l) -ge $jobs ]]; do wait -n || true; done
+    { fuzz_one "$name" "$seconds" || touch "$logs/$name.failed"; } &
+  done
+  wait
+  for name in "$@"; do [[ -f $logs/$name.failed ]] && failed+=("$name"); done
+  if [[ ${#failed[@]} -gt 0 ]]; then
+    echo "fuzz.sh: crashes in ${failed[*]}: reproducers in $build_dir/crashes/, logs in $logs/" >&2
+    echo "fuzz.sh: minimise one with: scripts/fuzz.sh --minimize HARNESS FILE" >&2
+    exit 1
+  fi
+}
+
+case "${1:-}" in
+  --build-only)
+    build
+    ;;
+  --replay)
+    shift
+    if [[ "${1:-}" == "--build" ]]; then
+      build_dir=$2
+      shift 2
+    fi
+    for name in "$@"; do known "$name"; done
+    if [[ $# -eq 0 ]]; then set -- "${harnesses[@]}"; fi
+    replay "$@"
+    ;;
+  --minimize)
+    [[ $# -eq 3 ]] || { echo "usage: scripts/fuzz.sh --minimize HARNESS FILE" >&2; exit 2; }
+    known "$2"
+    scratch
+    "$(harness_binary "$2")" "${libfuzzer_limits[@]}" -minimize_crash=1 -max_total_time=120 \
+      -exact_artifact_path="$3.min" "$3"
+    echo "fuzz.sh: minimised into $3.min ($(stat -c %s "$3.min") bytes)"
+    ;;
+  *)
+    seconds=30
+    if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
+      seconds=$1
+      shift
+    fi
+    for name in "$@"; do known "$name"; done
+    if [[ $# -eq 0 ]]; then set -- "${harnesses[@]}"; fi
+    build
+    scratch
+    seed_corpora
+    fuzz_all "$seconds" "$@"
+    ;;
+esac
