@@ -23,6 +23,7 @@ packages=(
   python3-pydicom        # independent DICOM decoder the CT conformance tests compare with
   python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)
   python3-scipy          # scipy.signal.filtfilt, the reference of the smoothing test
+  python3-vtk9           # VTK reads back the NRRD export and the bake's .pvd series (a skip fails with CI=true)
 )
 if [[ " $* " == *" --bench "* ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
