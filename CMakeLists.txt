@@ -22,8 +22,9 @@ if(VAKHUM_FUZZ)
   endif()
   # Every target: sanitizers, with UB fatal, and libFuzzer's coverage
   # instrumentation without its main(); the harnesses link -fsanitize=fuzzer.
+  # (scripts/fuzz.sh chooses the optimisation and debug flags: -O1 -gline-tables-only.)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
-                      -fsanitize=fuzzer-no-link -fno-omit-frame-pointer -g)
+                      -fsanitize=fuzzer-no-link -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 

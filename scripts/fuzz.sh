@@ -52,6 +52,8 @@ known() {
 
 # Sanitizer reports with stacks; UB is fatal (the build also says so).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# Leaks inside third-party libraries that vakhum cannot free (each with its reproducer).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
 libfuzzer_limits=(-rss_limit_mb=2048 -timeout=10)
 
 build_dir=build-fuzz
@@ -60,8 +62,11 @@ build() {
   scripts/setup.sh --fuzz
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
-    -DVAKHUM_FUZZ=ON "${launcher[@]}" >/dev/null
+  # -O1 and line tables only: a third faster to compile than -O2 -g, stacks
+  # still name file and line. No NDEBUG: assertions (Eigen's too) stay on.
+  cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++-14 -DVAKHUM_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+    "${launcher[@]}" >/dev/null
   cmake --build "$build_dir" -j "$(nproc)"
 }
 
@@ -74,8 +79,16 @@ scratch() {
   mkdir -p "$TMPDIR"
 }
 
-replay() {
-  local failed=0 ran=0 name files
+# The first error line of a libFuzzer log and the top frames of its stack,
+# the sanitizer's, libFuzzer's and libc's own frames left out.
+report() {
+  grep -m 1 -E 'ERROR: |runtime error:|^fuzz: |Assertion|terminate called|out-of-memory|timeout' "$1" || true
+  grep -E '^ *#[0-9]+ ' "$1" | grep -v -E 'fuzzer::|__sanitizer|libc[.]so|pthread_kill|in raise |in abort |__assert|libc_start|in main |in _start ' |
+    head -n 8 || true
+}
+
+replay() {  # each file on its own, so that every failing one is listed
+  local failed=0 ran=0 name file files log
   scratch
   for name in "$@"; do
     if skipped "$name"; then
@@ -89,13 +102,18 @@ replay() {
       echo "fuzz.sh: $name: no regressions"
       continue
     fi
-    if "$(harness_binary "$name")" "${libfuzzer_limits[@]}" "${files[@]}" >"$TMPDIR/replay-$name.log" 2>&1; then
-      echo "fuzz.sh: $name: ${#files[@]} regression inputs pass"
-    else
-      echo "fuzz.sh: $name: a regression input crashes:" >&2
-      tail -n 40 "$TMPDIR/replay-$name.log" >&2
-      failed=1
-    fi
+    for file in "${files[@]}"; do
+      log=$TMPDIR/replay-$name-$(basename "$file").log
+      if "$(harness_binary "$name")" "${libfuzzer_limits[@]}" "$file" >"$log" 2>&1; then
+        echo "fuzz.sh: $name: $file passes"
+      else
+        {
+          echo "fuzz.sh: $name: $file CRASHES:"
+          report "$log"
+        } >&2
+        failed=1
+      fi
+    done
   done
   [[ $failed -eq 0 ]] || exit 1
   [[ $ran -gt 0 ]] || exit 77  # every one asked for was skipped: CTest's SKIP_RETURN_CODE
@@ -166,8 +184,7 @@ fuzz_one() {  # fuzz_one HARNESS SECONDS: 0 when clean
   fi
   {
     printf 'fuzz.sh: %-20s CRASH  after %ss, reproducer: %s\n' "$name" $((SECONDS - start)) "$(find "$crashes" -type f | head -n 1)"
-    grep -m 1 -E 'ERROR: |runtime error:|^fuzz: |terminate called|deadly signal|out-of-memory|timeout' "$log" || true
-    grep -E '^ *#[0-9]+ ' "$log" | head -n 8 || true
+    report "$log"
   } >&2
   return 1
 }

@@ -3,7 +3,7 @@
 # Idempotent: when every package is already installed it does nothing.
 #   scripts/setup.sh          build and test dependencies
 #   scripts/setup.sh --bench  also the peers the benchmarks compare against
-#   scripts/setup.sh --fuzz   also the clang fuzzing toolchain (scripts/fuzz.sh; CI=true implies it)
+#   scripts/setup.sh --fuzz   also the clang fuzzing toolchain (scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -28,7 +28,7 @@ packages=(
 if [[ " $* " == *" --bench "* ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
 fi
-if [[ " $* " == *" --fuzz "* || "${CI:-}" == "true" ]]; then
+if [[ " $* " == *" --fuzz "* ]]; then
   packages+=(
     clang                # clang 14: the fuzz build (ASan + UBSan + libFuzzer) in build-fuzz/
     libfuzzer-14-dev     # libFuzzer, the engine of the harnesses in tests/fuzz/

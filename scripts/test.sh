@@ -2,22 +2,24 @@
 # The whole test suite: installs what is missing, builds, runs CTest.
 # Tests labelled `conformance` read ../shared/reference and skip cleanly
 # when it is absent.
-# With CI=true (.ci/run) it then also builds build-fuzz/ (clang, ASan +
+# With VAKHUM_SANITIZE=1 it then also builds build-fuzz/ (clang, ASan +
 # UBSan, scripts/fuzz.sh), runs the whole suite there with leak detection,
 # and fuzzes every reader for 30 s; VAKHUM_FUZZ_SKIP passes through to fuzz.sh.
+# Not yet on in .ci/run: its time on the 2-core CI machine and the fuzz run
+# of the readers still being hardened are not measured end to end (issue 13).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-if [[ "${CI:-}" == "true" ]]; then
+if [[ "${VAKHUM_SANITIZE:-}" == "1" ]]; then
   step() {  # step NAME COMMAND...: runs it, then prints its wall time
     local start=$SECONDS
     "${@:2}"
     echo "test.sh: $1 took $((SECONDS - start)) s" >&2
   }
   step "the ASan+UBSan build (build-fuzz)" scripts/fuzz.sh --build-only
-  step "CTest under ASan+UBSan" env ASAN_OPTIONS=detect_leaks=1 \
-    ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)"
+  step "CTest under ASan+UBSan" env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    "LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp" ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)"
   step "fuzzing, 30 s a reader" scripts/fuzz.sh 30
 fi

@@ -8,14 +8,17 @@
 #include <gdcmTransferSyntax.h>
 #include <gdcmUIDs.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <istream>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include "vakhum/imaging/dicom_screen.h"
+#include "vakhum/io/byte_order.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
@@ -83,6 +86,62 @@ class HeaderFields {
   std::string name_;
   gdcm::StringFilter filter_;
 };
+
+// JPEG 2000 (ISO/IEC 15444-1 A.5.1 the SIZ marker segment, I.5 the JP2
+// boxes). GDCM sizes its output from Rows, Columns and BitsAllocated but
+// copies what the codestream holds, and asserts that it has SamplesPerPixel
+// components (gdcmJPEG2000Codec.cxx, DecodeByStreamsCommon): a codestream of
+// another size, depth or number of components overran the buffer (found by
+// fuzzing). Its SIZ must agree with the header.
+void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const DicomSlice& slice, const std::string& name) {
+  const std::uint32_t length = std::min<std::uint32_t>(layout.first_fragment_length, 1 << 16);
+  std::string bytes(length, '\0');
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(layout.first_fragment_offset));
+  in.read(bytes.data(), static_cast<std::streamsize>(length));
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const auto fail = [&](std::uint64_t at, const std::string& what) {
+    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
+  };
+  if (in.gcount() != static_cast<std::streamsize>(length)) fail(0, "cannot read the JPEG 2000 stream");
+  std::size_t at = 0;  // the codestream in `bytes`
+  static const unsigned char jp2_signature[12] = {0, 0, 0, 12, 'j', 'P', ' ', ' ', 0x0d, 0x0a, 0x87, 0x0a};
+  if (length >= 12 && std::memcmp(b, jp2_signature, 12) == 0) {
+    bool found = false;
+    for (std::uint64_t pos = 0; pos + 8 <= length;) {
+      std::uint64_t box = load_be32(b + pos), header = 8;
+      if (box == 1) {
+        if (pos + 16 > length) break;
+        box = load_be64(b + pos + 8), header = 16;
+      }
+      if (std::memcmp(b + pos + 4, "jp2c", 4) == 0) {
+        at = static_cast<std::size_t>(pos + header);
+        found = true;
+        break;
+      }
+      if (box < header) break;  // 0: up to the end, and no jp2c before it
+      pos += box;
+    }
+    if (!found) fail(0, "no codestream box (jp2c) in the first " + std::to_string(length) + " bytes of the JP2 stream");
+  }
+  if (at + 4 + 41 > length || b[at] != 0xff || b[at + 1] != 0x4f || b[at + 2] != 0xff || b[at + 3] != 0x51) {
+    fail(at, "the JPEG 2000 codestream does not start with its SOC and SIZ markers");
+  }
+  const unsigned char* siz = b + at + 4;  // after the marker: Lsiz, Rsiz, Xsiz ...
+  const std::uint32_t x = load_be32(siz + 4), y = load_be32(siz + 8), x0 = load_be32(siz + 12), y0 = load_be32(siz + 16);
+  const unsigned components = load_be16(siz + 36);
+  const unsigned precision = (siz[38] & 0x7fu) + 1u, dx = siz[39], dy = siz[40];
+  const auto ceil_div = [](std::uint64_t a, std::uint64_t d) { return (a + d - 1) / d; };
+  const std::uint64_t width = dx == 0 || x0 > x ? 0 : ceil_div(x, dx) - ceil_div(x0, dx);
+  const std::uint64_t height = dy == 0 || y0 > y ? 0 : ceil_div(y, dy) - ceil_div(y0, dy);
+  if (components != 1 || width != slice.columns || height != slice.rows || precision > 16 ||
+      (precision <= 8) != (slice.bits_allocated == 8)) {
+    fail(at, "the JPEG 2000 codestream holds " + std::to_string(components) + " component(s) of " + std::to_string(width) +
+                 " x " + std::to_string(height) + " pixels, " + std::to_string(precision) + " bits; the header says 1 of " +
+                 std::to_string(slice.columns) + " x " + std::to_string(slice.rows) + ", BitsAllocated " +
+                 std::to_string(slice.bits_allocated));
+  }
+}
 
 int integer_or_zero(const HeaderFields& fields, std::uint16_t group, std::uint16_t element, const char* what) {
   return static_cast<int>(fields.number_or(group, element, 0.0, what));
@@ -179,6 +238,11 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
       throw ParseError(name, 0, "byte " + std::to_string(offset) + ": " + std::to_string(slice.rows) + " x " +
                                     std::to_string(slice.columns) + " pixels cannot come out of a " +
                                     std::to_string(size) + "-byte file");
+    }
+    if (layout.fragments == 0) throw ParseError(name, 0, "byte " + std::to_string(offset) + ": no fragment in the Pixel Data");
+    if (syntax == gdcm::TransferSyntax::JPEG2000Lossless || syntax == gdcm::TransferSyntax::JPEG2000 ||
+        syntax == gdcm::TransferSyntax::JPEG2000Part2Lossless || syntax == gdcm::TransferSyntax::JPEG2000Part2) {
+      check_jpeg2000_size(*input, layout, slice, name);
     }
   } else {
     slice.pixel_bytes = decoded_bytes;

@@ -8,6 +8,9 @@
 // so that GDCM then reads the very stream that was checked here.
 #include "vakhum/imaging/dicom_screen.h"
 
+#include <gdcmDictEntry.h>
+#include <gdcmDicts.h>
+#include <gdcmGlobal.h>
 #include <gdcmTransferSyntax.h>
 
 #include <algorithm>
@@ -69,6 +72,32 @@ std::string vr_text(const unsigned char* p) {
   std::array<char, 24> text{};
   std::snprintf(text.data(), text.size(), "bytes %02X %02X", p[0], p[1]);
   return text.data();
+}
+
+// The number of values of a fixed VM, 0 for a variable one (1-n, 2-2n...).
+// (gdcm::VM::GetLength asserts on VMs it does not list.)
+unsigned fixed_values(gdcm::VM::VMType vm) {
+  switch (vm) {
+    case gdcm::VM::VM1: return 1;
+    case gdcm::VM::VM2: return 2;
+    case gdcm::VM::VM3: return 3;
+    case gdcm::VM::VM4: return 4;
+    case gdcm::VM::VM5: return 5;
+    case gdcm::VM::VM6: return 6;
+    case gdcm::VM::VM8: return 8;
+    case gdcm::VM::VM9: return 9;
+    case gdcm::VM::VM10: return 10;
+    case gdcm::VM::VM12: return 12;
+    case gdcm::VM::VM16: return 16;
+    case gdcm::VM::VM18: return 18;
+    case gdcm::VM::VM24: return 24;
+    case gdcm::VM::VM28: return 28;
+    case gdcm::VM::VM32: return 32;
+    case gdcm::VM::VM35: return 35;
+    case gdcm::VM::VM99: return 99;
+    case gdcm::VM::VM256: return 256;
+    default: return 0;
+  }
 }
 
 struct Encoding {
@@ -354,6 +383,41 @@ class Screen {
     }
   }
 
+  // GDCM's image layer reads the attributes it knows with the VR and VM of
+  // its dictionary, and asserts that they fit (gdcm::Attribute,
+  // gdcm::Element): an explicit VR the dictionary does not allow, or a
+  // binary value with fewer bytes than its VM needs, aborts the process.
+  // Checked for every public element GDCM's dictionary knows.
+  void check_dictionary(const Element& e, const std::string& name) const {
+    if (e.tag.group % 2 != 0 || e.length == undefined_length) return;
+    const gdcm::DictEntry& entry = gdcm::Global::GetInstance().GetDicts().GetDictEntry(gdcm::Tag(e.tag.group, e.tag.element));
+    const gdcm::VR dictionary_vr = entry.GetVR();
+    if (dictionary_vr == gdcm::VR::INVALID || dictionary_vr == gdcm::VR::VR_END) return;
+    gdcm::VR vr = dictionary_vr;
+    if (e.vr[0] != '\0' && !e.is("UN")) {
+      vr = gdcm::VR(gdcm::VR::GetVRType(e.vr.data()));
+      if (!dictionary_vr.Compatible(vr)) {
+        fail(e.start, name + ": the VR of " + (entry.GetName() != nullptr ? std::string(entry.GetName()) : tag_text(e.tag)) +
+                          " is " + gdcm::VR::GetVRString(dictionary_vr) + " (PS3.6)");
+      }
+    }
+    // The fixed-size binary VRs, and US or SS.
+    unsigned size = 0;
+    switch (static_cast<gdcm::VR::VRType>(vr)) {
+      case gdcm::VR::US: case gdcm::VR::SS: case gdcm::VR::US_SS: case gdcm::VR::OW: size = 2; break;
+      case gdcm::VR::UL: case gdcm::VR::SL: case gdcm::VR::FL: case gdcm::VR::AT: case gdcm::VR::OF: case gdcm::VR::OL: size = 4; break;
+      case gdcm::VR::FD: case gdcm::VR::SV: case gdcm::VR::UV: case gdcm::VR::OD: case gdcm::VR::OV: size = 8; break;
+      default: return;
+    }
+    const unsigned values = fixed_values(entry.GetVM());
+    if (e.length % size != 0 || (e.length != 0 && e.length < std::uint64_t{values} * size)) {
+      fail(e.start, name + ": value length " + std::to_string(e.length) + " does not hold " +
+                        (values > 1 ? std::to_string(values) + " values" : std::string("whole values")) + " of " +
+                        std::to_string(size) + " bytes (" + gdcm::VR::GetVRString(vr) + ", VM " +
+                        gdcm::VM::GetVMString(entry.GetVM()) + ")");
+    }
+  }
+
   // Checks the value of element `e` and returns the offset just after it.
   std::uint64_t element_value(const Element& e, const Scope& scope, const Encoding& encoding, std::size_t depth) {
     const std::string name = tag_text(e.tag) + (e.vr[0] != '\0' ? std::string(" ") + e.vr.data() : std::string());
@@ -381,6 +445,7 @@ class Screen {
       fail(e.start, name + ": value length " + std::to_string(e.length) + " goes past " + describe(scope) + " (" +
                         std::to_string(left) + " bytes left)" + hint);
     }
+    check_dictionary(e, name);
     if (encoding.explicit_vr) {
       if (e.is("SQ")) {
         if (e.tag == pixel_data_tag) fail(e.start, "Pixel Data (7FE0,0010) cannot be a sequence (SQ)");
@@ -451,6 +516,8 @@ class Screen {
     std::uint64_t pos = e.value;
     std::size_t count = 0;
     std::uint64_t total = 0;
+    std::uint64_t first_offset = 0;
+    std::uint32_t first_length = 0;
     for (bool table = true;; table = false) {
       const Element item = item_header(pos, scope, encoding, what);
       if (item.tag == sequence_end_tag && !table) {
@@ -459,6 +526,8 @@ class Screen {
           layout_.encapsulated = true;
           layout_.pixel_length = total;
           layout_.fragments = count;
+          layout_.first_fragment_offset = first_offset;
+          layout_.first_fragment_length = first_length;
         }
         return item.value;
       }
@@ -473,6 +542,7 @@ class Screen {
                       " present");
       }
       if (!table) {
+        if (count == 0) first_offset = item.value, first_length = item.length;
         ++count;
         total += item.length;
       }

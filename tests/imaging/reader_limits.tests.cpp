@@ -115,6 +115,8 @@ struct SliceOptions {
   std::string intercept = "-1024";
   std::uint16_t bits_stored = 16;
   std::uint16_t high_bit = 15;
+  std::string slope_vr = "DS";     ///< RescaleSlope's VR (explicit VR)
+  std::string columns = le16(2);   ///< Columns' value
   /// Elements written between Modality and the image module (sequences, lies).
   std::string extra = {};
 };
@@ -135,14 +137,14 @@ std::string ct_slice(const SliceOptions& o = {}) {
   b.element(x, 0x0028, 0x0002, "US", le16(1));
   b.element(x, 0x0028, 0x0004, "CS", even("MONOCHROME2"));
   b.element(x, 0x0028, 0x0010, "US", le16(2));
-  b.element(x, 0x0028, 0x0011, "US", le16(2));
+  b.element(x, 0x0028, 0x0011, "US", o.columns);
   b.element(x, 0x0028, 0x0030, "DS", even("0.5\\0.5"));
   b.element(x, 0x0028, 0x0100, "US", le16(16));
   b.element(x, 0x0028, 0x0101, "US", le16(o.bits_stored));
   b.element(x, 0x0028, 0x0102, "US", le16(o.high_bit));
   b.element(x, 0x0028, 0x0103, "US", le16(0));
   b.element(x, 0x0028, 0x1052, "DS", even(o.intercept));
-  b.element(x, 0x0028, 0x1053, "DS", even("1"));
+  b.element(x, 0x0028, 0x1053, o.slope_vr, even("1"));
   b.element(x, 0x7fe0, 0x0010, "OW", le16(1024) + le16(1034) + le16(1124) + le16(2024));
   return (o.part10 ? part10_start(x ? explicit_le : "1.2.840.10008.1.2") : std::string()) + b.str();
 }
@@ -259,9 +261,9 @@ TEST(DicomScreen, declared_lengths_of_gigabytes_in_a_small_file_are_refused_befo
   ScratchDirectory scratch;
   const std::string start = part10_start(explicit_le) + DicomBytes().explicit_element(0x0008, 0x0060, "CS", "CT").str();
   for (const std::uint32_t length : {0x55555554u, 0xfffffffeu}) {
-    const auto file = scratch.write("huge", start + DicomBytes().explicit_header(0x0010, 0x1000, "OB", length).raw("abcd").str());
+    const auto file = scratch.write("huge", start + DicomBytes().explicit_header(0x0009, 0x1010, "OB", length).raw("abcd").str());
     const auto begin = std::chrono::steady_clock::now();
-    EXPECT_CONTAINS(header_error(file), "byte " + std::to_string(start.size()) + ": (0010,1000) OB: value length " +
+    EXPECT_CONTAINS(header_error(file), "byte " + std::to_string(start.size()) + ": (0009,1010) OB: value length " +
                                             std::to_string(length) + " goes past the end of the file (4 bytes left)");
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count(), 1.0);
   }
@@ -291,8 +293,8 @@ TEST(DicomScreen, sequences_items_and_fragments_that_break_the_grammar_are_refus
   refused(DicomBytes().explicit_header(0x0008, 0x1140, "SQ", 8).item(100).str(),
           "byte " + std::to_string(at + 12) + ": the Item of 100 bytes goes past the end of the sequence at byte " + std::to_string(at));
   // Undefined length where only SQ, UN and Pixel Data may have it.
-  refused(DicomBytes().explicit_header(0x0010, 0x1000, "OB", undefined).str(),
-          "byte " + std::to_string(at) + ": (0010,1000) OB: undefined length (FFFFFFFF) is allowed only for SQ, UN and Pixel Data");
+  refused(DicomBytes().explicit_header(0x0009, 0x1010, "OB", undefined).str(),
+          "byte " + std::to_string(at) + ": (0009,1010) OB: undefined length (FFFFFFFF) is allowed only for SQ, UN and Pixel Data");
   // A delimiter outside any sequence.
   refused(DicomBytes().sequence_end().str(),
           "byte " + std::to_string(at) + ": a Sequence Delimitation (FFFE,E0DD) outside a sequence of undefined length");
@@ -352,6 +354,44 @@ TEST(DicomPixels, a_rescale_out_of_range_or_a_high_bit_below_the_stored_bits_is_
   EXPECT_EQ(decode(twelve), (std::vector<std::int16_t>{-32768, -32768, -32768, -32768}));
 }
 
+// GDCM's image layer reads what it knows with its dictionary's VR and VM,
+// and asserted (SIGABRT in gdcm::Attribute::SetFromDataElement, found by
+// fuzzing) on a RescaleSlope written as CS, or a US of 1 byte.
+TEST(DicomScreen, values_that_do_not_fit_the_dictionary_vr_or_vm_gdcm_reads_them_with_are_refused) {
+  ScratchDirectory scratch;
+  EXPECT_CONTAINS(header_error(scratch.write("slope_cs", ct_slice({.slope_vr = "CS"}))),
+                  ": (0028,1053) CS: the VR of Rescale Slope is DS (PS3.6)");
+  for (const bool x : {true, false}) {
+    EXPECT_CONTAINS(header_error(scratch.write("columns", ct_slice({.explicit_vr = x, .columns = "\x02"}))),
+                    std::string(": (0028,0011)") + (x ? " US" : "") + ": value length 1 does not hold whole values of 2 bytes (US, VM 1)");
+  }
+}
+
+// GDCM sized its buffer from the header and copied what the codestream
+// held: a SIZ of 64 x 16 pixels in a 16 x 16 slice overran it (SIGSEGV in
+// JPEG2000Codec::DecodeByStreamsCommon, found by fuzzing).
+TEST(DicomPixels, a_jpeg2000_codestream_that_contradicts_the_header_is_refused_before_gdcm_decodes_it) {
+  ScratchDirectory scratch;
+  test::SyntheticStudy study = test::new_study();
+  study.size = 16;
+  test::SyntheticSeries series{{30}, 1.0, 1, "j2k"};
+  series.syntax = gdcm::TransferSyntax::JPEG2000Lossless;
+  const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+  EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
+  const std::string bytes = read_file(file);
+  const std::size_t siz = bytes.find("\xff\x4f\xff\x51");
+  ASSERT_NE(siz, std::string::npos);
+  std::string wider = bytes;
+  wider[siz + 10] = 0;  // Xsiz (big endian, at SOC + 8): 16 -> 64
+  wider[siz + 11] = 64;
+  EXPECT_CONTAINS(header_error(scratch.write("wider.dcm", wider)),
+                  "byte " + std::to_string(siz) + ": the JPEG 2000 codestream holds 1 component(s) of 64 x 16 pixels, 16 bits; "
+                  "the header says 1 of 16 x 16, BitsAllocated 16");
+  std::string colour = bytes;
+  colour[siz + 41] = 3;  // Csiz (at SOC + 40)
+  EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)), "the JPEG 2000 codestream holds 3 component(s)");
+}
+
 /// Writes the members into the zip archive `file` (deflated).
 void write_zip(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& members) {
   int code = 0;
@@ -374,7 +414,7 @@ TEST(DicomScan, each_malformed_file_is_one_listed_problem_and_the_good_slices_ar
   const std::string start = part10_start(explicit_le) + DicomBytes().explicit_element(0x0008, 0x0060, "CS", "CT").str();
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"bad_cut_tag", start + DicomBytes().tag(0x7fe0, 0x0010).str()},
-      {"bad_huge", start + DicomBytes().explicit_header(0x0010, 0x1000, "OB", 0xfffffffeu).raw("abcd").str()},
+      {"bad_huge", start + DicomBytes().explicit_header(0x0009, 0x1010, "OB", 0xfffffffeu).raw("abcd").str()},
       {"bad_mixed", DicomBytes().explicit_element(0x0008, 0x0005, "CS", "ISO_IR 100").implicit_element(0x0008, 0x0060, "CT").str()},
       {"bad_rescale", ct_slice({.intercept = "1e300"})},
       {"bad_high_bit", ct_slice({.high_bit = 11})},

@@ -34,8 +34,9 @@ Bomb use_bomb(int levels, const std::string& node_type) {
   std::size_t line = 4;  // of level 1
   bomb.second_use_lines.push_back(0);
   for (int k = 1; k <= levels; ++k) {
-    const std::string below = "L" + std::to_string(k - 1);
-    bomb.text += "DEF L" + std::to_string(k) + " " + node_type + " { " +
+    // (std::string first: GCC 12 warns falsely, -Wrestrict, on "L" + std::to_string.)
+    const std::string below = std::string("L").append(std::to_string(k - 1));
+    bomb.text += std::string("DEF L").append(std::to_string(k)) + " " + node_type + " { " +
                  (node_type == "Transform" ? "translation 1 0 0 " : "") + "children [ USE " + below + "\n  USE " + below + " ] }\n";
     bomb.second_use_lines.push_back(line + 1);
     line += 2;
@@ -94,8 +95,8 @@ TEST(VrmlLimits, an_inline_bomb_is_refused_at_the_inline_that_passes_the_limit_e
   // f0 holds the triangle; f<k> inlines f<k-1> twice, under a translation.
   dir.write("f0.wrl", "#VRML V2.0 utf8\n" + triangle + "\n");
   for (int k = 1; k <= 30; ++k) {
-    const std::string below = "f" + std::to_string(k - 1) + ".wrl";
-    dir.write("f" + std::to_string(k) + ".wrl", "#VRML V2.0 utf8\nInline { url \"" + below +
+    const std::string below = std::string("f").append(std::to_string(k - 1)).append(".wrl");
+    dir.write(std::string("f").append(std::to_string(k)).append(".wrl"), "#VRML V2.0 utf8\nInline { url \"" + below +
                                                    "\" }\nTransform { translation 1 0 0 children Inline { url \"" + below + "\" } }\n");
   }
   const auto begin = std::chrono::steady_clock::now();

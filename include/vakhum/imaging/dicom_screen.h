@@ -36,7 +36,12 @@
 //   * the few shapes for which GDCM silently changes a declared length (its
 //     "broken implementation" repairs: an implicit VR value of 13 bytes, a
 //     Siemens UL of 6 bytes in group 0009, (00FF,4AA5), (031E,0324)) are
-//     refused, since GDCM would then read a different stream from this one.
+//     refused, since GDCM would then read a different stream from this one;
+//   * a public element that GDCM's dictionary (PS3.6) knows has a VR the
+//     dictionary allows (or UN), and a binary value holds whole values, at
+//     least as many as a fixed VM says: GDCM's image layer reads these with
+//     the dictionary's VR and VM (gdcm::Attribute) and asserts that they fit;
+//   * a group 0002 is followed by a data set.
 // Deflated Explicit VR Little Endian is refused: the data set is then a
 // zlib stream whose element offsets GDCM does not report.
 
@@ -67,6 +72,10 @@ struct DicomLayout {
   /// after the Basic Offset Table (their item headers not counted).
   std::uint64_t pixel_length = 0;
   std::size_t fragments = 0;           ///< encapsulated: fragments after the Basic Offset Table
+  /// Encapsulated: the value of the first fragment after the Basic Offset
+  /// Table (where the compressed stream starts), its offset and length.
+  std::uint64_t first_fragment_offset = 0;
+  std::uint32_t first_fragment_length = 0;
 };
 
 /// Walks the whole of `in` (from byte 0 to its end, whose size is taken from
