@@ -60,7 +60,9 @@ constexpr double dicom_max_rescale = 1e6;
 /// a structured report, a multi-frame or colour image), BitsStored and
 /// HighBit outside BitsAllocated (PS3.3 C.7.6.3.1.1: HighBit below
 /// BitsStored - 1 is refused), a rescale of magnitude above
-/// dicom_max_rescale or a slope of 0, missing or malformed geometry
+/// dicom_max_rescale or a slope of 0, encapsulated pixel data without a
+/// fragment, a JPEG 2000 codestream whose SIZ (components, size, depth)
+/// contradicts the header, missing or malformed geometry
 /// (ImagePositionPatient, ImageOrientationPatient, PixelSpacing), or
 /// native pixel data cut short ("byte 1476: pixel data cut short: 524288
 /// bytes expected, 298524 present").
