@@ -154,6 +154,7 @@ add_library(vakhum
   src/database/entry_content.cpp
   src/database/catalog.cpp
   src/database/index_repository.cpp
+  src/fe/fe_mesh.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
