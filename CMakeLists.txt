@@ -155,6 +155,7 @@ add_library(vakhum
   src/database/catalog.cpp
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
+  src/fe/element_geometry.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

@@ -46,6 +46,7 @@ add_executable(vakhum_tests
   io/progress_text.tests.cpp
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
+  fe/element_geometry.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
