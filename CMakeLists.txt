@@ -42,6 +42,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 find_package(SQLite3 3.35 REQUIRED)  # the repository catalog (FTS5 search, UPSERT ... RETURNING)
 find_package(OpenSSL REQUIRED)       # SHA-256 of every catalog entry (EVP)
+find_package(TIFF REQUIRED)          # the TIFF image of each FE mesh (guide chapter IV)
+find_package(Freetype REQUIRED)      # the titles and colour-bar labels of rendered pictures
+# The font of those texts (Debian fonts-dejavu-core); VAKHUM_FONT overrides it at run time.
+find_file(VAKHUM_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 
 # Strict warnings for every target of ours.
 function(vakhum_strict_warnings target)
@@ -137,6 +141,9 @@ add_library(vakhum
   src/imaging/nifti_writer.cpp
   src/imaging/slice_overlay.cpp
   src/imaging/contour_output.cpp
+  src/imaging/rgb_image.cpp
+  src/imaging/tiff_writer.cpp
+  src/imaging/raster_text.cpp
   src/surface/plane_section.cpp
   src/skeleton/alignment.cpp
   src/skeleton/registration_table.cpp
@@ -156,6 +163,7 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
+  src/fe/align_fe_mesh.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -164,7 +172,13 @@ target_include_directories(vakhum PUBLIC
   $<INSTALL_INTERFACE:include>)
 # nlohmann_json is public: the catalog entries carry their figures as JSON.
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB nlohmann_json::nlohmann_json)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 OpenSSL::Crypto)
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 OpenSSL::Crypto TIFF::TIFF
+                                     ${FREETYPE_LIBRARIES})
+# FreeType's headers only where they are used, so that its include folder
+# does not change the command line (and the ccache key) of every source.
+set_source_files_properties(src/imaging/raster_text.cpp PROPERTIES
+                            INCLUDE_DIRECTORIES "${FREETYPE_INCLUDE_DIRS}"
+                            COMPILE_DEFINITIONS VAKHUM_FONT_FILE="${VAKHUM_FONT_FILE}")
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli

@@ -17,6 +17,9 @@ packages=(
   libzip-dev             # the DATA section's .zip archives, read in place (guide chapter I)
   libsqlite3-dev         # the repository catalog (SQLite with FTS5 full-text search)
   libssl-dev             # SHA-256 of every catalog entry (OpenSSL EVP)
+  libtiff-dev            # the TIFF image of each FE mesh (guide chapter IV: vakhum fe render)
+  libfreetype-dev        # text on rendered pictures (titles, colour-bar labels)
+  fonts-dejavu-core      # the font of that text (DejaVu Sans)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
   python3-meshio         # independent STL reader the conformance tests compare with
