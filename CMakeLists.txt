@@ -156,6 +156,15 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
+  src/fe/fe_text.cpp
+  src/fe/fe_mesh_io.cpp
+  src/fe/patran_neutral.cpp
+  src/fe/nastran.cpp
+  src/fe/ansys_deck.cpp
+  src/fe/ansys_apdl.cpp
+  src/fe/ansys_cdb.cpp
+  src/fe/abaqus_inp.cpp
+  src/fe/vtu.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

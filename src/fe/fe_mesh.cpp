@@ -18,7 +18,7 @@ struct TypeFacts {
   std::size_t corners;  ///< the leading nodes that are corners (never missing)
 };
 
-constexpr std::array<TypeFacts, 13> type_facts = {{
+constexpr std::array<TypeFacts, 14> type_facts = {{
     {ElementType::line2, "line2", 2, 1, 2},
     {ElementType::tri3, "tri3", 3, 2, 3},
     {ElementType::quad4, "quad4", 4, 2, 4},
@@ -32,6 +32,7 @@ constexpr std::array<TypeFacts, 13> type_facts = {{
     {ElementType::pyramid13, "pyramid13", 13, 3, 5},
     {ElementType::wedge15, "wedge15", 15, 3, 6},
     {ElementType::hexa20, "hexa20", 20, 3, 8},
+    {ElementType::quad9, "quad9", 9, 2, 4},
 }};
 
 const TypeFacts& facts(ElementType type) { return type_facts[static_cast<std::size_t>(type)]; }
@@ -55,6 +56,7 @@ void check_ids(const std::vector<Id>& ids, const char* what, const std::string& 
 }  // namespace
 
 std::size_t node_count(ElementType type) { return facts(type).nodes; }
+std::size_t corner_count(ElementType type) { return facts(type).corners; }
 int dimension(ElementType type) { return facts(type).dimension; }
 std::string_view element_type_name(ElementType type) { return facts(type).name; }
 

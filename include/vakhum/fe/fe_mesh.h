@@ -42,10 +42,13 @@ enum class ElementType {
   pyramid13,
   wedge15,
   hexa20,
+  quad9,  ///< Patran's 9-node quadrilateral (corners, edge mid-nodes, centre)
 };
 
 /// The number of nodes of `type` (hexa8: 8).
 std::size_t node_count(ElementType type);
+/// The leading nodes of `type` that are corners (hexa20: 8; a linear type: all).
+std::size_t corner_count(ElementType type);
 /// 1 for lines, 2 for triangles and quadrilaterals, 3 for the solids.
 int dimension(ElementType type);
 /// The lower-case name used in reports and JSON: "hexa8", "tetra10", ...
