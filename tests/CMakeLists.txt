@@ -74,6 +74,7 @@ add_executable(vakhum_conformance_tests
   conformance/dicom_conformance.tests.cpp
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
+  conformance/fe_formats_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE

@@ -480,7 +480,8 @@ class DeckReader {
       p.nodes.resize(static_cast<std::size_t>(count));
       add(p, [&] { unknown += record; });
     }
-    fail("EBLOCK: expected -1 at its end, found the end of the file");
+    // The end of the file ends the block too (etblock.cdb of mapdl-archive has no -1).
+    if (!unknown.empty()) builder_.mesh().extras.push_back({format_, kept + unknown + "-1\n"});
   }
 
   void read_etblock() {

@@ -321,11 +321,14 @@ class NastranReader {
 
 // `value` in at most `width` columns: the shortest exact text when it fits,
 // else the most significant digits that fit, with NASTRAN's implicit
-// exponent ("1.2345678901+5").
+// exponent ("1.2345678901+5"); at least 14 significant digits in 16 columns.
 std::string real_field(double value, std::size_t width) {
   std::string text;
   fe_text::append_real(text, value);
   if (text.size() <= width) return text;
+  // "-0.0785308449237" -> "-.0785308449237": NASTRAN reads a real without its leading 0
+  const std::size_t zero = text[0] == '-' ? 1 : 0;
+  if (text.compare(zero, 2, "0.") == 0 && text.size() - 1 <= width) return text.erase(zero, 1);
   for (int digits = 17; digits >= 1; --digits) {
     char buffer[48];
     std::snprintf(buffer, sizeof buffer, "%.*E", digits - 1, value);

@@ -222,7 +222,7 @@ class PatranReader {
     }
     if (values.size() < 30) fail("material " + std::to_string(id) + ": " + std::to_string(values.size()) + " values, expected 96 (rho at 2, E at 27, nu at 30)");
     FeMaterial& material = builder_.material(id, header_line);
-    material.density = values[1];
+    if (values[1] != 0) material.density = values[1];  // 0: none given (the writer's convention)
     material.youngs_modulus = values[26];
     material.poisson_ratio = values[29];
   }

@@ -76,8 +76,8 @@ class VtuReader {
       if (end == std::string::npos) fail(line_of(at), "an unclosed tag: expected '>'");
       const std::string tag = text_.substr(at + 1, end - at - 1);
       const std::string name = tag.substr(0, tag.find_first_of(" \t\r\n/>"));
-      if (name == "Points" || name == "Cells" || name == "PointData" || name == "CellData") section = name;
-      if (name == "/Points" || name == "/Cells" || name == "/PointData" || name == "/CellData") section.clear();
+      if (name == "Points" || name == "Cells" || name == "PointData" || name == "CellData" || name == "FieldData") section = name;
+      if (name == "/Points" || name == "/Cells" || name == "/PointData" || name == "/CellData" || name == "/FieldData") section.clear();
       if (name == "DataArray") {
         const std::size_t close = text_.find("</DataArray>", end);
         if (close == std::string::npos && tag.back() != '/') fail(line_of(at), "<DataArray> without </DataArray>");
@@ -257,6 +257,21 @@ class VtuReader {
     const Array* e_modulus = cell_array("E");
     const Array* nu = cell_array("nu");
     const Array* density = cell_array("density");
+    // The material table (FieldData), which holds materials no element uses too.
+    if (const Array* ids = find("FieldData/material_id")) {
+      const Array& e = need("FieldData/material_E");
+      const Array& n = need("FieldData/material_nu");
+      const Array& rho = need("FieldData/material_density");
+      if (e.values.size() != ids->values.size() || n.values.size() != ids->values.size() || rho.values.size() != ids->values.size()) {
+        fail(ids->line, "FieldData material_id, material_E, material_nu and material_density differ in length");
+      }
+      for (std::size_t m = 0; m < ids->values.size(); ++m) {
+        FeMaterial& entry = builder.material(whole(*ids, m, "material_id"), ids->line);
+        entry.youngs_modulus = e.values[m];
+        entry.poisson_ratio = n.values[m];
+        if (std::isfinite(rho.values[m])) entry.density = rho.values[m];
+      }
+    }
     std::size_t start = 0;
     for (std::size_t c = 0; c < n_cells; ++c) {
       const std::int64_t end = whole(offsets, c, "offset");
@@ -308,6 +323,7 @@ void append_array(std::string& out, const char* type, const char* name, int comp
   out += std::string("        <DataArray type=\"") + type + "\"";
   if (name) out += std::string(" Name=\"") + name + "\"";
   if (components > 1) out += " NumberOfComponents=\"" + std::to_string(components) + "\"";
+  if (components == 0) out += " NumberOfTuples=\"" + std::to_string(values.size()) + "\"";  // FieldData
   out += " format=\"ascii\">\n";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if constexpr (std::is_floating_point_v<Value>) {
@@ -359,7 +375,24 @@ void write_vtu(const FeMesh& mesh, const std::filesystem::path& path) {
   std::string out = "<?xml version=\"1.0\"?>\n";
   if (!mesh.title.empty()) out += "<!-- " + xml_escaped(mesh.title) + " -->\n";
   out += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
-  out += "  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodes.size()) + "\" NumberOfCells=\"" +
+  out += "  <UnstructuredGrid>\n";
+  if (!mesh.materials.empty()) {
+    std::vector<std::int64_t> ids;
+    std::vector<double> e, n, rho;
+    for (const FeMaterial& m : mesh.materials) {
+      ids.push_back(m.id);
+      e.push_back(m.youngs_modulus);
+      n.push_back(m.poisson_ratio);
+      rho.push_back(m.density.value_or(std::numeric_limits<double>::quiet_NaN()));
+    }
+    out += "    <FieldData>\n";
+    append_array(out, "Int64", "material_id", 0, ids);
+    append_array(out, "Float64", "material_E", 0, e);
+    append_array(out, "Float64", "material_nu", 0, n);
+    append_array(out, "Float64", "material_density", 0, rho);
+    out += "    </FieldData>\n";
+  }
+  out += "    <Piece NumberOfPoints=\"" + std::to_string(mesh.nodes.size()) + "\" NumberOfCells=\"" +
          std::to_string(mesh.elements.size()) + "\">\n";
   out += "      <PointData>\n";
   append_array(out, "Int64", "node_id", 1, mesh.node_ids);
