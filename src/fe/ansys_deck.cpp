@@ -311,7 +311,9 @@ class DeckReader {
     if (name == "N") {
       const auto id = f.size() > 1 ? parse_integer(f[1]) : std::nullopt;
       if (!id) return false;  // "N,UNBL,LOC,-1," outside a block
-      builder_.add_node(*id, {real(f, 2, "X"), real(f, 3, "Y"), real(f, 4, "Z")}, lines_.line_number());
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k) p[k] = real(f, static_cast<std::size_t>(2 + k), "a coordinate");
+      builder_.add_node(*id, p, lines_.line_number());
       return true;
     }
     if (name == "ET") {

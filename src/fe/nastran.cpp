@@ -20,7 +20,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <unordered_map>
 
@@ -320,17 +322,31 @@ class NastranReader {
 // ---- writer ------------------------------------------------------------------
 
 // `value` in at most `width` columns: the shortest exact text when it fits,
-// else the most significant digits that fit, with NASTRAN's implicit
-// exponent ("1.2345678901+5"); at least 14 significant digits in 16 columns.
+// else the closer of two roundings: fixed notation with as many decimals as
+// fit, without the leading 0 of "0.", and NASTRAN's implicit exponent
+// ("1.2345678901+5"); at least 14 significant digits in 16 columns.
 std::string real_field(double value, std::size_t width) {
   std::string text;
   fe_text::append_real(text, value);
   if (text.size() <= width) return text;
-  // "-0.0785308449237" -> "-.0785308449237": NASTRAN reads a real without its leading 0
-  const std::size_t zero = text[0] == '-' ? 1 : 0;
-  if (text.compare(zero, 2, "0.") == 0 && text.size() - 1 <= width) return text.erase(zero, 1);
+  std::string best;
+  double best_error = std::numeric_limits<double>::infinity();
+  const auto consider = [&](std::string candidate) {
+    if (candidate.size() > width) return;
+    const std::optional<double> back = parse_real(candidate);
+    if (!back) return;
+    const double error = std::abs(*back - value);
+    if (error < best_error) best = std::move(candidate), best_error = error;
+  };
+  char buffer[400];
+  for (int decimals = static_cast<int>(width); decimals >= 0 && best.empty(); --decimals) {
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+    std::string fixed(buffer);
+    const std::size_t zero = fixed[0] == '-' ? 1 : 0;
+    if (fixed.compare(zero, 2, "0.") == 0) fixed.erase(zero, 1);
+    consider(fixed);
+  }
   for (int digits = 17; digits >= 1; --digits) {
-    char buffer[48];
     std::snprintf(buffer, sizeof buffer, "%.*E", digits - 1, value);
     std::string s(buffer);
     const std::size_t e = s.find('E');
@@ -338,9 +354,12 @@ std::string real_field(double value, std::size_t width) {
     std::string mantissa = s.substr(0, e);
     if (mantissa.find('.') == std::string::npos) mantissa += '.';
     s = mantissa + (exponent < 0 ? "-" : "+") + std::to_string(exponent < 0 ? -exponent : exponent);
-    if (s.size() <= width) return s;
+    if (s.size() <= width) {
+      consider(s);
+      break;
+    }
   }
-  return text;  // not reached: "1.+300" fits 8 columns
+  return best;  // never empty: "1.+300" fits 8 columns
 }
 
 // One card, small field (8 columns) or large field (16 columns, name with

@@ -140,6 +140,32 @@ class PatranReader {
     for (std::int64_t k = 0; k < count; ++k) next_card(line, "a data card of the packet");
   }
 
+  // The node cards KC still counts, unless the nodes were all on fewer
+  // lines (BONEMAT's one-line form): then the next line is a packet header.
+  void skip_node_cards(std::int64_t count) {
+    for (std::int64_t k = 0; k < count; ++k) {
+      const std::size_t position = lines_.position();
+      const std::size_t number = lines_.line_number();
+      std::string_view line;
+      if (!next(line)) return;
+      if (looks_like_header(line)) {
+        lines_.resume_at(position, number);
+        return;
+      }
+    }
+  }
+
+  // A header card (I2,8I8): an integer packet type in columns 1-2 and
+  // integers in the next three fields.
+  static bool looks_like_header(std::string_view line) {
+    if (line.size() < 26 || fe_text::strip(line.substr(0, 2)).empty()) return false;
+    for (std::size_t start : {std::size_t{0}, std::size_t{2}, std::size_t{10}, std::size_t{18}}) {
+      const std::string_view f = line.substr(start, start == 0 ? 2 : 8);
+      if (!fe_text::strip(f).empty() && !parse_integer(f)) return false;
+    }
+    return true;
+  }
+
   void keep_packet(std::string_view header, std::int64_t count) {
     std::string text(header);
     text += '\n';
@@ -173,7 +199,10 @@ class PatranReader {
     if (kc < 1) fail("node packet with KC " + std::to_string(kc) + ", expected 2 cards");
     std::string_view line;
     next_card(line, "the node coordinates (3E16.9)");
-    const Eigen::Vector3d p(real(line, 0, "X"), real(line, 16, "Y"), real(line, 32, "Z"));
+    Eigen::Vector3d p;  // one by one: the order of a constructor's arguments is unspecified
+    p.x() = real(line, 0, "X");
+    p.y() = real(line, 16, "Y");
+    p.z() = real(line, 32, "Z");
     skip_cards(kc - 1);
     builder_.add_node(id, p, header_line);
   }
@@ -199,7 +228,7 @@ class PatranReader {
       }
       if (fe_text::strip(line).empty()) fail("element " + std::to_string(id) + ": a blank node card, expected node ids");
     }
-    skip_cards(kc - cards);  // cards that the one-line form left over are none
+    skip_node_cards(kc - cards);
     if (*type == ElementType::hexa20 || *type == ElementType::wedge15) {
       const std::size_t corners = corner_count(*type);
       const std::size_t* order = *type == ElementType::hexa20 ? hexa20_from_patran : wedge15_from_patran;
