@@ -35,10 +35,13 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_animate_command(CLI::App& app, const Globals& globals, Action& run);
 void add_db_commands(CLI::App& app, const Globals& globals, Action& run);
+void add_fe_commands(CLI::App& app, const Globals& globals, Action& run);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
+// The commands of the `fe` group, each in its own file.
+void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
 
 /// Checks of input arguments, which may pass through a zip archive
 /// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.

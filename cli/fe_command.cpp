@@ -1,0 +1,14 @@
+// vakhum fe ...: finite-element models (guide chapter IV). Each command
+// lives in its own file cli/fe_*_command.cpp; this one only makes the group.
+#include "commands.h"
+
+namespace vakhum::cli {
+
+void add_fe_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* fe = app.add_subcommand("fe", "Finite-element models (guide chapter IV)");
+  fe->require_subcommand(1);
+  fe->fallthrough();
+  add_fe_convert_command(*fe, globals, run);
+}
+
+}  // namespace vakhum::cli
