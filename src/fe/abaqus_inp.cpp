@@ -295,7 +295,7 @@ class AbaqusReader {
           const std::int64_t first = integer(data[i][0], lines[i], "the first id");
           const std::int64_t last = integer(data[i][1], lines[i], "the last id");
           const std::int64_t step = data[i].size() > 2 ? integer(data[i][2], lines[i], "the increment") : 1;
-          if (step <= 0 || last < first || (last - first) / step > 100'000'000) fail_at(lines[i], "*ELSET, generate: expected first <= last and an increment above 0");
+          if (first < 1 || step <= 0 || last < first || last > 1'000'000'000'000 || (last - first) / step > 100'000'000) fail_at(lines[i], "*ELSET, generate: expected first <= last and an increment above 0");
           for (std::int64_t id = first; id <= last; id += step) set.push_back(id);
           continue;
         }
@@ -342,6 +342,19 @@ class AbaqusReader {
     }
     for (const auto& e : s.elements) {
       if (element_ids_.count(e.id)) element_shift = builder.max_element_id();
+    }
+    constexpr std::int64_t id_limit = std::int64_t{1} << 52;  // room to shift without overflow
+    if ((node_shift != 0 || element_shift != 0) && (node_shift >= id_limit || element_shift >= id_limit)) {
+      fail_at(instance ? instance->line : 0, "ids above 2^52 in instances whose ids collide: expected smaller ids");
+    }
+    for (const auto& node : s.nodes) {
+      if (node_shift != 0 && (node.first <= 0 || node.first >= id_limit)) fail_at(0, "node id " + std::to_string(node.first) + " cannot be shifted: expected ids from 1 to 2^52");
+    }
+    for (const auto& e : s.elements) {
+      if (element_shift != 0 && (e.id <= 0 || e.id >= id_limit)) fail_at(e.line, "element id " + std::to_string(e.id) + " cannot be shifted: expected ids from 1 to 2^52");
+      for (const std::int64_t n : e.nodes) {
+        if (node_shift != 0 && (n <= 0 || n >= id_limit)) fail_at(e.line, "node id " + std::to_string(n) + " cannot be shifted: expected ids from 1 to 2^52");
+      }
     }
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();

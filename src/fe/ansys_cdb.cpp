@@ -29,9 +29,10 @@ void append_e21(std::string& out, double value) {
   out += text;
 }
 
-void append_i9(std::string& out, std::int64_t value) {
+// An integer in `width` columns (I9, or wider for ids of 9 digits or more).
+void append_integer(std::string& out, std::int64_t value, int width) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%9lld", static_cast<long long>(value));
+  std::snprintf(buffer, sizeof buffer, "%*lld", width, static_cast<long long>(value));
   out += buffer;
 }
 
@@ -61,20 +62,25 @@ void write_ansys_cdb(const FeMesh& mesh, const std::filesystem::path& path) {
   std::int64_t max_node = 0, max_element = 0;
   for (const std::int64_t id : mesh.node_ids) max_node = std::max(max_node, id);
   for (const FeElement& e : mesh.elements) max_element = std::max(max_element, e.id);
+  // I9 as CDWRITE writes it, wider when an id needs it (the format line says so).
+  std::int64_t widest = std::max(max_node, max_element);
+  for (const FeElement& e : mesh.elements) widest = std::max({widest, e.material, e.property});
+  const int width = std::max<int>(9, static_cast<int>(std::to_string(widest).size()) + 1);
+  const std::string w = std::to_string(width);
 
   std::string out = "/PREP7\n";
   if (!mesh.title.empty()) out += "/TITLE," + mesh.title + '\n';
   for (const auto& [number, itype] : itypes) out += "ET," + std::to_string(itype) + ',' + std::to_string(number) + '\n';
-  out += "NBLOCK,6,SOLID," + std::to_string(max_node) + ',' + std::to_string(mesh.nodes.size()) + "\n(3i9,6e21.13e3)\n";
+  out += "NBLOCK,6,SOLID," + std::to_string(max_node) + ',' + std::to_string(mesh.nodes.size()) + "\n(3i" + w + ",6e21.13e3)\n";
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
-    append_i9(out, mesh.node_ids[n]);
-    append_i9(out, 0);
-    append_i9(out, 0);
+    append_integer(out, mesh.node_ids[n], width);
+    append_integer(out, 0, width);
+    append_integer(out, 0, width);
     for (int k = 0; k < 3; ++k) append_e21(out, mesh.nodes[n][k]);
     out += '\n';
   }
   out += "N,R5.3,LOC,       -1,\n";
-  out += "EBLOCK,19,SOLID," + std::to_string(max_element) + ',' + std::to_string(mesh.elements.size()) + "\n(19i9)\n";
+  out += "EBLOCK,19,SOLID," + std::to_string(max_element) + ',' + std::to_string(mesh.elements.size()) + "\n(19i" + w + ")\n";
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const FeElement& e = mesh.elements[i];
     const std::vector<std::int64_t>& nodes = elements[i].nodes;
@@ -82,11 +88,11 @@ void write_ansys_cdb(const FeMesh& mesh, const std::filesystem::path& path) {
     for (const std::int64_t v : {e.material, itypes[elements[i].type_number], e.property, std::int64_t{1},
                                  std::int64_t{0}, std::int64_t{0}, std::int64_t{0}, std::int64_t{0},
                                  static_cast<std::int64_t>(nodes.size()), std::int64_t{0}, e.id}) {
-      append_i9(out, v);
+      append_integer(out, v, width);
     }
     for (std::size_t k = 0; k < nodes.size(); ++k) {
       if (k == 8 || (k > 8 && (k - 8) % 19 == 0)) out += '\n';  // 8 nodes on the first line, the rest below
-      append_i9(out, nodes[k]);
+      append_integer(out, nodes[k], width);
     }
     out += '\n';
   }

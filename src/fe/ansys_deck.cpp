@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -285,7 +286,7 @@ class DeckReader {
     if (!value) {
       // "1.0" is an integer to ANSYS too
       const auto real = parse_real(f[k]);
-      if (real && *real == static_cast<double>(static_cast<std::int64_t>(*real))) return static_cast<std::int64_t>(*real);
+      if (real && std::abs(*real) < 9e15 && *real == std::floor(*real)) return static_cast<std::int64_t>(*real);
       fail(upper(f[0]) + ": field " + std::to_string(k + 1) + " (" + what + ") is '" + std::string(f[k]) + "', expected an integer");
     }
     return *value;

@@ -49,7 +49,7 @@ std::optional<double> parse_real(std::string_view token) {
   if (token.empty() || token.size() > 64) return std::nullopt;
   // Rewrite into the form from_chars reads: D -> E, an implicit exponent
   // (a sign after a digit or '.') gets its E.
-  char text[80];
+  char text[160];  // room for an E before every sign
   std::size_t n = 0;
   for (std::size_t i = 0; i < token.size(); ++i) {
     char c = token[i];

@@ -368,7 +368,9 @@ void append_card(std::string& out, const std::string& name, const std::vector<st
   const std::size_t width = large ? 16 : 8;
   const std::size_t per_line = large ? 4 : 8;
   for (const std::string& field : fields) {
-    if (field.size() > width) return append_card(out, name, fields, true);  // an id wider than 8 columns
+    if (field.size() <= width) continue;
+    if (large) throw InputError(name + " " + fields[0] + ": an id of more than 16 digits, which no NASTRAN field holds");
+    return append_card(out, name, fields, true);  // an id wider than 8 columns
   }
   std::string head = large ? name + '*' : name;
   head.resize(8, ' ');

@@ -285,6 +285,13 @@ FeMesh read_patran_neutral(const std::filesystem::path& path) {
 
 void write_patran_neutral(const FeMesh& mesh, const std::filesystem::path& path) {
   check_fe_mesh(mesh, path.string());
+  // Ids go into I8 fields.
+  const auto check_id = [&](std::int64_t id, const char* what) {
+    if (id > 99'999'999) throw InputError(path.string() + ": " + what + " id " + std::to_string(id) + " has more than the 8 digits of Patran's I8 fields");
+  };
+  for (const std::int64_t id : mesh.node_ids) check_id(id, "node");
+  for (const FeElement& e : mesh.elements) check_id(std::max(e.id, std::max(e.material, e.property)), "element, material or property");
+  for (const FeMaterial& m : mesh.materials) check_id(m.id, "material");
   std::string out;
   append_header(out, 25, 0, 0, 1);
   out += (mesh.title.empty() ? std::string("vakhum") : mesh.title.substr(0, 80)) + '\n';

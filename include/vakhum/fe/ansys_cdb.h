@@ -17,7 +17,8 @@ namespace vakhum {
 /// (format "ansys-cdb"). Throws ParseError.
 FeMesh read_ansys_cdb(const std::filesystem::path& path);
 
-/// Writes /PREP7, ET, NBLOCK (3i9,6e21.13e3), EBLOCK (19i9), MPTEMP and
+/// Writes /PREP7, ET, NBLOCK (3i9,6e21.13e3), EBLOCK (19i9) (wider integer
+/// fields when an id has 9 digits or more), MPTEMP and
 /// MPDATA EX/NUXY/DENS, the kept CDB extras, FINISH. 14 significant digits:
 /// nodes are not bit-exact. Throws InputError as write_ansys_apdl.
 void write_ansys_cdb(const FeMesh& mesh, const std::filesystem::path& path);
