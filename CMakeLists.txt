@@ -164,6 +164,15 @@ add_library(vakhum
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
   src/fe/align_fe_mesh.cpp
+  src/fe/fe_text.cpp
+  src/fe/fe_mesh_io.cpp
+  src/fe/patran_neutral.cpp
+  src/fe/nastran.cpp
+  src/fe/ansys_deck.cpp
+  src/fe/ansys_apdl.cpp
+  src/fe/ansys_cdb.cpp
+  src/fe/abaqus_inp.cpp
+  src/fe/vtu.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -194,6 +203,8 @@ add_executable(vakhum_cli
   cli/skeleton_command.cpp
   cli/animate_command.cpp
   cli/db_command.cpp
+  cli/fe_command.cpp
+  cli/fe_convert_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

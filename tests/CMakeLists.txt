@@ -49,6 +49,8 @@ add_executable(vakhum_tests
   fe/element_geometry.tests.cpp
   fe/align_fe_mesh.tests.cpp
   imaging/picture_output.tests.cpp
+  fe/fe_formats_round_trip.tests.cpp
+  fe/fe_formats_decks.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -76,6 +78,7 @@ add_executable(vakhum_conformance_tests
   conformance/dicom_conformance.tests.cpp
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
+  conformance/fe_formats_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
@@ -91,3 +94,6 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/LU>
+#include <Eigen/LU>  // determinant()
 
 namespace vakhum {
 namespace {
