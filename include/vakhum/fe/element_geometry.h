@@ -14,6 +14,7 @@
 // r, s, t >= 0, r + s + t <= 1: x = x0 + r (x1-x0) + s (x2-x0) + t (x3-x0).
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // Matrix3d::determinant() of hexa8_jacobian's result, defined there
 #include <array>
 
 namespace vakhum {
