@@ -156,6 +156,11 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
+  src/fe/element_quality.cpp
+  src/fe/hex_mesh.cpp
+  src/fe/fe_boundary_faces.cpp
+  src/fe/mesh_quality.cpp
+  src/surface/inside_grid.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

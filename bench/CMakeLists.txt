@@ -21,3 +21,8 @@ vakhum_strict_warnings(meshopt_decimate)
 add_executable(bake_driver bake_driver.cpp)
 target_link_libraries(bake_driver PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(bake_driver)
+
+# The hexahedral meshing table (hex_mesh at levels 1-6 with fe_quality), see bench/README.md.
+add_executable(fe_mesh_bench fe_mesh_bench.cpp)
+target_link_libraries(fe_mesh_bench PRIVATE vakhum::vakhum)
+vakhum_strict_warnings(fe_mesh_bench)

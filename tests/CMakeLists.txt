@@ -47,6 +47,10 @@ add_executable(vakhum_tests
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp
+  fe/element_quality.tests.cpp
+  fe/hex_mesh.tests.cpp
+  fe/mesh_quality.tests.cpp
+  surface/inside_grid.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -74,6 +78,7 @@ add_executable(vakhum_conformance_tests
   conformance/dicom_conformance.tests.cpp
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
+  conformance/fe_mesh_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
