@@ -173,6 +173,11 @@ add_library(vakhum
   src/fe/ansys_cdb.cpp
   src/fe/abaqus_inp.cpp
   src/fe/vtu.cpp
+  src/fe/element_quality.cpp
+  src/fe/hex_mesh.cpp
+  src/fe/fe_boundary_faces.cpp
+  src/fe/mesh_quality.cpp
+  src/surface/inside_grid.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
