@@ -164,6 +164,7 @@ add_library(vakhum
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
   src/fe/align_fe_mesh.cpp
+  src/fe/fe_render.cpp
   src/fe/fe_text.cpp
   src/fe/fe_mesh_io.cpp
   src/fe/patran_neutral.cpp
@@ -210,6 +211,7 @@ add_executable(vakhum_cli
   cli/db_command.cpp
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
+  cli/fe_render_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@
 //   3 malformed input file, 4 input that parses but cannot be used.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -42,6 +43,7 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
+void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run);  // fe render, register
 
 /// Checks of input arguments, which may pass through a zip archive
 /// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.
@@ -85,6 +87,11 @@ void check_output(const std::filesystem::path& destination, const OutputRules& r
 /// check_output_folder for the output folder of a command with --mkdir: the
 /// folder may be made, the folders above it only with --mkdir.
 void check_output_dir(const std::filesystem::path& folder, bool mkdir);
+
+/// The alignment file's C_low->up (skeleton/alignment.h), refused (exit 4)
+/// when it is not a rotation and a translation, unless `allow_nonrigid`:
+/// then applied as given, with a note of how far from rigid it is.
+Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals);
 
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);

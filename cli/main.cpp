@@ -9,6 +9,7 @@
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/progress_text.h"
 #include "vakhum/io/zip_archive.h"
+#include "vakhum/skeleton/alignment.h"
 
 namespace vakhum::cli {
 
@@ -70,6 +71,16 @@ const CLI::Validator frame_number(
                  : "'" + text + "': expected a frame number, from 1 as in the guide";
     },
     "FRAME");
+
+Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals) {
+  const Alignment alignment = read_alignment(file);
+  const Rigidity r = rigidity(alignment.matrix);
+  if (is_rigid(r)) return alignment.matrix;
+  if (!allow_nonrigid) rigid_alignment(alignment.matrix, file);  // throws with the numbers
+  note(globals, "note: " + file + ": non-rigid alignment applied as given (||R^T R - I|| = " +
+                    std::to_string(r.orthogonality_error) + ", det = " + std::to_string(r.determinant) + ")");
+  return alignment.matrix;
+}
 
 namespace {
 

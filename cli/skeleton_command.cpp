@@ -42,17 +42,6 @@ Paths staged_bones(OutputSet& staged, const Paths& outputs) {
   return at;
 }
 
-// The alignment to apply: C, refused when not rigid unless allowed.
-Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals) {
-  const Alignment alignment = read_alignment(file);
-  const Rigidity r = rigidity(alignment.matrix);
-  if (is_rigid(r)) return alignment.matrix;
-  if (!allow_nonrigid) rigid_alignment(alignment.matrix, file);  // throws with the numbers
-  note(globals, "note: " + file + ": non-rigid alignment applied as given (||R^T R - I|| = " +
-                    std::to_string(r.orthogonality_error) + ", det = " + std::to_string(r.determinant) + ")");
-  return alignment.matrix;
-}
-
 void print_table(const RegistrationTable& table, const std::string& subject, bool json) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& segment : table3_segments) {

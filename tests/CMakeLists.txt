@@ -48,6 +48,7 @@ add_executable(vakhum_tests
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp
   fe/align_fe_mesh.tests.cpp
+  fe/fe_render.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
@@ -102,3 +103,6 @@ add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum
 add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)
+add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
