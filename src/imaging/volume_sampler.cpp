@@ -18,21 +18,31 @@ Eigen::Vector3d VolumeSampler::continuous_index(const Eigen::Vector3d& point) co
   return {local.x() / volume_.column_spacing, local.y() / volume_.row_spacing, local.z()};
 }
 
-float VolumeSampler::at_index(double column, double row, double offset, std::size_t& slice_hint) const {
+bool VolumeSampler::inside(double column, double row, double offset) const {
   constexpr double tolerance = 1e-6;
-  if (!(column >= -tolerance && column <= last_column_ + tolerance && row >= -tolerance &&
-        row <= last_row_ + tolerance && offset >= -tolerance && offset <= last_offset_ + tolerance)) {
-    return std::numeric_limits<float>::quiet_NaN();
-  }
+  return column >= -tolerance && column <= last_column_ + tolerance && row >= -tolerance &&
+         row <= last_row_ + tolerance && offset >= -tolerance && offset <= last_offset_ + tolerance;
+}
+
+std::size_t VolumeSampler::find_slice(double offset, std::size_t& slice_hint, double& weight) const {
   const auto& z = volume_.slice_offsets;
   const std::size_t nz = z.size();
-  // Slice k with z[k] <= offset < z[k+1]: walk from the hint.
   std::size_t k = std::min(slice_hint, nz - 1);
   while (k > 0 && z[k] > offset) --k;
   while (k + 1 < nz && z[k + 1] <= offset) ++k;
   slice_hint = k;
   const std::size_t k1 = std::min(k + 1, nz - 1);
-  const double wz = k1 == k ? 0.0 : std::clamp((offset - z[k]) / (z[k1] - z[k]), 0.0, 1.0);
+  weight = k1 == k ? 0.0 : std::clamp((offset - z[k]) / (z[k1] - z[k]), 0.0, 1.0);
+  return k;
+}
+
+float VolumeSampler::at_index(double column, double row, double offset, std::size_t& slice_hint) const {
+  if (!inside(column, row, offset)) {
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+  double wz = 0;
+  const std::size_t k = find_slice(offset, slice_hint, wz);
+  const std::size_t k1 = std::min(k + 1, volume_.slice_offsets.size() - 1);
 
   const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
   const auto i = static_cast<std::size_t>(c), j = static_cast<std::size_t>(r);
@@ -49,6 +59,28 @@ float VolumeSampler::at_index(double column, double row, double offset, std::siz
   const double low = bilinear(k);
   if (wz == 0.0) return static_cast<float>(low);
   return static_cast<float>(low + wz * (bilinear(k1) - low));
+}
+
+bool VolumeSampler::cell_at_index(double column, double row, double offset, std::size_t& slice_hint,
+                                  TrilinearCell& cell) const {
+  if (!inside(column, row, offset)) {
+    return false;
+  }
+  double wz = 0;
+  const std::size_t k = find_slice(offset, slice_hint, wz);
+  const std::size_t k1 = std::min(k + 1, volume_.slice_offsets.size() - 1);
+  const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
+  const auto i = static_cast<std::size_t>(c), j = static_cast<std::size_t>(r);
+  const std::size_t i1 = std::min(i + 1, volume_.columns - 1), j1 = std::min(j + 1, volume_.rows - 1);
+  const double wx = c - static_cast<double>(i), wy = r - static_cast<double>(j);
+  const std::size_t columns[2] = {i, i1}, rows[2] = {j, j1}, slices[2] = {k, k1};
+  const double column_weights[2] = {1 - wx, wx}, row_weights[2] = {1 - wy, wy}, slice_weights[2] = {1 - wz, wz};
+  for (std::size_t corner = 0; corner < 8; ++corner) {
+    const std::size_t dc = corner & 1, dr = (corner >> 1) & 1, ds = corner >> 2;
+    cell.voxels[corner] = voxel_index(volume_, columns[dc], rows[dr], slices[ds]);
+    cell.weights[corner] = column_weights[dc] * row_weights[dr] * slice_weights[ds];
+  }
+  return true;
 }
 
 void VolumeSampler::sample_line(const Eigen::Vector3d& start, const Eigen::Vector3d& step, std::size_t count,

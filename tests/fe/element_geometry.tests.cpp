@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>  // determinant()
+
 namespace vakhum {
 namespace {
 

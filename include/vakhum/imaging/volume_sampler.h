@@ -6,11 +6,20 @@
 // 1 mm and a 3 mm slice is weighted by its distance to each.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
 
 #include "vakhum/imaging/volume.h"
 
 namespace vakhum {
+
+/// The 8 voxels around a point and their trilinear weights: corner
+/// (dc, dr, ds) in {0,1}^3 (column, row, slice steps) is entry dc + 2 dr + 4 ds.
+/// At the last column, row or slice the "next" voxel is the same one.
+struct TrilinearCell {
+  std::array<std::size_t, 8> voxels{};  ///< indices into Volume::voxels
+  std::array<double, 8> weights{};      ///< >= 0, summing to 1
+};
 
 class VolumeSampler {
  public:
@@ -26,6 +35,12 @@ class VolumeSampler {
   /// of nearby samples O(1) each.
   float at_index(double column, double row, double offset, std::size_t& slice_hint) const;
 
+  /// The cell of at_index(column, row, offset, slice_hint) for a caller
+  /// that interpolates its own function of the voxels (BONEMAT V3 maps each
+  /// voxel to E before interpolating, fe/bonemat.h). False outside, as
+  /// at_index is NaN there.
+  bool cell_at_index(double column, double row, double offset, std::size_t& slice_hint, TrilinearCell& cell) const;
+
   /// `count` samples at continuous indices start + s * step, s = 0, 1, ...,
   /// into `out` (NaN outside): at_index along a line, with the row and slice
   /// weights computed once when the line runs along the columns (axial and
@@ -39,6 +54,11 @@ class VolumeSampler {
   }
 
  private:
+  // Within the centres of the outer voxels (to 1e-6 voxel or mm).
+  bool inside(double column, double row, double offset) const;
+  // The slice k with z[k] <= offset < z[k+1] and the weight of k+1, walking from the hint.
+  std::size_t find_slice(double offset, std::size_t& slice_hint, double& weight) const;
+
   const Volume& volume_;
   double last_column_, last_row_, last_offset_;
 };
