@@ -156,6 +156,10 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
+  src/fe/bone_density.cpp
+  src/fe/material_binning.cpp
+  src/fe/bonemat.cpp
+  src/fe/bonemat_parameters.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

@@ -47,6 +47,10 @@ add_executable(vakhum_tests
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp
+  fe/bone_density.tests.cpp
+  fe/material_binning.tests.cpp
+  fe/bonemat.tests.cpp
+  fe/bonemat_parameters.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
