@@ -30,6 +30,7 @@ add_executable(vakhum_tests
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
+  imaging/volume_sampler.tests.cpp
   skeleton/alignment.tests.cpp
   skeleton/registration.tests.cpp
   skeleton/bone_names.tests.cpp

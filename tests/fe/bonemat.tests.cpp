@@ -136,6 +136,16 @@ TEST(Bonemat, v1_v2_and_v3_differ_as_worked_by_hand_on_a_step_edge) {
   EXPECT_NEAR(v3.density[0], 0.725, 1e-12);
 }
 
+TEST(Bonemat, v1_of_a_tetrahedron_averages_the_voxel_centres_inside_it) {
+  // Corners (2,2,2), (6,2,2), (2,6,2), (2,2,6): the centres inside are
+  // a + b + c <= 4 with a = x - 2, b, c >= 0, 35 of them; HU 1000 at x >= 4
+  // (a >= 2) holds 6 + 3 + 1 = 10 of them: HU 10000 / 35.
+  const Volume ct = make_ct(10, range(10), [](double x, double, double) { return x >= 4 ? 1000 : 0; });
+  const FeMesh tetra = one_element({{2, 2, 2}, {6, 2, 2}, {2, 6, 2}, {2, 2, 6}}, ElementType::tetra4);
+  const BonematResult r = map_materials(tetra, ct, simple_options(BonematMethod::v1_hu_average));
+  EXPECT_NEAR(r.hu[0], 10000.0 / 35, 1e-9);
+}
+
 TEST(Bonemat, v1_of_an_element_inside_one_voxel_cell_is_the_mean_of_its_8_voxels) {
   // The cell between x = 4 and 5 holds no voxel centre: (4 * 0 + 4 * 1000) / 8.
   const Volume ct = make_ct(10, range(10), [](double x, double, double) { return x >= 5 ? 1000 : 0; });
