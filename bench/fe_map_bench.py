@@ -5,8 +5,11 @@ Writes a synthetic bone-like CT as DICOM (pydicom: orientation [1,0,0,0,1,0],
 SpacingBetweenSlices, as py_bonemat needs) and a distorted hexahedral mesh of
 it as an Abaqus .inp with *Part/*Assembly, runs py_bonemat_abaqus (the peer,
 GPL, run only) and vakhum (bench/fe_map_driver, the same parameter file) for
-V2 (integration = HU) and V3 (integration = E) with gapValue = 0, and prints
-the per-element agreement of E and the wall times. `--large` adds a
+V2 (integration = HU) and V3 (integration = E) on hexahedra and V1
+(integration = None), V2 and V3 on tetrahedra, with gapValue = 0, and prints
+the per-element agreement of E and the wall times. (V1 is defined
+differently: py_bonemat gives each voxel to the first tetrahedron that
+claims it, vakhum to every element that contains its centre.) `--large` adds a
 half-pelvis-sized case (vakhum only).
 
     /usr/bin/python3 bench/fe_map_bench.py --driver build/bench/fe_map_driver
@@ -97,12 +100,26 @@ def hex_mesh(cells, low, high, jitter, seed=1):
     return nodes, elements
 
 
+def tetra_mesh(nodes, hexes):
+    """Each hexahedron split into 6 tetrahedra about its diagonal 0-6 (Kuhn),
+    each ordered with a positive volume (0-1-2 counter-clockwise seen from 3)."""
+    tetras = []
+    for h in hexes:
+        for a, b in ((1, 2), (2, 3), (3, 7), (7, 4), (4, 5), (5, 1)):
+            t = [h[0], h[a], h[b], h[6]]
+            x = [nodes[v - 1] for v in t]
+            if np.dot(np.cross(x[1] - x[0], x[2] - x[0]), x[3] - x[0]) < 0:
+                t[1], t[2] = t[2], t[1]
+            tetras.append(t)
+    return tetras
+
+
 def write_inp(path, nodes, elements):
     with open(path, "w") as f:
         f.write("*Heading\n** synthetic bone mesh\n*Part, name=Bone\n*Node\n")
         for i, p in enumerate(nodes):
             f.write("%d, %.9f, %.9f, %.9f\n" % (i + 1, p[0], p[1], p[2]))
-        f.write("*Element, type=C3D8\n")
+        f.write("*Element, type=%s\n" % ("C3D8" if len(elements[0]) == 8 else "C3D4"))
         for e, element in enumerate(elements):
             f.write("%d, %s\n" % (e + 1, ", ".join(str(v) for v in element)))
         f.write("*End Part\n**\n*Assembly, name=Assembly\n*Instance, name=Bone-1, part=Bone\n*End Instance\n"
@@ -200,24 +217,35 @@ def main():
     inp, mesh = os.path.join(work, "bone.inp"), os.path.join(work, "bone.txt")
     write_inp(inp, nodes, elements)
     write_driver_mesh(mesh, nodes, elements)
-    print("CT 96 x 96 x 80 (0.5 x 0.5 x 1 mm); mesh %d distorted hexa8; n = %d; gap 0" % (len(elements), args.steps))
+    tetras = tetra_mesh(*hex_mesh([5, 5, 5], (-5, -5, 30), (5, 5, 40), jitter=0.2))
+    cases = [("hexa8", nodes, elements, (("V2", "HU"), ("V3", "E"))),
+             ("tetra4", hex_mesh([5, 5, 5], (-5, -5, 30), (5, 5, 40), jitter=0.2)[0], tetras,
+              (("V1", "None"), ("V2", "HU"), ("V3", "E")))]
+    print("CT 96 x 96 x 80 (0.5 x 0.5 x 1 mm); n = %d; gap 0" % args.steps)
     print("E per element, vakhum vs py_bonemat_abaqus; wall times of the whole run (vakhum: best of 3)")
-    print("%-4s %12s %12s %10s %10s %9s %12s" % ("", "max rel diff", "mean rel", "peer s", "vakhum s", "speed-up",
-                                                   "map only s"))
-    for method, integration in (("V2", "HU"), ("V3", "E")):
-        params = os.path.join(work, "params_%s.txt" % integration)
-        with open(params, "w") as f:
-            f.write(PARAMETERS.format(integration=integration, steps=args.steps))
-        peer, peer_seconds = run_peer(work, params, ct, inp)
-        ours, our_seconds, stages = run_ours(args.driver, params, ct, mesh, os.path.join(work, "ours_%s.txt" % method))
-        ids = sorted(ours)
-        a = np.array([ours[i] for i in ids])
-        b = np.array([peer[i] for i in ids])
-        rel = np.abs(a - b) / np.abs(b)
-        print("%-4s %11.2e%% %11.2e%% %10.2f %10.3f %8.0fx %12.4f" % (method, 100 * rel.max(), 100 * rel.mean(),
-                                                                    peer_seconds, our_seconds,
-                                                                    peer_seconds / our_seconds,
-                                                                    stages["map_materials"]))
+    print("%-14s %12s %12s %10s %10s %10s %9s %12s" % ("", "max rel diff", "mean rel", "<= 0.5 %", "peer s",
+                                                        "vakhum s", "speed-up", "map only s"))
+    for shape, case_nodes, case_elements, methods in cases:
+        write_inp(inp, case_nodes, case_elements)
+        write_driver_mesh(mesh, case_nodes, case_elements)
+        for method, integration in methods:
+            params = os.path.join(work, "params_%s.txt" % integration)
+            with open(params, "w") as f:
+                f.write(PARAMETERS.format(integration=integration, steps=args.steps))
+            peer, peer_seconds = run_peer(work, params, ct, inp)
+            ours, our_seconds, stages = run_ours(args.driver, params, ct, mesh,
+                                                 os.path.join(work, "ours_%s_%s.txt" % (shape, method)))
+            ids = sorted(ours)
+            a = np.array([ours[i] for i in ids])
+            b = np.array([peer[i] for i in ids])
+            # py_bonemat's V1 is NaN for a tetrahedron left without a voxel of its own.
+            known = np.isfinite(b)
+            rel = np.abs(a[known] - b[known]) / np.abs(b[known])
+            label = "%s %d %s" % (shape, len(case_elements), method)
+            within = "%d/%d" % ((rel <= 0.005).sum(), len(rel))
+            print("%-14s %11.2e%% %11.2e%% %10s %10.2f %10.3f %8.0fx %12.4f%s" % (
+                label, 100 * rel.max(), 100 * rel.mean(), within, peer_seconds, our_seconds, peer_seconds / our_seconds,
+                stages["map_materials"], "" if known.all() else "  (%d peer NaN left out)" % (~known).sum()))
     if args.large:
         large_ct = os.path.join(work, "ct_large")
         if not os.path.isdir(large_ct):
