@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vakhum/imaging/volume.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/missing_motion.h"
@@ -42,6 +43,12 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
+void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);      // fe map
+
+/// Scans `folder` for DICOM and loads dataset `choice` (from 1, as `vakhum ct
+/// info` lists them) stacked in the CT frame, with progress and notes on
+/// stderr (cli/ct_command.cpp): the CT of `ct` and `fe map`.
+Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads);
 
 /// Checks of input arguments, which may pass through a zip archive
 /// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.

@@ -41,25 +41,6 @@ void note_problems(const Globals& globals, const CtDataset& dataset) {
   }
 }
 
-// Scans `folder` and loads dataset number `choice` (1-based).
-Volume load_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads) {
-  const auto datasets = scan_datasets(globals, folder, threads);
-  if (choice < 1 || choice > datasets.size()) {
-    throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
-                                                " (see `vakhum ct info`)");
-  }
-  if (datasets.size() > 1) {
-    note(globals, "note: " + folder + " holds " + std::to_string(datasets.size()) + " datasets; using dataset " +
-                      std::to_string(choice) + " (--dataset)");
-  }
-  const CtDataset& dataset = datasets[choice - 1];
-  note_problems(globals, dataset);
-  std::vector<std::string> problems;
-  Volume volume = load_volume(dataset, problems, threads, progress_reporter(globals, "loading " + folder));
-  for (const auto& problem : problems) note(globals, "note: " + problem);
-  return volume;
-}
-
 std::vector<double> parse_numbers(const std::string& text, const char* option) {
   std::vector<double> numbers;
   std::size_t begin = 0;
@@ -189,7 +170,7 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
                                                   : add_output(outputs, o.svg, {.extensions = {".svg"}});
   const std::filesystem::path csv = o.csv.empty() ? std::filesystem::path() : add_output(outputs, o.csv);
   const SlabMode mode = o.slab_mode == "mean" ? SlabMode::mean : SlabMode::mip;
-  const Volume volume = load_dataset(globals, o.folder, o.dataset, o.threads);
+  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
   const SlicePlane plane = slice_plane(o, volume);
   const SliceImage image = reslice(volume, plane, {o.pixel, o.slab, mode});
   const auto grey = apply_window(image.hu, window);
@@ -239,7 +220,7 @@ void run_export(const Globals& globals, const ExportOptions& o) {
     else throw CLI::ValidationError("--spacing", "'" + o.spacing + "': expected MM or X,Y,Z");
     if (!(spacing.minCoeff() > 0)) throw CLI::ValidationError("--spacing", "spacing must be positive");
   }
-  Volume volume = load_dataset(globals, o.folder, o.dataset, o.threads);
+  Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
   if (o.spacing.empty() && volume.slices > 1 && uniform_slice_spacing(volume) == 0.0) {
     double finest = volume.slice_offsets.back();
     for (std::size_t k = 1; k < volume.slices; ++k) finest = std::min(finest, volume.slice_offsets[k] - volume.slice_offsets[k - 1]);
@@ -258,6 +239,24 @@ void run_export(const Globals& globals, const ExportOptions& o) {
 }
 
 }  // namespace
+
+Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads) {
+  const auto datasets = scan_datasets(globals, folder, threads);
+  if (choice < 1 || choice > datasets.size()) {
+    throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
+                                                " (see `vakhum ct info`)");
+  }
+  if (datasets.size() > 1) {
+    note(globals, "note: " + folder + " holds " + std::to_string(datasets.size()) + " datasets; using dataset " +
+                      std::to_string(choice) + " (--dataset)");
+  }
+  const CtDataset& dataset = datasets[choice - 1];
+  note_problems(globals, dataset);
+  std::vector<std::string> problems;
+  Volume volume = load_volume(dataset, problems, threads, progress_reporter(globals, "loading " + folder));
+  for (const auto& problem : problems) note(globals, "note: " + problem);
+  return volume;
+}
 
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM: sequences stacked in the CT frame (guide chapter II)");

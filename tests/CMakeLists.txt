@@ -52,6 +52,7 @@ add_executable(vakhum_tests
   fe/material_binning.tests.cpp
   fe/bonemat.tests.cpp
   fe/bonemat_parameters.tests.cpp
+  fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
