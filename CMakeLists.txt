@@ -163,6 +163,10 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
+  src/fe/bone_density.cpp
+  src/fe/material_binning.cpp
+  src/fe/bonemat.cpp
+  src/fe/bonemat_parameters.cpp
   src/fe/align_fe_mesh.cpp
   src/fe/fe_render.cpp
   src/fe/fe_text.cpp
@@ -212,6 +216,7 @@ add_executable(vakhum_cli
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
   cli/fe_render_command.cpp
+  cli/fe_map_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

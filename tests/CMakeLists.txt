@@ -30,6 +30,7 @@ add_executable(vakhum_tests
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
+  imaging/volume_sampler.tests.cpp
   skeleton/alignment.tests.cpp
   skeleton/registration.tests.cpp
   skeleton/bone_names.tests.cpp
@@ -47,6 +48,11 @@ add_executable(vakhum_tests
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp
+  fe/bone_density.tests.cpp
+  fe/material_binning.tests.cpp
+  fe/bonemat.tests.cpp
+  fe/bonemat_parameters.tests.cpp
+  fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
   imaging/picture_output.tests.cpp
