@@ -165,6 +165,9 @@ class NastranReader {
         const std::filesystem::path included = path.parent_path() / line.substr(open + 1, close - open - 1);
         including_file_ = name;
         including_line_ = lines.line_number();
+        if (!is_input_file(included)) {
+          throw ParseError(name, lines.line_number(), "INCLUDE: " + included.string() + " is no readable file");
+        }
         read_file_cards(included, depth + 1);
         continue;
       }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../imaging/synthetic_ct.h"
+#include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"
 #include "vakhum/io/gzip.h"
@@ -203,6 +204,20 @@ void archives(const fs::path& out) {
                                         {"subj006/inner.zip", read_file(out / "zip" / "stored_and_deflated.zip"), true}});
 }
 
+// A hexahedron and a tetrahedron with a material, in every FE format.
+void fe_models(const fs::path& out) {
+  FeMesh mesh;
+  mesh.title = "fuzz seed";
+  mesh.node_ids = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  mesh.nodes = {{0, 0, 0}, {10, 0, 0}, {10, 10, 0}, {0, 10, 0}, {0, 0, 10}, {10, 0, 10}, {10, 10, 10}, {0, 10, 10}, {5, 5, 20}};
+  mesh.elements.push_back({1, ElementType::hexa8, {0, 1, 2, 3, 4, 5, 6, 7}, 1, 1});
+  mesh.elements.push_back({2, ElementType::tetra4, {4, 5, 6, 8}, 1, 1});
+  mesh.materials.push_back({1, 17000, 0.3, 1.8, ""});
+  for (const char* name : {"seed.neu", "seed.bdf", "seed.ans", "seed.cdb", "seed.inp", "seed.vtu"}) {
+    write_fe_mesh(mesh, out / "fe" / name);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -213,7 +228,7 @@ int main(int argc, char** argv) {
   const fs::path out = argv[1];
   try {
     for (const char* harness : {"stl", "surf", "vrml", "obj", "ply", "pgd", "landmark_table", "registration_table",
-                                "alignment", "nrrd", "nifti", "dicom", "zip"}) {
+                                "alignment", "nrrd", "nifti", "dicom", "zip", "fe"}) {
       fs::create_directories(out / harness);
     }
     surfaces(out);
@@ -222,6 +237,7 @@ int main(int argc, char** argv) {
     volumes(out);
     dicom(out);
     archives(out);
+    fe_models(out);
   } catch (const std::exception& error) {
     std::cerr << "fuzz_seeds: " << error.what() << '\n';
     return 1;
