@@ -255,3 +255,60 @@ TEST(FeFormatsConformance, workbench_193_first_node_is_the_one_mapdl_archive_rea
 
 }  // namespace
 }  // namespace vakhum
+
+namespace vakhum {
+namespace {
+
+// py_bonemat_abaqus (../shared/peers) reads the Abaqus file we write of a
+// reference mesh: its part, element type, element ids and node coordinates.
+TEST(FeFormatsConformance, py_bonemat_abaqus_reads_the_abaqus_file_we_write) {
+  const auto path = reference_dir / "ansys/alba_inp/tet10_v0.inp";
+  const auto peer = reference_dir.parent_path() / "peers/py_bonemat_abaqus";
+  if (!std::filesystem::exists(path) || !std::filesystem::exists(peer)) {
+    VAKHUM_SKIP_OR_FAIL(path << " or " << peer << " is absent (../shared)");
+  }
+  const FeMesh mesh = read_fe_mesh(path);
+  const test::ScratchFolder scratch;
+  write_fe_mesh(mesh, scratch / "tet10.inp");
+  const std::string command = "PYTHONPATH='" + peer.string() + "' /usr/bin/python3 -c \"\n"
+                              "import sys\n"
+                              "from py_bonemat_abaqus.data_import import import_mesh\n"
+                              "parts = import_mesh(sys.argv[1], {})\n"
+                              "p = parts[0]\n"
+                              "print('RESULT', len(parts), p.ele_type, len(p.elements), *[e.indx for e in p.elements])\n"
+                              "print(*['%.17g' % v for e in p.elements for pt in e.pts for v in pt])\n"
+                              "\" '" + (scratch / "tet10.inp").string() + "' 2>/dev/null";
+  std::FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) output.append(buffer, n);
+  if (pclose(pipe) != 0) VAKHUM_SKIP_OR_FAIL("py_bonemat_abaqus does not run here (numpy, python3)");
+  // py_bonemat prints a warning about the materials of the file first.
+  std::istringstream in(output.substr(std::min(output.find("RESULT"), output.size())));
+  std::string marker;
+  in >> marker;
+  std::size_t parts = 0, elements = 0;
+  std::string type;
+  in >> parts >> type >> elements;
+  EXPECT_EQ(parts, 1u);
+  EXPECT_EQ(type, "quad_tet");
+  ASSERT_EQ(elements, mesh.elements.size());
+  for (const FeElement& e : mesh.elements) {
+    std::int64_t id = 0;
+    in >> id;
+    EXPECT_EQ(id, e.id);
+  }
+  for (const FeElement& e : mesh.elements) {
+    for (const std::uint32_t node : e.nodes) {
+      for (int k = 0; k < 3; ++k) {
+        double v = 0;
+        in >> v;
+        EXPECT_EQ(v, mesh.nodes[node][k]) << "element " << e.id;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vakhum
