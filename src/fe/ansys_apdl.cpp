@@ -5,6 +5,7 @@
 // EN with EMORE for nodes 9 on, FINISH.
 #include "vakhum/fe/ansys_apdl.h"
 
+#include <algorithm>
 #include <map>
 
 #include "ansys_deck.h"
@@ -52,13 +53,18 @@ void write_ansys_apdl(const FeMesh& mesh, const std::filesystem::path& path) {
     }
     out += '\n';
   }
-  std::int64_t type = 0, material = 0, real = 0;
+  // An element without material gets a MAT that no MP defines, which the
+  // reader drops: the one above every material id.
+  std::int64_t no_material = 1;
+  for (const FeMaterial& m : mesh.materials) no_material = std::max(no_material, m.id + 1);
+  std::int64_t type = 0, material = 0, real = -1;
   for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
     const FeElement& e = mesh.elements[i];
     const std::int64_t itype = itypes[elements[i].type_number];
-    if (itype != type || (e.material != 0 && e.material != material) || e.property != real) {
+    const std::int64_t mat = e.material != 0 ? e.material : no_material;
+    if (itype != type || mat != material || e.property != real) {
       type = itype;
-      if (e.material != 0) material = e.material;
+      material = mat;
       real = e.property;
       out += "TYPE," + std::to_string(type) + " $ MAT," + std::to_string(material) + " $ REAL," + std::to_string(real) + '\n';
     }

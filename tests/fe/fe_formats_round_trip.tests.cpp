@@ -106,6 +106,16 @@ TEST(FeRoundTrip, a_missing_mid_side_node_survives_the_ansys_formats_and_is_refu
   }
 }
 
+TEST(FeRoundTrip, an_element_without_material_after_one_with_keeps_none_in_the_ansys_formats) {
+  const test::ScratchFolder scratch;
+  FeMesh mesh = test::solid_test_mesh();
+  mesh.elements[1].material = 0;
+  for (const char* file : {"m.ans", "m.cdb"}) {
+    write_fe_mesh(mesh, scratch / file);
+    test::expect_same_mesh(mesh, read_fe_mesh(scratch / file), 1e-13, true);
+  }
+}
+
 TEST(FeRoundTrip, kept_cards_go_back_into_the_format_they_came_from) {
   const test::ScratchFolder scratch;
   FeMesh mesh = test::solid_test_mesh();
