@@ -19,7 +19,7 @@ struct Options {
   bool json = false;
 };
 
-void convert(const Options& o) {
+void convert(const Options& o, const Globals& globals) {
   const std::optional<FeFormat> format = o.format.empty() ? std::nullopt : fe_format_from_name(o.format);
   // A format and a folder, before reading: with --format any name will do.
   check_output(o.output, {.extensions = format ? std::vector<std::string>{} : fe_extensions});
@@ -27,6 +27,13 @@ void convert(const Options& o) {
   const FeFormat input_format = detect_fe_format(o.input);
   write_fe_mesh(mesh, o.output, format);
   const FeFormat output_format = format ? *format : fe_format_from_extension(o.output);
+  std::size_t dropped = 0;  // kept cards are written back only into their own format
+  for (const FeExtra& extra : mesh.extras) dropped += extra.format != fe_format_name(output_format) ? 1 : 0;
+  if (dropped > 0) {
+    note(globals, "note: " + o.input + ": " + std::to_string(dropped) + " card(s) that the " +
+                      std::string(fe_format_name(input_format)) + " reader kept uninterpreted are not written to the " +
+                      std::string(fe_format_name(output_format)) + " output");
+  }
 
   std::map<std::string, std::size_t> types;
   for (const FeElement& e : mesh.elements) ++types[std::string(element_type_name(e.type))];
@@ -54,7 +61,6 @@ void convert(const Options& o) {
 }  // namespace
 
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run) {
-  (void)globals;
   auto o = std::make_shared<Options>();
   CLI::App* command = fe.add_subcommand(
       "convert",
@@ -77,7 +83,7 @@ void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run) {
   command->add_flag("--json", o->json,
                     "Machine-readable summary (keys: input, input_format, output, output_format, nodes, elements, "
                     "element_types, materials, kept_cards)");
-  command->callback([o, &run] { run = [o] { convert(*o); }; });
+  command->callback([o, &globals, &run] { run = [o, &globals] { convert(*o, globals); }; });
 }
 
 }  // namespace vakhum::cli

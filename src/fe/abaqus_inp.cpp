@@ -239,7 +239,6 @@ class AbaqusReader {
     } else if (n == "PART") {
       part_ = upper(parameter("NAME"));
       if (part_.empty()) fail_at(keyword_line_, "*PART: expected name=");
-      part_names_[part_] = parameter("NAME");
       parts_[part_];
     } else if (n == "END PART") {
       part_.clear();
@@ -437,7 +436,6 @@ class AbaqusReader {
   std::string part_;
   Scope top_;
   std::map<std::string, Scope> parts_;
-  std::map<std::string, std::string> part_names_;
   std::vector<Instance> instances_;
   std::vector<MaterialDef> materials_;
   std::vector<FeExtra> extras_;

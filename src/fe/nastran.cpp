@@ -136,7 +136,6 @@ class NastranReader {
     std::string_view raw;
     while (lines.next(raw)) {
       const std::string line = expand_tabs(raw);
-      const std::string word = upper(strip(line.substr(0, std::min<std::size_t>(line.size(), 16))));
       if (!in_bulk) {
         header_ += line + '\n';
         const std::string statement = upper(strip(line));
@@ -185,7 +184,6 @@ class NastranReader {
       std::vector<std::string> fields = line_fields(line);
       card_.fields.insert(card_.fields.end(), fields.begin(), fields.end());
       card_.text += line + '\n';
-      (void)word;
     }
     open_files_.pop_back();
   }
