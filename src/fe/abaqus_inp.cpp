@@ -482,11 +482,12 @@ void write_abaqus_inp(const FeMesh& mesh, const std::filesystem::path& path) {
     }
     out += '\n';
   }
+  std::map<std::int64_t, std::vector<std::int64_t>> elements_of;  // material -> element ids
+  for (const FeElement& e : mesh.elements) {
+    if (e.material != 0) elements_of[e.material].push_back(e.id);
+  }
   for (const FeMaterial& m : mesh.materials) {
-    std::vector<std::int64_t> ids;
-    for (const FeElement& e : mesh.elements) {
-      if (e.material == m.id) ids.push_back(e.id);
-    }
+    const std::vector<std::int64_t>& ids = elements_of[m.id];
     if (ids.empty()) continue;
     out += "*Elset, elset=SET_" + material_name(m) + '\n';
     for (std::size_t i = 0; i < ids.size(); ++i) out += std::to_string(ids[i]) + (i + 1 == ids.size() || i % 16 == 15 ? "\n" : ", ");

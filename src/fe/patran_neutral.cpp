@@ -25,8 +25,11 @@
 // (BONEMAT's convention), and its property in every case.
 #include "vakhum/fe/patran_neutral.h"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <ctime>
+#include <unordered_set>
 
 #include "fe_text.h"
 #include "vakhum/io/atomic_output.h"
@@ -119,10 +122,10 @@ class PatranReader {
     if (!ended) throw ParseError(builder_.file(), lines_.line_number(), "expected packet 99 (the end), found the end of the file");
     // BONEMAT's convention: a PID that names a material is the element's material.
     FeMesh& mesh = builder_.mesh();
+    std::unordered_set<std::int64_t> materials;
+    for (const FeMaterial& material : mesh.materials) materials.insert(material.id);
     for (FeElement& element : mesh.elements) {
-      for (const FeMaterial& material : mesh.materials) {
-        if (material.id == element.property) element.material = material.id;
-      }
+      if (materials.count(element.property)) element.material = element.property;
     }
     return builder_.finish();
   }
