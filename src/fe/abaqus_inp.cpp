@@ -239,7 +239,6 @@ class AbaqusReader {
     } else if (n == "PART") {
       part_ = upper(parameter("NAME"));
       if (part_.empty()) fail_at(keyword_line_, "*PART: expected name=");
-      part_names_[part_] = parameter("NAME");
       parts_[part_];
     } else if (n == "END PART") {
       part_.clear();
@@ -437,7 +436,6 @@ class AbaqusReader {
   std::string part_;
   Scope top_;
   std::map<std::string, Scope> parts_;
-  std::map<std::string, std::string> part_names_;
   std::vector<Instance> instances_;
   std::vector<MaterialDef> materials_;
   std::vector<FeExtra> extras_;
@@ -484,11 +482,12 @@ void write_abaqus_inp(const FeMesh& mesh, const std::filesystem::path& path) {
     }
     out += '\n';
   }
+  std::map<std::int64_t, std::vector<std::int64_t>> elements_of;  // material -> element ids
+  for (const FeElement& e : mesh.elements) {
+    if (e.material != 0) elements_of[e.material].push_back(e.id);
+  }
   for (const FeMaterial& m : mesh.materials) {
-    std::vector<std::int64_t> ids;
-    for (const FeElement& e : mesh.elements) {
-      if (e.material == m.id) ids.push_back(e.id);
-    }
+    const std::vector<std::int64_t>& ids = elements_of[m.id];
     if (ids.empty()) continue;
     out += "*Elset, elset=SET_" + material_name(m) + '\n';
     for (std::size_t i = 0; i < ids.size(); ++i) out += std::to_string(ids[i]) + (i + 1 == ids.size() || i % 16 == 15 ? "\n" : ", ");
