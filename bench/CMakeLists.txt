@@ -21,8 +21,3 @@ vakhum_strict_warnings(meshopt_decimate)
 add_executable(bake_driver bake_driver.cpp)
 target_link_libraries(bake_driver PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(bake_driver)
-
-# One timed BONEMAT mapping (fe/bonemat.h), for bench/fe_map_bench.py.
-add_executable(fe_map_driver fe_map_driver.cpp)
-target_link_libraries(fe_map_driver PRIVATE vakhum::vakhum)
-vakhum_strict_warnings(fe_map_driver)

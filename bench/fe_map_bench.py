@@ -4,7 +4,7 @@
 Writes a synthetic bone-like CT as DICOM (pydicom: orientation [1,0,0,0,1,0],
 SpacingBetweenSlices, as py_bonemat needs) and a distorted hexahedral mesh of
 it as an Abaqus .inp with *Part/*Assembly, runs py_bonemat_abaqus (the peer,
-GPL, run only) and vakhum (bench/fe_map_driver, the same parameter file) for
+GPL, run only) and `vakhum fe map` (the same parameter file and mesh) for
 V2 (integration = HU) and V3 (integration = E) on hexahedra and V1
 (integration = None), V2 and V3 on tetrahedra, with gapValue = 0, and prints
 the per-element agreement of E and the wall times. (V1 is defined
@@ -12,9 +12,10 @@ differently: py_bonemat gives each voxel to the first tetrahedron that
 claims it, vakhum to every element that contains its centre.) `--large` adds a
 half-pelvis-sized case (vakhum only).
 
-    /usr/bin/python3 bench/fe_map_bench.py --driver build/bench/fe_map_driver
+    /usr/bin/python3 bench/fe_map_bench.py --vakhum build/vakhum
 """
 import argparse
+import json
 import os
 import re
 import subprocess
@@ -126,16 +127,8 @@ def write_inp(path, nodes, elements):
                 "**\n*End Assembly\n")
 
 
-def write_driver_mesh(path, nodes, elements):
-    with open(path, "w") as f:
-        f.write("nodes %d\n" % len(nodes))
-        for i, p in enumerate(nodes):
-            f.write("%d %.9f %.9f %.9f\n" % (i + 1, p[0], p[1], p[2]))
-        f.write("elements %d\n" % len(elements))
-        for e, element in enumerate(elements):
-            f.write("%d %s\n" % (e + 1, " ".join(str(v) for v in element)))
-
-
+# minVal: py_bonemat applies it only when it bins (gap > 0), vakhum always to a
+# material's E; at 1e-300 neither floors the near-air moduli (about 1e-12 MPa).
 PARAMETERS = """# Pegg & Gill 2016, VAKHUM half pelvis
 integration = {integration}
 gapValue = 0
@@ -148,23 +141,34 @@ numEparam = single
 Ea1 = 0
 Eb1 = 2017.3
 Ec1 = 2.46
-minVal = 0.000001
+minVal = 1e-300
 poisson = 0.3
 """
 
 
-def peer_moduli(mat_inp):
-    """Per-element E from py_bonemat's <mesh>MAT.inp: elsets -> sections -> materials."""
-    text = open(mat_inp).read()
-    elsets = {}
-    for name, body in re.findall(r"\*Elset, elset=(\S+)\n([^*]*)", text):
-        elsets[name] = [int(v) for v in re.split(r"[,\s]+", body.strip()) if v]
-    sections = dict(re.findall(r"\*Solid Section, elset=(\S+), material=(\S+)", text))
-    materials = {name: float(e) for name, e in re.findall(r"\*Material, name=(\S+)\n\*Elastic\n([^,]+),", text)}
+def inp_moduli(path):
+    """Per-element E of an Abaqus .inp with materials (py_bonemat's <mesh>MAT.inp,
+    vakhum's output): *Elset -> *Solid Section -> *Material / *Elastic."""
+    blocks = re.split(r"^\*(?!\*)", open(path).read(), flags=re.M)
+    elsets, sections, materials = {}, {}, {}
+    material = None
+    for block in blocks:
+        header, _, data = block.partition("\n")
+        keyword, *params = [f.strip() for f in header.split(",")]
+        params = dict(p.split("=", 1) for p in params if "=" in p)
+        keyword = keyword.lower()
+        if keyword == "elset":
+            elsets[params["elset"]] = [int(v) for v in re.split(r"[,\s]+", data.strip()) if v]
+        elif keyword == "solid section":
+            sections[params["elset"]] = params["material"]
+        elif keyword == "material":
+            material = params["name"]
+        elif keyword == "elastic":
+            materials[material] = float(data.split(",")[0])
     moduli = {}
-    for elset, material in sections.items():
+    for elset, name in sections.items():
         for element in elsets[elset]:
-            moduli[element] = materials[material]
+            moduli[element] = materials[name]
     return moduli
 
 
@@ -176,32 +180,27 @@ def run_peer(work, params, ct, inp):
     seconds = time.perf_counter() - start
     if done.returncode != 0:
         sys.exit("py_bonemat failed:\n" + done.stdout[-2000:] + done.stderr[-2000:])
-    return peer_moduli(inp[:-4] + "MAT.inp"), seconds
+    return inp_moduli(inp[:-4] + "MAT.inp"), seconds
 
 
-def run_ours(driver, params, ct, mesh, out, repeat=3):
-    """The best of `repeat` runs (the machine is shared), with the stages of that run."""
+def run_ours(vakhum, params, ct, inp, out, repeat=3, extra=()):
+    """`vakhum fe map`, the best of `repeat` runs (the machine is shared), and its --json summary."""
     best = None
     for _ in range(repeat):
         start = time.perf_counter()
-        done = subprocess.run([driver, params, ct, mesh, out], capture_output=True, text=True)
+        done = subprocess.run([vakhum, "--quiet", "fe", "map", inp, ct, "--params", params, "-o", out, "--json", *extra],
+                              capture_output=True, text=True)
         seconds = time.perf_counter() - start
         if done.returncode != 0:
-            sys.exit("fe_map_driver failed:\n" + done.stderr)
+            sys.exit("vakhum fe map failed:\n" + done.stderr)
         if best is None or seconds < best[0]:
             best = (seconds, done.stdout)
-    seconds = best[0]
-    stages = dict((k, float(v)) for k, v in (line.split() for line in best[1].split("\n") if line))
-    moduli = {}
-    for line in open(out):
-        fields = line.split()
-        moduli[int(fields[0])] = float(fields[3])
-    return moduli, seconds, stages
+    return inp_moduli(out), best[0], json.loads(best[1])
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--driver", default="build/bench/fe_map_driver")
+    parser.add_argument("--vakhum", default="build/vakhum")
     parser.add_argument("--cells", type=int, nargs=3, default=[12, 12, 16], help="hex cells of the peer case")
     parser.add_argument("--steps", type=int, default=4)
     parser.add_argument("--large", action="store_true", help="also a half-pelvis-sized case, vakhum only")
@@ -214,9 +213,7 @@ def main():
     if not os.path.isdir(ct):
         write_ct(ct, size=96, pixel=0.5, slices=80, spacing=1.0)  # 48 x 48 x 79 mm
     nodes, elements = hex_mesh(args.cells, (-18, -18, 4), (18, 18, 74), jitter=0.2)
-    inp, mesh = os.path.join(work, "bone.inp"), os.path.join(work, "bone.txt")
-    write_inp(inp, nodes, elements)
-    write_driver_mesh(mesh, nodes, elements)
+    inp = os.path.join(work, "bone.inp")
     tetras = tetra_mesh(*hex_mesh([5, 5, 5], (-5, -5, 30), (5, 5, 40), jitter=0.2))
     cases = [("hexa8", nodes, elements, (("V2", "HU"), ("V3", "E"))),
              ("tetra4", hex_mesh([5, 5, 5], (-5, -5, 30), (5, 5, 40), jitter=0.2)[0], tetras,
@@ -227,14 +224,13 @@ def main():
                                                         "vakhum s", "speed-up", "map only s"))
     for shape, case_nodes, case_elements, methods in cases:
         write_inp(inp, case_nodes, case_elements)
-        write_driver_mesh(mesh, case_nodes, case_elements)
         for method, integration in methods:
             params = os.path.join(work, "params_%s.txt" % integration)
             with open(params, "w") as f:
                 f.write(PARAMETERS.format(integration=integration, steps=args.steps))
             peer, peer_seconds = run_peer(work, params, ct, inp)
-            ours, our_seconds, stages = run_ours(args.driver, params, ct, mesh,
-                                                 os.path.join(work, "ours_%s_%s.txt" % (shape, method)))
+            ours, our_seconds, summary = run_ours(args.vakhum, params, ct, inp,
+                                                  os.path.join(work, "ours_%s_%s.inp" % (shape, method)))
             ids = sorted(ours)
             a = np.array([ours[i] for i in ids])
             b = np.array([peer[i] for i in ids])
@@ -245,19 +241,22 @@ def main():
             within = "%d/%d" % ((rel <= 0.005).sum(), len(rel))
             print("%-14s %11.2e%% %11.2e%% %10s %10.2f %10.3f %8.0fx %12.4f%s" % (
                 label, 100 * rel.max(), 100 * rel.mean(), within, peer_seconds, our_seconds, peer_seconds / our_seconds,
-                stages["map_materials"], "" if known.all() else "  (%d peer NaN left out)" % (~known).sum()))
+                summary["seconds"], "" if known.all() else "  (%d peer NaN left out)" % (~known).sum()))
     if args.large:
         large_ct = os.path.join(work, "ct_large")
         if not os.path.isdir(large_ct):
             write_ct(large_ct, size=512, pixel=0.4, slices=200, spacing=1.0)  # 205 x 205 x 199 mm
         nodes, elements = hex_mesh([50, 50, 40], (-18, -18, 4), (18, 18, 190), jitter=0.2)
-        write_driver_mesh(mesh, nodes, elements)
+        large_inp = os.path.join(work, "large.inp")
+        write_inp(large_inp, nodes, elements)
         for method, integration in (("V2", "HU"), ("V3", "E")):
             params = os.path.join(work, "params_%s.txt" % integration)
-            _, seconds, stages = run_ours(args.driver, params, large_ct, mesh, os.path.join(work, "large.txt"))
-            print("large %s: CT 512 x 512 x 200, %d hexa8: %.2f s in all, load CT %.2f s, map %.3f s" %
-                  (method, len(elements), seconds, stages["load_ct"], stages["map_materials"]))
-
+            # BONEMAT's default gap of 1 MPa: a mesh of 100,000 materials is no model anyone writes.
+            _, seconds, summary = run_ours(args.vakhum, params, large_ct, large_inp, os.path.join(work, "large_mat.inp"),
+                                           extra=("--gap", "1"))
+            print("large %s: CT 512 x 512 x 200, %d hexa8, gap 1: %d materials, %.2f s in all (read, load, map, "
+                  "write), map %.3f s" % (method, len(elements), len(summary["materials"]), seconds,
+                                          summary["seconds"]))
 
 if __name__ == "__main__":
     main()
