@@ -168,6 +168,7 @@ add_library(vakhum
   src/fe/bonemat.cpp
   src/fe/bonemat_parameters.cpp
   src/fe/align_fe_mesh.cpp
+  src/fe/fe_render.cpp
   src/fe/fe_text.cpp
   src/fe/fe_mesh_io.cpp
   src/fe/patran_neutral.cpp
@@ -177,6 +178,11 @@ add_library(vakhum
   src/fe/ansys_cdb.cpp
   src/fe/abaqus_inp.cpp
   src/fe/vtu.cpp
+  src/fe/element_quality.cpp
+  src/fe/hex_mesh.cpp
+  src/fe/fe_boundary_faces.cpp
+  src/fe/mesh_quality.cpp
+  src/surface/inside_grid.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -209,6 +215,7 @@ add_executable(vakhum_cli
   cli/db_command.cpp
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
+  cli/fe_render_command.cpp
   cli/fe_map_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)

@@ -54,9 +54,14 @@ add_executable(vakhum_tests
   fe/bonemat_parameters.tests.cpp
   fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
+  fe/fe_render.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
+  fe/element_quality.tests.cpp
+  fe/hex_mesh.tests.cpp
+  fe/mesh_quality.tests.cpp
+  surface/inside_grid.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -85,6 +90,7 @@ add_executable(vakhum_conformance_tests
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
   conformance/fe_formats_conformance.tests.cpp
+  conformance/fe_mesh_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
@@ -103,3 +109,6 @@ add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum
 add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)
+add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
