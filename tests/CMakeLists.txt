@@ -51,6 +51,10 @@ add_executable(vakhum_tests
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp
+  fe/align_fe_mesh.tests.cpp
+  imaging/picture_output.tests.cpp
+  fe/fe_formats_round_trip.tests.cpp
+  fe/fe_formats_decks.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -79,6 +83,7 @@ add_executable(vakhum_conformance_tests
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
   conformance/fe_mesh_conformance.tests.cpp
+  conformance/fe_formats_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
@@ -94,3 +99,6 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)
