@@ -395,17 +395,29 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
     return o;
   }();
   const double quality_floor = options.min_scaled_jacobian;
+  // The scaled Jacobian is a ratio of small numbers when two nodes nearly
+  // meet (two outer nodes sent to the same point of a crest) and can then
+  // look fine for an element with no volume; so no edge at the moving node
+  // may become shorter than h/50, or than it was where it was shorter.
+  const double edge_floor = 0.02 * h;
+  const auto edges_kept = [&](std::size_t v, const Eigen::Vector3d& from) {
+    for (std::size_t a = adj.neighbour_start[v]; a < adj.neighbour_start[v + 1]; ++a) {
+      const Eigen::Vector3d& w = x[adj.neighbours[a]];
+      if ((x[v] - w).norm() < std::min(edge_floor, (from - w).norm())) return false;
+    }
+    return true;
+  };
 
   // Tries x[v] = target, then half and a quarter of the way: the first
   // that keeps every element of v at the quality floor, or at its old
-  // quality where that was below the floor, is kept.
+  // quality where that was below the floor, and its edges (above), is kept.
   const auto try_move = [&](std::size_t v, const Eigen::Vector3d& target) {
     const Eigen::Vector3d start = x[v];
     double new_quality[32];  // a node has at most 8 core + 12 layer elements
     const std::size_t first = adj.element_start[v], count = adj.element_start[v + 1] - first;
     for (const double fraction : {1.0, 0.5, 0.25}) {
       x[v] = start + fraction * (target - start);
-      bool ok = true;
+      bool ok = edges_kept(v, start);
       for (std::size_t a = 0; a < count && ok; ++a) {
         const std::size_t e = adj.elements[first + a];
         new_quality[a] = hexa8_scaled_jacobian(corners_of(hexes[e], x));
@@ -519,11 +531,13 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   }
   step();
 
-  // 6. Elements still below the floor (they began below it in the layer
-  // and the smoothing did not lift them): each of their nodes tries steps
-  // of h/10 and h/40 along the axes and keeps the one that raises the worst
-  // of its elements most, the worst never falling; an outer node's
-  // candidate is put back on the surface. Few elements, so one thread.
+  // 6. Elements still below the floor (they began below it in the layer,
+  // at a saddle of the staircase where no outward direction suits all the
+  // quads of a node, and the smoothing did not lift them): each of their
+  // nodes tries steps of h/4, h/10 and h/40 along the axes and keeps the one
+  // that raises the worst of its elements most, the worst never falling.
+  // Outer nodes may leave the surface here: an element's validity comes
+  // first. Few elements, so one thread.
   for (int round = 0; round < 40; ++round) {
     std::vector<std::size_t> nodes;
     for (std::size_t e = 0; e < hexes.size(); ++e) {
@@ -535,22 +549,24 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
     bool improved = false;
     for (const std::size_t v : nodes) {
       const std::size_t first = adj.element_start[v], count = adj.element_start[v + 1] - first;
+      const Eigen::Vector3d start = x[v];
+      // The worst scaled Jacobian around v; -infinity where an edge at v
+      // became too short.
       const auto worst = [&] {
+        if (!edges_kept(v, start)) return -std::numeric_limits<double>::infinity();
         double w = 1.0;
         for (std::size_t a = 0; a < count; ++a) {
           w = std::min(w, hexa8_scaled_jacobian(corners_of(hexes[adj.elements[first + a]], x)));
         }
         return w;
       };
-      const Eigen::Vector3d start = x[v];
       double best = worst();
       Eigen::Vector3d best_at = start;
-      for (const double length : {0.1 * h, 0.025 * h}) {
+      for (const double length : {0.25 * h, 0.1 * h, 0.025 * h}) {
         for (int axis = 0; axis < 3; ++axis) {
           for (const double sign : {-1.0, 1.0}) {
             Eigen::Vector3d candidate = start;
             candidate[axis] += sign * length;
-            if (is_outer[v]) candidate = tree.closest_point(candidate).point;
             x[v] = candidate;
             const double w = worst();
             if (w > best) {
