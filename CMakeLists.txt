@@ -210,6 +210,7 @@ add_executable(vakhum_cli
   cli/db_command.cpp
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
+  cli/fe_mesh_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@ void add_fe_commands(CLI::App& app, const Globals& globals, Action& run) {
   fe->require_subcommand(1);
   fe->fallthrough();
   add_fe_convert_command(*fe, globals, run);
+  add_fe_mesh_commands(*fe, globals, run);
 }
 
 }  // namespace vakhum::cli

@@ -102,3 +102,6 @@ add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum
 add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)
+add_test(NAME cli_fe_mesh COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_SPHERE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-sphere.stl
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_mesh_cli_tests.sh)
