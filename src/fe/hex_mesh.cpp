@@ -233,8 +233,8 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   // Cubes whose centre is less than a third of a cube inside are taken
   // out: the layer of stage 3 then starts inside the surface nearly
   // everywhere, and its outer nodes move out to the surface, not in past
-  // the core. (A cube of a wall thinner than that stays: nothing else
-  // would mesh the wall.)
+  // the core. (An isolated cube stays, see below: nothing else would mesh
+  // a part that thin.)
   const AabbTree tree(surface.vertices, surface.triangles);
   {
     std::vector<std::size_t> shallow;
@@ -261,8 +261,8 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
     for (std::size_t s = 0; s < shallow.size(); ++s) {
       if (remove[s]) eroded[shallow[s]] = 0;
     }
-    // Keep a cube whose removal would leave a face neighbour with no
-    // in-neighbour at all, so that thin walls keep their cubes.
+    // A cube stays if none of its six face neighbours is left in, so that
+    // a part thinner than a cube keeps its last cubes.
     for (std::size_t s = 0; s < shallow.size(); ++s) {
       if (!remove[s]) continue;
       const std::size_t c = shallow[s];
