@@ -163,12 +163,12 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
-  src/fe/element_quality.cpp
-  src/fe/hex_mesh.cpp
-  src/fe/fe_boundary_faces.cpp
-  src/fe/mesh_quality.cpp
-  src/surface/inside_grid.cpp
+  src/fe/bone_density.cpp
+  src/fe/material_binning.cpp
+  src/fe/bonemat.cpp
+  src/fe/bonemat_parameters.cpp
   src/fe/align_fe_mesh.cpp
+  src/fe/fe_render.cpp
   src/fe/fe_text.cpp
   src/fe/fe_mesh_io.cpp
   src/fe/patran_neutral.cpp
@@ -178,6 +178,11 @@ add_library(vakhum
   src/fe/ansys_cdb.cpp
   src/fe/abaqus_inp.cpp
   src/fe/vtu.cpp
+  src/fe/element_quality.cpp
+  src/fe/hex_mesh.cpp
+  src/fe/fe_boundary_faces.cpp
+  src/fe/mesh_quality.cpp
+  src/surface/inside_grid.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -211,6 +216,8 @@ add_executable(vakhum_cli
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
   cli/fe_mesh_command.cpp
+  cli/fe_render_command.cpp
+  cli/fe_map_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

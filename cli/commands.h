@@ -5,12 +5,14 @@
 //   3 malformed input file, 4 input that parses but cannot be used.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <exception>
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
+#include "vakhum/imaging/volume.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/missing_motion.h"
@@ -43,6 +45,13 @@ void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& r
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
 void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info
+void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run);  // fe render, register
+void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);      // fe map
+
+/// Scans `folder` for DICOM and loads dataset `choice` (from 1, as `vakhum ct
+/// info` lists them) stacked in the CT frame, with progress and notes on
+/// stderr (cli/ct_command.cpp): the CT of `ct` and `fe map`.
+Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads);
 
 /// Checks of input arguments, which may pass through a zip archive
 /// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.
@@ -86,6 +95,11 @@ void check_output(const std::filesystem::path& destination, const OutputRules& r
 /// check_output_folder for the output folder of a command with --mkdir: the
 /// folder may be made, the folders above it only with --mkdir.
 void check_output_dir(const std::filesystem::path& folder, bool mkdir);
+
+/// The alignment file's C_low->up (skeleton/alignment.h), refused (exit 4)
+/// when it is not a rotation and a translation, unless `allow_nonrigid`:
+/// then applied as given, with a note of how far from rigid it is.
+Eigen::Matrix4d checked_alignment(const std::string& file, bool allow_nonrigid, const Globals& globals);
 
 /// A note on stderr unless --quiet.
 void note(const Globals& globals, const std::string& text);

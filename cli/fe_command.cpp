@@ -10,6 +10,8 @@ void add_fe_commands(CLI::App& app, const Globals& globals, Action& run) {
   fe->fallthrough();
   add_fe_convert_command(*fe, globals, run);
   add_fe_mesh_commands(*fe, globals, run);
+  add_fe_render_commands(*fe, globals, run);
+  add_fe_map_command(*fe, globals, run);
 }
 
 }  // namespace vakhum::cli

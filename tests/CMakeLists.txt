@@ -30,6 +30,7 @@ add_executable(vakhum_tests
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
+  imaging/volume_sampler.tests.cpp
   skeleton/alignment.tests.cpp
   skeleton/registration.tests.cpp
   skeleton/bone_names.tests.cpp
@@ -47,14 +48,20 @@ add_executable(vakhum_tests
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp
+  fe/bone_density.tests.cpp
+  fe/material_binning.tests.cpp
+  fe/bonemat.tests.cpp
+  fe/bonemat_parameters.tests.cpp
+  fe/fe_map_command.tests.cpp
+  fe/align_fe_mesh.tests.cpp
+  fe/fe_render.tests.cpp
+  imaging/picture_output.tests.cpp
+  fe/fe_formats_round_trip.tests.cpp
+  fe/fe_formats_decks.tests.cpp
   fe/element_quality.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp
-  fe/align_fe_mesh.tests.cpp
-  imaging/picture_output.tests.cpp
-  fe/fe_formats_round_trip.tests.cpp
-  fe/fe_formats_decks.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -82,8 +89,8 @@ add_executable(vakhum_conformance_tests
   conformance/dicom_conformance.tests.cpp
   conformance/skeleton_conformance.tests.cpp
   conformance/entry_content_conformance.tests.cpp
-  conformance/fe_mesh_conformance.tests.cpp
   conformance/fe_formats_conformance.tests.cpp
+  conformance/fe_mesh_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
 target_compile_definitions(vakhum_conformance_tests PRIVATE
@@ -105,3 +112,6 @@ add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum
 add_test(NAME cli_fe_mesh COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_SPHERE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-sphere.stl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_mesh_cli_tests.sh)
+add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
