@@ -26,6 +26,7 @@ vakhum_strict_warnings(bake_driver)
 add_executable(fe_mesh_bench fe_mesh_bench.cpp)
 target_link_libraries(fe_mesh_bench PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(fe_mesh_bench)
+
 # One timed BONEMAT mapping (fe/bonemat.h), for bench/fe_map_bench.py.
 add_executable(fe_map_driver fe_map_driver.cpp)
 target_link_libraries(fe_map_driver PRIVATE vakhum::vakhum)
