@@ -215,6 +215,7 @@ add_executable(vakhum_cli
   cli/db_command.cpp
   cli/fe_command.cpp
   cli/fe_convert_command.cpp
+  cli/fe_mesh_command.cpp
   cli/fe_render_command.cpp
   cli/fe_map_command.cpp
 )

@@ -44,6 +44,7 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
+void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info
 void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run);  // fe render, register
 void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);      // fe map
 
