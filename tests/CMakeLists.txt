@@ -55,6 +55,7 @@ add_executable(vakhum_tests
   fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
+  database/entry_content.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
@@ -74,6 +75,7 @@ target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests
 target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
+  VAKHUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
 vakhum_strict_warnings(vakhum_tests)
 gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)

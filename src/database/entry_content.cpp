@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/imaging/dicom_header.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/pgd.h"
@@ -119,47 +120,22 @@ EntryContent pgd_content(std::string_view text, const std::string& name) {
   return content;
 }
 
-// A Patran 2.5 neutral packet header: nine integers, the packet type first.
-bool is_patran_packet_header(std::string_view line, std::string_view type) {
-  std::size_t count = 0, i = 0;
-  bool first_matches = false;
-  while (i < line.size()) {
-    while (i < line.size() && line[i] == ' ') ++i;
-    const std::size_t start = i;
-    if (i < line.size() && line[i] == '-') ++i;
-    while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
-    if (i == start || (i < line.size() && line[i] != ' ')) return false;
-    if (count == 0) first_matches = line.substr(start, i - start) == type;
-    ++count;
+// An FE deck (chapter IV) read whole, with the figures of `vakhum fe info`
+// that the catalog keeps, and the FE level of its name.
+EntryContent fe_content(const std::filesystem::path& path, FeFormat format, const NameFacts& facts) {
+  const FeMesh mesh = read_fe_mesh(path);
+  nlohmann::json types = nlohmann::json::object();
+  for (const FeElement& element : mesh.elements) {
+    auto& count = types[std::string(element_type_name(element.type))];
+    count = count.is_null() ? 1 : count.get<std::size_t>() + 1;
   }
-  return first_matches && count == 9;
-}
-
-// FE input decks, by their first cards (chapter IV: NEUTRAL, NASTRAN, ANSYS;
-// Abaqus and VTK as the FE tools write them).
-std::string fe_format(std::string_view text) {
-  if (text.find("<VTKFile") != std::string_view::npos && text.find("UnstructuredGrid") != std::string_view::npos) {
-    return "vtu";
-  }
-  std::size_t cards = 0;
-  for (const std::string_view line : first_lines(text, 1000)) {
-    if (line.front() == '$' || starts_with(line, "!!")) continue;  // NASTRAN and ANSYS comments
-    if (++cards > 40) break;
-    const std::string word = lower(line.substr(0, std::min<std::size_t>(line.size(), 12)));
-    // Patran 2.5 neutral: packet 25 (the title) opens the file, "25 0 0 1 ...".
-    if (is_patran_packet_header(line, "25")) return "neutral";
-    for (const char* card : {"sol ", "cend", "begin bulk", "grid", "chexa", "ctetra", "cpenta", "cquad4", "ctria3",
-                             "mat1", "psolid", "id,nastran", "id nastran", "init master"}) {
-      if (starts_with(word, card)) return "nastran";
-    }
-    for (const char* card : {"/prep7", "/batch", "nblock", "eblock", "/com", "et,", "mp,", "/title"}) {
-      if (starts_with(word, card)) return "ansys";
-    }
-    for (const char* card : {"*heading", "*node", "*element", "*part", "*material", "*preprint"}) {
-      if (starts_with(word, card)) return "abaqus";
-    }
-  }
-  return {};
+  EntryContent content{"fe", std::string(fe_format_name(format)), nlohmann::json::object(), ""};
+  content.figures = {{"nodes", mesh.nodes.size()},
+                     {"elements", mesh.elements.size()},
+                     {"element_types", types},
+                     {"materials", mesh.materials.size()}};
+  if (facts.level) content.figures["level"] = *facts.level;
+  return content;
 }
 
 }  // namespace
@@ -230,15 +206,17 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
     }
   }
 
-  if (const std::string fe = fe_format(bytes); !fe.empty()) return {"fe", fe, nlohmann::json::object(), ""};
-  if (facts.section == "vakhum_fem") {
-    for (const auto& [ending, format] : std::array<std::pair<const char*, const char*>, 7>{
-             {{".neu", "neutral"}, {".out", "neutral"}, {".bdf", "nastran"}, {".dat", "nastran"},
-              {".nas", "nastran"}, {".cdb", "ansys"}, {".inp", "abaqus"}}}) {
-      if (extension == ending) {
-        return {"fe", format, nlohmann::json::object(),
-                "unreadable: the first cards are not those of a NASTRAN, Patran neutral, ANSYS or Abaqus deck"};
-      }
+  // FE decks: by their first cards, or in the FE section by an FE extension.
+  std::optional<FeFormat> fe = fe_format_of_content(bytes);
+  if (!fe && facts.section == "vakhum_fem" &&
+      std::find(fe_extensions.begin(), fe_extensions.end(), extension) != fe_extensions.end()) {
+    fe = fe_format_from_extension(path);
+  }
+  if (fe) {
+    try {
+      return fe_content(path, *fe, facts);
+    } catch (const std::exception& e) {
+      return unreadable("fe", std::string(fe_format_name(*fe)), e);
     }
   }
 

@@ -43,7 +43,7 @@ bool begins_with_any(std::string_view line, std::initializer_list<std::string_vi
     if (!fe_text::starts_with_word(line, word)) continue;
     if (line.size() == word.size()) return true;
     const char next = line[word.size()];
-    if (next == ',' || next == ' ' || next == '\t' || next == '*' || word.back() == ' ') return true;
+    if (next == ',' || next == ' ' || next == '\t' || next == '*' || word.back() == ' ' || word.back() == ',') return true;
   }
   return false;
 }
@@ -78,8 +78,8 @@ FeFormat fe_format_from_extension(const std::filesystem::path& path) {
                    ".cdb (ANSYS CDB), .inp (Abaqus) or .vtu");
 }
 
-FeFormat detect_fe_format(const std::filesystem::path& path) {
-  const std::string head = read_file_head(path, 64 * 1024);
+std::optional<FeFormat> fe_format_of_content(std::string_view head) {
+  head = head.substr(0, 64 * 1024);
   if (head.find("<VTKFile") != std::string::npos) return FeFormat::vtu;
   bool ansys = false, cdb = false, nastran = false, patran = false;
   LineScanner lines(head);
@@ -97,7 +97,12 @@ FeFormat detect_fe_format(const std::filesystem::path& path) {
       return FeFormat::abaqus;
     }
     if (begins_with_any(line, {"NBLOCK", "EBLOCK", "ETBLOCK"})) cdb = true;
-    if (begins_with_any(line, {"/PREP7", "/COM", "/TITLE", "N", "ET", "EN", "MP", "MPDATA", "TYPE", "/NOPR"})) ansys = true;
+    // APDL commands: a slash command, or a short command and its comma
+    // ("N,1,0,0,0"): "N" and a tab open the guide's landmark tables (Table 6).
+    if (begins_with_any(line, {"/PREP7", "/COM", "/TITLE", "/NOPR"}) ||
+        begins_with_any(line, {"N,", "ET,", "EN,", "MP,", "MPDATA,", "TYPE,"})) {
+      ansys = true;
+    }
     if (begins_with_any(line, {"BEGIN BULK", "GRID", "CHEXA", "CTETRA", "CPENTA", "SOL", "CEND", "MAT1", "PSOLID"})) {
       nastran = true;
     }
@@ -106,6 +111,11 @@ FeFormat detect_fe_format(const std::filesystem::path& path) {
   if (cdb) return FeFormat::ansys_cdb;
   if (ansys) return FeFormat::ansys_apdl;
   if (nastran) return FeFormat::nastran;
+  return std::nullopt;
+}
+
+FeFormat detect_fe_format(const std::filesystem::path& path) {
+  if (const std::optional<FeFormat> format = fe_format_of_content(read_file_head(path, 64 * 1024))) return *format;
   return fe_format_from_extension(path);
 }
 

@@ -19,6 +19,7 @@ struct ReferenceKind {
   const char* file;  // under ../shared/reference
   const char* kind;
   const char* format;
+  const char* problem = "";  // the start of EntryContent::problem
 };
 
 void PrintTo(const ReferenceKind& r, std::ostream* os) { *os << r.file; }
@@ -34,7 +35,10 @@ TEST_P(EntryContentOfReferenceFiles, the_kind_and_format_come_from_the_content) 
   const EntryContent content = read_entry_content(path, read_file(path), misleading);
   EXPECT_EQ(content.kind, r.kind);
   EXPECT_EQ(content.format, r.format);
-  EXPECT_EQ(content.problem, "");
+  EXPECT_EQ(content.problem.substr(0, std::string_view(r.problem).size()), r.problem);
+  if (*r.problem == 0) {
+    EXPECT_EQ(content.problem, "");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -42,12 +46,12 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(ReferenceKind{"nastran/cantilevered_plate_3D.bdf", "fe", "nastran"},
                     ReferenceKind{"nastran/static_solid_shell_bar.bdf", "fe", "nastran"},
                     ReferenceKind{"nastran/nx_composite_solids_test.bdf", "fe", "nastran"},
-                    ReferenceKind{"nastran/geom.inc", "fe", "nastran"},  // bulk data only: CHEXA cards
-                    ReferenceKind{"patran/cyl_cyl.out", "fe", "neutral"},
-                    ReferenceKind{"patran/square.1.patran.neutral", "fe", "neutral"},
-                    ReferenceKind{"ansys/academic_rotor.cdb", "fe", "ansys"},
-                    ReferenceKind{"ansys/workbench_193.cdb", "fe", "ansys"},
-                    ReferenceKind{"ansys/alba_inp/tet10_v0.inp", "fe", "ansys"},  // ANSYS, despite Abaqus's .inp
+                    ReferenceKind{"nastran/geom.inc", "fe", "nastran", "unreadable: "},  // bulk data only: its GRIDs are in the including deck
+                    ReferenceKind{"patran/cyl_cyl.out", "fe", "patran"},
+                    ReferenceKind{"patran/square.1.patran.neutral", "fe", "patran"},
+                    ReferenceKind{"ansys/academic_rotor.cdb", "fe", "ansys-cdb"},
+                    ReferenceKind{"ansys/workbench_193.cdb", "fe", "ansys-cdb"},
+                    ReferenceKind{"ansys/alba_inp/tet10_v0.inp", "fe", "ansys-apdl"},  // ANSYS, despite Abaqus's .inp
                     ReferenceKind{"stl/ascii_Cube.stl", "mesh", "stl"},
                     ReferenceKind{"stl/binary_StarWithEmptyHeader.stl", "mesh", "stl"},
                     ReferenceKind{"surf/nat_tetrahedron.surf", "mesh", "surf"},

@@ -13,6 +13,7 @@
 #include "vakhum/fe/nastran.h"
 #include "vakhum/fe/patran_neutral.h"
 #include "vakhum/fe/vtu.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -38,20 +39,26 @@ TEST_P(FeRoundTrip, a_written_solid_mesh_reads_back_with_its_ids_types_nodes_and
 
 TEST_P(FeRoundTrip, a_written_surface_mesh_reads_back_where_the_format_holds_surfaces) {
   const Case& c = GetParam();
-  if (std::string(c.file) == "mesh.bdf") GTEST_SKIP() << "the NASTRAN writer has cards for the solids only";
   const test::ScratchFolder scratch;
   const FeMesh mesh = test::surface_test_mesh();
+  if (std::string(c.file) == "mesh.bdf") {  // the NASTRAN writer has cards for the solids only: it refuses
+    EXPECT_THROW(write_fe_mesh(mesh, scratch / c.file), InputError);
+    EXPECT_FALSE(std::filesystem::exists(scratch / c.file));
+    return;
+  }
   write_fe_mesh(mesh, scratch / c.file);
   test::expect_same_mesh(mesh, read_fe_mesh(scratch / c.file), c.tolerance, c.property);
 }
 
 TEST_P(FeRoundTrip, the_title_survives_where_the_format_has_one) {
   const Case& c = GetParam();
-  if (std::string(c.file) == "mesh.bdf" || std::string(c.file) == "mesh.vtu") GTEST_SKIP() << "kept as a comment only";
   const test::ScratchFolder scratch;
   const FeMesh mesh = test::solid_test_mesh(c.pyramid13);
   write_fe_mesh(mesh, scratch / c.file);
-  EXPECT_EQ(read_fe_mesh(scratch / c.file).title, mesh.title);
+  // NASTRAN bulk data and VTU have no title field: it is written as a comment, not read back.
+  const bool kept = std::string(c.file) != "mesh.bdf" && std::string(c.file) != "mesh.vtu";
+  EXPECT_EQ(read_fe_mesh(scratch / c.file).title, kept ? mesh.title : "");
+  EXPECT_NE(read_file(scratch / c.file).find(mesh.title), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, FeRoundTrip,

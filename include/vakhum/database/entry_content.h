@@ -12,9 +12,10 @@
 //   TimeSensor                               simulation, vrml
 //   a bone surface                           mesh, stl|surf|vrml|obj|ply (read_mesh)
 //   !URP/!DOF/!CAL records                   pgd, pgd         (parse_pgd)
-//   NASTRAN, Patran 2.5 neutral (packet 25),
-//   ANSYS (/PREP7, NBLOCK, EBLOCK), Abaqus
-//   (*HEADING, *NODE), VTK XML unstructured  fe, nastran|neutral|ansys|abaqus|vtu
+//   an FE deck by its first cards (fe/fe_mesh_io.h fe_format_of_content),
+//   read whole                               fe, patran|nastran|ansys-apdl|ansys-cdb|abaqus|vtu
+//                                            (read_fe_mesh: nodes, elements, element_types,
+//                                            materials, and the name's level)
 //   C_low->up rows                           alignment, text  (parse_alignment)
 //   a Table 3 registration table             registration, text
 //   a landmark table (Tables 4-8)            landmarks, text

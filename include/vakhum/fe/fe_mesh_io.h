@@ -35,12 +35,17 @@ FeFormat fe_format_from_extension(const std::filesystem::path& path);
 inline const std::vector<std::string> fe_extensions = {".neu", ".neutral", ".ntr", ".bdf", ".nas", ".dat",
                                                        ".ans", ".mac", ".cdb", ".inp", ".vtu"};
 
-/// The format of an existing file from its first 64 KiB: "<VTKFile" -> VTU;
-/// a line that begins with an Abaqus keyword (*HEADING, *NODE, *PART, ...)
-/// -> Abaqus; NBLOCK/EBLOCK -> ANSYS CDB; an ANSYS command (/PREP7, N,
-/// ET, MP, EN) -> ANSYS APDL; a Patran packet 25 or 26 header -> Patran;
-/// a NASTRAN card (BEGIN BULK, GRID, CHEXA, ...) -> NASTRAN. The extension
-/// otherwise (fe_format_from_extension, which throws for an unknown one).
+/// The format that the first bytes of a file say (up to 64 KiB are
+/// looked at): "<VTKFile" -> VTU; a line that begins with an Abaqus keyword
+/// (*HEADING, *NODE, *PART, ...) -> Abaqus; NBLOCK/EBLOCK -> ANSYS CDB; an
+/// ANSYS command (/PREP7, N, ET, MP, EN) -> ANSYS APDL; a Patran packet 25
+/// or 26 header -> Patran; a NASTRAN card (BEGIN BULK, GRID, CHEXA, ...) ->
+/// NASTRAN; nullopt when none of them does (the catalog's test of an FE file).
+std::optional<FeFormat> fe_format_of_content(std::string_view head);
+
+/// The format of an existing file: fe_format_of_content of its first
+/// 64 KiB, the extension otherwise (fe_format_from_extension, which throws
+/// for an unknown one).
 FeFormat detect_fe_format(const std::filesystem::path& path);
 
 /// Reads any FE format (detect_fe_format). Throws ParseError (file, line,
