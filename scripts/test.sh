@@ -2,17 +2,17 @@
 # The whole test suite: installs what is missing, builds, runs CTest.
 # Tests labelled `conformance` read ../shared/reference and skip cleanly
 # when it is absent.
-# With VAKHUM_SANITIZE=1 it then also builds build-fuzz/ (clang, ASan +
-# UBSan, scripts/fuzz.sh), runs the whole suite there with leak detection,
-# and fuzzes every reader for 30 s; VAKHUM_FUZZ_SKIP passes through to fuzz.sh.
-# Not yet on in .ci/run: its time on the 2-core CI machine and the fuzz run
-# of the readers still being hardened are not measured end to end (issue 13).
+# It then builds build-fuzz/ (clang, ASan + UBSan, scripts/fuzz.sh), runs the
+# whole suite there once more with leak detection, and fuzzes every reader for
+# 30 s (issue 13); VAKHUM_FUZZ_SKIP passes through to fuzz.sh. CI (.ci/run)
+# runs all of it. VAKHUM_SANITIZE=0 stops after the Release suite, for a
+# quick run by hand.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-if [[ "${VAKHUM_SANITIZE:-}" == "1" ]]; then
+if [[ "${VAKHUM_SANITIZE:-1}" != "0" ]]; then
   step() {  # step NAME COMMAND...: runs it, then prints its wall time
     local start=$SECONDS
     "${@:2}"
