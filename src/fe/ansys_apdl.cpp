@@ -19,15 +19,7 @@ FeMesh read_ansys_apdl(const std::filesystem::path& path) { return ansys::read_d
 void write_ansys_apdl(const FeMesh& mesh, const std::filesystem::path& path) {
   check_fe_mesh(mesh, path.string());
   const std::string file = path.string();
-  // One ITYPE per ANSYS element number, numbered in order of first use.
-  std::map<int, std::int64_t> itypes;
-  std::vector<ansys::AnsysElement> elements;
-  for (const FeElement& e : mesh.elements) {
-    elements.push_back(ansys::ansys_element(mesh, e, file));
-    itypes.emplace(elements.back().type_number, 0);
-  }
-  std::int64_t next = 1;
-  for (auto& [number, itype] : itypes) itype = next++;
+  auto [elements, itypes] = ansys::ansys_elements(mesh, file);
 
   std::string out = "/PREP7\n";
   if (!mesh.title.empty()) out += "/TITLE," + mesh.title + '\n';

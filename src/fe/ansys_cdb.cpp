@@ -51,14 +51,7 @@ FeMesh read_ansys_cdb(const std::filesystem::path& path) { return ansys::read_de
 void write_ansys_cdb(const FeMesh& mesh, const std::filesystem::path& path) {
   check_fe_mesh(mesh, path.string());
   const std::string file = path.string();
-  std::map<int, std::int64_t> itypes;
-  std::vector<ansys::AnsysElement> elements;
-  for (const FeElement& e : mesh.elements) {
-    elements.push_back(ansys::ansys_element(mesh, e, file));
-    itypes.emplace(elements.back().type_number, 0);
-  }
-  std::int64_t next = 1;
-  for (auto& [number, itype] : itypes) itype = next++;
+  auto [elements, itypes] = ansys::ansys_elements(mesh, file);
   std::int64_t max_node = 0, max_element = 0;
   for (const std::int64_t id : mesh.node_ids) max_node = std::max(max_node, id);
   for (const FeElement& e : mesh.elements) max_element = std::max(max_element, e.id);

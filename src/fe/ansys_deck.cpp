@@ -549,4 +549,15 @@ AnsysElement ansys_element(const FeMesh& mesh, const FeElement& element, const s
                    std::string(element_type_name(element.type)) + ", which has no ANSYS element here");
 }
 
+AnsysElements ansys_elements(const FeMesh& mesh, const std::string& file) {
+  AnsysElements out;
+  for (const FeElement& e : mesh.elements) {
+    out.elements.push_back(ansys_element(mesh, e, file));
+    out.itypes.emplace(out.elements.back().type_number, 0);
+  }
+  std::int64_t next = 1;
+  for (auto& [number, itype] : out.itypes) itype = next++;
+  return out;
+}
+
 }  // namespace vakhum::ansys

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -26,5 +27,14 @@ struct AnsysElement {
   std::vector<std::int64_t> nodes;
 };
 AnsysElement ansys_element(const FeMesh& mesh, const FeElement& element, const std::string& file);
+
+/// Every element of `mesh` as ansys_element gives it, and the ITYPE of each
+/// ANSYS element number used: 1, 2, ... in increasing element number (the
+/// `ET,itype,number` lines both writers begin with).
+struct AnsysElements {
+  std::vector<AnsysElement> elements;
+  std::map<int, std::int64_t> itypes;
+};
+AnsysElements ansys_elements(const FeMesh& mesh, const std::string& file);
 
 }  // namespace vakhum::ansys

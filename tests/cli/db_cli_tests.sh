@@ -5,16 +5,7 @@
 set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 VAKHUM=$(realpath "$VAKHUM")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
-contains() { grep -qF -- "$2" <<<"$1"; }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 example="$(dirname "$0")/../../data/example/vakhum_example-walking.pgd"
 
 # The tree: DOC, an STL archive, a registered PGD in smoothed/, a landmarks

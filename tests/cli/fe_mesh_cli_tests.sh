@@ -7,23 +7,7 @@ set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 : "${VAKHUM_SPHERE:?set VAKHUM_SPHERE to data/example/vakhum_example-sphere.stl}"
 VAKHUM=$(realpath "$VAKHUM")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
-contains() { grep -qF -- "$2" <<<"$1"; }
-exits() {  # exits CODE COMMAND...: the command exits with CODE
-  local code=$1
-  shift
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local got=$?
-  [[ $got -eq $code ]] || { echo "exit $got, expected $code: $*" >&2; cat "$work/stderr" >&2; return 1; }
-}
+source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 json_number() {  # json_number JSON KEY: the first number after "KEY":
   sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" <<<"$1" | head -1
 }

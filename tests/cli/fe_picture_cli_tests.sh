@@ -6,23 +6,7 @@ set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 : "${VAKHUM_EXAMPLE:?set VAKHUM_EXAMPLE to data/example/vakhum_example-hexa.bdf}"
 VAKHUM=$(realpath "$VAKHUM")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
-contains() { grep -qF -- "$2" <<<"$1"; }
-exits() {  # exits CODE COMMAND...: the command exits with CODE
-  local code=$1
-  shift
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local got=$?
-  [[ $got -eq $code ]] || { echo "exit $got, expected $code: $*" >&2; cat "$work/stderr" >&2; return 1; }
-}
+source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 magic() { head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'; }
 
 # Pictures: TIFF (little-endian "II*\0") and PNG by the extension.
