@@ -219,7 +219,8 @@ class ComponentReader {
   std::vector<std::string> unused_words() const {
     std::vector<std::string> words;
     for (const Token& t : tokens_) {
-      if (!t.used) words.push_back(t.text);
+      // "vakhum" is the database's prefix wherever it is glued ("subj6vakhum_femur_r"), never a fact.
+      if (!t.used && t.text != "vakhum") words.push_back(t.text);
     }
     return words;
   }
@@ -506,6 +507,9 @@ class ComponentReader {
       std::optional<int> trial;
       if (!digits.empty() && !(trial = number_of(digits))) continue;
       facts_.task = task;
+      // A direction belongs to its stair-climbing word: a later task word
+      // ("stairs_up/subject006_walking3.pgd": the file's walking) drops it.
+      if (*task != "stair_climbing") facts_.direction.reset();
       if (direction) facts_.direction = direction;
       for (std::size_t j = i; j <= last; ++j) tokens_[j].used = true;
       if (digits.empty()) {

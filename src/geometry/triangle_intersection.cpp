@@ -65,9 +65,11 @@ bool segments_intersect_2d(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
   if (d0 != 0.0 || d1 != 0.0 || d2 != 0.0 || d3 != 0.0) return true;
   // Collinear: do the extents overlap along the line?
   const Eigen::Vector2d direction = (p1 - p0).squaredNorm() >= (q1 - q0).squaredNorm() ? p1 - p0 : q1 - q0;
-  const auto [p_min, p_max] = std::minmax(p0.dot(direction), p1.dot(direction));
-  const auto [q_min, q_max] = std::minmax(q0.dot(direction), q1.dot(direction));
-  return p_min <= q_max && q_min <= p_max;
+  // (Values, not std::minmax's pair of references to the temporaries.)
+  const double p_along[2] = {p0.dot(direction), p1.dot(direction)};
+  const double q_along[2] = {q0.dot(direction), q1.dot(direction)};
+  return std::min(p_along[0], p_along[1]) <= std::max(q_along[0], q_along[1]) &&
+         std::min(q_along[0], q_along[1]) <= std::max(p_along[0], p_along[1]);
 }
 
 // p lies in the closed triangle t.

@@ -67,7 +67,8 @@ TEST(RegistrationTable, table3_has_every_subject_and_segment) {
 // +-2.26e-6; the printed matrix still agrees to 1e-5.
 TEST(RegistrationTable, subject006_pelvis_gives_the_guide_r_ct_and_d_ct) {
   const test::GuideQuantities& example = test::guide_example_6_4();
-  const SegmentRegistration* pelvis = find_registration(typed_table3(), "subject006", "pelvis");
+  const RegistrationTable table = typed_table3();  // find_registration points into it
+  const SegmentRegistration* pelvis = find_registration(table, "subject006", "pelvis");
   ASSERT_NE(pelvis, nullptr);
   EXPECT_EQ(pelvis->theta, example.vector("theta_CT_deg"));
   EXPECT_EQ(pelvis->translation, example.vector("d_CT"));
