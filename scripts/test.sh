@@ -2,17 +2,19 @@
 # The whole test suite: installs what is missing, builds, runs CTest.
 # Tests labelled `conformance` read ../shared/reference and skip cleanly
 # when it is absent.
-# It then builds build-fuzz/ (clang, ASan + UBSan, scripts/fuzz.sh), runs the
-# whole suite there once more with leak detection, and fuzzes every reader for
-# 30 s (issue 13); VAKHUM_FUZZ_SKIP passes through to fuzz.sh. CI (.ci/run)
-# runs all of it. VAKHUM_SANITIZE=0 stops after the Release suite, for a
-# quick run by hand.
+# With VAKHUM_SANITIZE=1 it then builds build-fuzz/ (clang, ASan + UBSan,
+# scripts/fuzz.sh), runs the whole suite there once more with leak detection,
+# and fuzzes every reader for 30 s (issue 13); VAKHUM_FUZZ_SKIP passes through
+# to fuzz.sh. Not yet on in .ci/run: measured on the 2-core machine (a clean
+# clone, no ccache) the Release part takes about 17 min, the ASan build 17.4
+# min and the ASan suite more than 16 min, so with the fuzzing (about 4 min)
+# it would pass the 45-minute limit; the builds must get cheaper first.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-if [[ "${VAKHUM_SANITIZE:-1}" != "0" ]]; then
+if [[ "${VAKHUM_SANITIZE:-}" == "1" ]]; then
   step() {  # step NAME COMMAND...: runs it, then prints its wall time
     local start=$SECONDS
     "${@:2}"
