@@ -10,7 +10,6 @@
 
 #include "ansys_deck.h"
 #include "fe_text.h"
-#include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
 
@@ -68,13 +67,7 @@ void write_ansys_apdl(const FeMesh& mesh, const std::filesystem::path& path) {
     }
     out += '\n';
   }
-  for (const FeExtra& extra : mesh.extras) {
-    if (extra.format == "ansys-apdl") out += extra.text;
-  }
-  out += "FINISH\n";
-  AtomicOutput output(path);
-  output.write(out);
-  output.commit();
+  ansys::write_deck(mesh, "ansys-apdl", out, path);
 }
 
 }  // namespace vakhum

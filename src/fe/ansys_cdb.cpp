@@ -11,7 +11,6 @@
 
 #include "ansys_deck.h"
 #include "fe_text.h"
-#include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
 namespace {
@@ -96,13 +95,7 @@ void write_ansys_cdb(const FeMesh& mesh, const std::filesystem::path& path) {
     append_mpdata(out, "NUXY", m.id, m.poisson_ratio);
     if (m.density) append_mpdata(out, "DENS", m.id, *m.density);
   }
-  for (const FeExtra& extra : mesh.extras) {
-    if (extra.format == "ansys-cdb") out += extra.text;
-  }
-  out += "FINISH\n";
-  AtomicOutput output(path);
-  output.write(out);
-  output.commit();
+  ansys::write_deck(mesh, "ansys-cdb", out, path);
 }
 
 }  // namespace vakhum

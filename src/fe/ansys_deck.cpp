@@ -28,6 +28,8 @@
 // its last mid-side nodes missing.
 #include "ansys_deck.h"
 
+#include "vakhum/io/atomic_output.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -558,6 +560,15 @@ AnsysElements ansys_elements(const FeMesh& mesh, const std::string& file) {
   std::int64_t next = 1;
   for (auto& [number, itype] : out.itypes) itype = next++;
   return out;
+}
+
+void write_deck(const FeMesh& mesh, const std::string& extras_format, std::string& text,
+                const std::filesystem::path& path) {
+  for (const FeExtra& extra : mesh.extras) {
+    if (extra.format == extras_format) text += extra.text;
+  }
+  text += "FINISH\n";
+  write_file_atomically(path, text);
 }
 
 }  // namespace vakhum::ansys

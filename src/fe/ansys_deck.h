@@ -37,4 +37,9 @@ struct AnsysElements {
 };
 AnsysElements ansys_elements(const FeMesh& mesh, const std::string& file);
 
+/// Ends a deck whose text so far is `text`: the mesh's kept lines of
+/// `extras_format`, then FINISH; and writes it to `path` atomically.
+void write_deck(const FeMesh& mesh, const std::string& extras_format, std::string& text,
+                const std::filesystem::path& path);
+
 }  // namespace vakhum::ansys

@@ -36,18 +36,28 @@ std::size_t VolumeSampler::find_slice(double offset, std::size_t& slice_hint, do
   return k;
 }
 
+VolumeSampler::Cell VolumeSampler::locate(double column, double row, double offset, std::size_t& slice_hint) const {
+  Cell cell{};
+  cell.k = find_slice(offset, slice_hint, cell.wz);
+  cell.k1 = std::min(cell.k + 1, volume_.slice_offsets.size() - 1);
+  const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
+  cell.i = static_cast<std::size_t>(c);
+  cell.j = static_cast<std::size_t>(r);
+  cell.i1 = std::min(cell.i + 1, volume_.columns - 1);
+  cell.j1 = std::min(cell.j + 1, volume_.rows - 1);
+  cell.wx = c - static_cast<double>(cell.i);
+  cell.wy = r - static_cast<double>(cell.j);
+  return cell;
+}
+
 float VolumeSampler::at_index(double column, double row, double offset, std::size_t& slice_hint) const {
   if (!inside(column, row, offset)) {
     return std::numeric_limits<float>::quiet_NaN();
   }
-  double wz = 0;
-  const std::size_t k = find_slice(offset, slice_hint, wz);
-  const std::size_t k1 = std::min(k + 1, volume_.slice_offsets.size() - 1);
-
-  const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
-  const auto i = static_cast<std::size_t>(c), j = static_cast<std::size_t>(r);
-  const std::size_t i1 = std::min(i + 1, volume_.columns - 1), j1 = std::min(j + 1, volume_.rows - 1);
-  const double wx = c - static_cast<double>(i), wy = r - static_cast<double>(j);
+  // Plain copies, not a structured binding: the lambda below captures them (clang 14).
+  const Cell cell = locate(column, row, offset, slice_hint);
+  const std::size_t i = cell.i, i1 = cell.i1, j = cell.j, j1 = cell.j1;
+  const double wx = cell.wx, wy = cell.wy, wz = cell.wz;
   const std::int16_t* v = volume_.voxels.data();
   const std::size_t nx = volume_.columns, plane = volume_.columns * volume_.rows;
   const auto bilinear = [&](std::size_t slice) {
@@ -56,9 +66,9 @@ float VolumeSampler::at_index(double column, double row, double offset, std::siz
     const double bottom = s[j1 * nx + i] + wx * (s[j1 * nx + i1] - s[j1 * nx + i]);
     return top + wy * (bottom - top);
   };
-  const double low = bilinear(k);
+  const double low = bilinear(cell.k);
   if (wz == 0.0) return static_cast<float>(low);
-  return static_cast<float>(low + wz * (bilinear(k1) - low));
+  return static_cast<float>(low + wz * (bilinear(cell.k1) - low));
 }
 
 bool VolumeSampler::cell_at_index(double column, double row, double offset, std::size_t& slice_hint,
@@ -66,13 +76,7 @@ bool VolumeSampler::cell_at_index(double column, double row, double offset, std:
   if (!inside(column, row, offset)) {
     return false;
   }
-  double wz = 0;
-  const std::size_t k = find_slice(offset, slice_hint, wz);
-  const std::size_t k1 = std::min(k + 1, volume_.slice_offsets.size() - 1);
-  const double c = std::clamp(column, 0.0, last_column_), r = std::clamp(row, 0.0, last_row_);
-  const auto i = static_cast<std::size_t>(c), j = static_cast<std::size_t>(r);
-  const std::size_t i1 = std::min(i + 1, volume_.columns - 1), j1 = std::min(j + 1, volume_.rows - 1);
-  const double wx = c - static_cast<double>(i), wy = r - static_cast<double>(j);
+  const auto [i, i1, j, j1, k, k1, wx, wy, wz] = locate(column, row, offset, slice_hint);
   const std::size_t columns[2] = {i, i1}, rows[2] = {j, j1}, slices[2] = {k, k1};
   const double column_weights[2] = {1 - wx, wx}, row_weights[2] = {1 - wy, wy}, slice_weights[2] = {1 - wz, wz};
   for (std::size_t corner = 0; corner < 8; ++corner) {

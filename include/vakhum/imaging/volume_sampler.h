@@ -58,6 +58,13 @@ class VolumeSampler {
   bool inside(double column, double row, double offset) const;
   // The slice k with z[k] <= offset < z[k+1] and the weight of k+1, walking from the hint.
   std::size_t find_slice(double offset, std::size_t& slice_hint, double& weight) const;
+  // The 2 x 2 x 2 voxels around a point inside (indices of the lower and
+  // upper column, row and slice) and the weights of the upper ones.
+  struct Cell {
+    std::size_t i, i1, j, j1, k, k1;
+    double wx, wy, wz;
+  };
+  Cell locate(double column, double row, double offset, std::size_t& slice_hint) const;
 
   const Volume& volume_;
   double last_column_, last_row_, last_offset_;
