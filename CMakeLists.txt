@@ -178,6 +178,9 @@ add_library(vakhum
   src/fe/ansys_cdb.cpp
   src/fe/abaqus_inp.cpp
   src/fe/vtu.cpp
+  src/synthetic/anatomy.cpp
+  src/synthetic/signed_distance.cpp
+  src/synthetic/synthetic_ct.cpp
   src/fe/element_quality.cpp
   src/fe/hex_mesh.cpp
   src/fe/fe_boundary_faces.cpp

@@ -20,7 +20,7 @@ struct BoneWord {
   bool sided;
 };
 
-constexpr std::array<BoneWord, 38> bone_words = {{
+constexpr std::array<BoneWord, 39> bone_words = {{
     {"iliac", "iliac", "pelvis", true},        {"ilium", "iliac", "pelvis", true},
     {"hip", "iliac", "pelvis", true},          {"pelvis", "pelvis", "pelvis", true},
     {"pelvic", "iliac", "pelvis", true},       {"innominate", "iliac", "pelvis", true},
@@ -39,7 +39,8 @@ constexpr std::array<BoneWord, 38> bone_words = {{
     {"phalange", "phalanx", "foot", true},     {"sesamoid", "sesamoid", "foot", true},
     {"trigon", "trigon", "foot", true},        {"trigonum", "trigon", "foot", true},
     {"toe", "phalanx", "foot", true},          {"toes", "phalanx", "foot", true},
-    {"ray", "ray", "foot", true},              {"foot", "foot", "foot", true},
+    {"ray", "ray", "foot", true},              {"forefoot", "forefoot", "foot", true},
+    {"foot", "foot", "foot", true},
 }};
 
 BodySide side_word(std::string_view token) {
