@@ -180,6 +180,7 @@ add_library(vakhum
   src/fe/vtu.cpp
   src/synthetic/anatomy.cpp
   src/synthetic/signed_distance.cpp
+  src/synthetic/subject_tables.cpp
   src/synthetic/synthetic_ct.cpp
   src/fe/element_quality.cpp
   src/fe/hex_mesh.cpp

@@ -60,6 +60,8 @@ add_executable(vakhum_tests
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
   fe/element_quality.tests.cpp
+  synthetic/anatomy.tests.cpp
+  synthetic/synthetic_ct.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp

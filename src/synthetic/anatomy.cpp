@@ -384,32 +384,34 @@ FootContacts foot_contacts(Side side, double scale) {
 
 const std::vector<Fiducial>& fiducials() {
   static const std::vector<Fiducial> balls = [] {
-    // Right-side balls: a name, the bone, where the pin enters and its
-    // direction; the ball sits 14 mm out along the pin.
+    // Right-side balls: a name, the bone, a point inside it and the pin's
+    // direction; the pin enters where that ray leaves the bone, and the
+    // ball sits 14 mm out along it.
     struct Ball {
       const char* name;
       Bone bone;
-      V pin_base;
+      V inside;
       V direction;
     };
     const std::array<Ball, 7> right = {{
-        {"FE1", Bone::femur, {-6, 530, 134}, {0, 0.2, 1}},    // lateral distal femur
-        {"FE2", Bone::femur, {-8, 532, 50}, {0, 0.3, -1}},    // medial distal femur
-        {"FE3", Bone::femur, {16, 560, 108}, {1, 0.4, 0.2}},  // anterior distal femur
-        {"TI1", Bone::tibia, {4, 420, 120}, {0.4, -0.2, 1}},  // lateral proximal tibia
-        {"TI2", Bone::tibia, {0, 425, 58}, {0.3, -0.3, -1}},  // medial proximal tibia
-        {"IL1", Bone::hemipelvis, {10, 990, 140}, {0.2, 0.4, 1}},  // iliac crest (dataset1 only)
-        {"CA1", Bone::calcaneus, {-40, 26, 122}, {-0.3, 0, 1}},   // lateral calcaneus (dataset2 only)
+        {"FE1", Bone::femur, {-6, 530, 100}, {0, 0.2, 1}},           // lateral distal femur
+        {"FE2", Bone::femur, {-8, 532, 80}, {0, 0.3, -1}},           // medial distal femur
+        {"FE3", Bone::femur, {0, 560, 96}, {1, 0.4, 0.2}},           // anterior distal femur
+        {"TI1", Bone::tibia, {-2, 420, 94}, {0.4, -0.2, 1}},         // lateral proximal tibia
+        {"TI2", Bone::tibia, {-2, 425, 94}, {0.3, -0.3, -1}},        // medial proximal tibia
+        {"IL1", Bone::hemipelvis, iliac_crest, {0.2, 0.6, 1}},      // iliac crest (dataset1 only)
+        {"CA1", Bone::calcaneus, {-40, 26, 104}, {-0.3, 0, 1}},      // lateral calcaneus (dataset2 only)
     }};
     std::vector<Fiducial> all;
     for (Side side : {Side::right, Side::left}) {
       for (const Ball& ball : right) {
+        const V base = on_surface(ball.bone, ball.inside, ball.direction);
         Fiducial f;
         f.name = std::string(1, side_letter(side)) + ball.name;
         f.bone = ball.bone;
         f.side = side;
-        f.pin_base = on_side(ball.pin_base, side);
-        f.centre = on_side(ball.pin_base + 14.0 * ball.direction.normalized(), side);
+        f.pin_base = on_side(base, side);
+        f.centre = on_side(base + 14.0 * ball.direction.normalized(), side);
         f.radius = 2.5;
         all.push_back(f);
       }

@@ -166,7 +166,7 @@ std::vector<CtDatasetPlan> plan_ct_datasets(const SyntheticCtOptions& options) {
   const RigidTransform up = standing_to_up_ct();
   const RigidTransform low = compose(inverse(low_to_up()), up);
   return {make_plan(1, up, options,
-                    {{"Iliac bone, hip joint (1 mm)", 1025, 800, 1.0},
+                    {{"Iliac bone, hip joint (1 mm)", 1035, 800, 1.0},
                      {"Femoral diaphysis (3 mm)", 797, 563, 3.0},
                      {"Knee joint, upper part of shank (1 mm)", 560, 380, 1.0}}),
           make_plan(2, low, options,
@@ -266,7 +266,7 @@ Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options
             }
             const std::size_t index = voxel_index(volume, col, r, k);
             if (options.noise_hu > 0) hu += options.noise_hu * gaussian(seed, index);
-            volume.voxels[index] = static_cast<std::int16_t>(std::clamp(std::lround(hu), -1024L, 3071L));
+            volume.voxels[index] = static_cast<std::int16_t>(std::clamp(std::lround(hu), -3024L, 3071L));
           }
         }
       }
