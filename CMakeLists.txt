@@ -83,6 +83,7 @@ add_library(vakhum
   src/io/gzip.cpp
   src/io/xml_text.cpp
   src/io/zip_archive.cpp
+  src/io/zip_writer.cpp
   src/io/input_file.cpp
   src/io/sha256.cpp
   src/io/progress_text.cpp
