@@ -129,6 +129,7 @@ add_library(vakhum
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp
   src/imaging/dicom_pixels.cpp
+  src/imaging/dicom_series_writer.cpp
   src/imaging/parallel_for.cpp
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp

@@ -43,6 +43,7 @@ add_executable(vakhum_tests
   database/catalog.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp
+  imaging/dicom_series_writer.tests.cpp
   io/input_file.tests.cpp
   io/atomic_output.tests.cpp
   io/progress_text.tests.cpp
