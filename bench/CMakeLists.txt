@@ -2,7 +2,7 @@
 # Built only with -DVAKHUM_BUILD_BENCH=ON; see bench/README.md.
 find_package(benchmark REQUIRED)
 
-add_executable(vakhum_bench pgd_kernels.cpp ct_kernels.cpp mesh_distance_bench.cpp stl_bench.cpp)
+add_executable(vakhum_bench pgd_kernels.cpp ct_kernels.cpp mesh_distance_bench.cpp stl_bench.cpp writer_kernels.cpp)
 target_link_libraries(vakhum_bench PRIVATE vakhum::vakhum benchmark::benchmark)
 vakhum_strict_warnings(vakhum_bench)
 
