@@ -11,6 +11,9 @@
 //                          P 1: the 6 zips in parallel (one thread each),
 //                          P 0: one after another, each series' files built on T threads.
 //   dicom_series_files/T   the DICOM bytes of the 600 slices alone
+//
+// CPU times are the whole process's (all threads): on a shared machine they
+// say more than the wall times.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -104,6 +107,7 @@ void dicom_zip_write(benchmark::State& state) {
 BENCHMARK(dicom_zip_write)
     ->ArgsProduct({{1, 2}, {0, 1, 6}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()  // CPU: every thread's
     ->UseRealTime()
     ->Iterations(1);
 
@@ -117,6 +121,11 @@ void dicom_series_files(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(dicom_series_files)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(dicom_series_files)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 }  // namespace

@@ -216,8 +216,9 @@ TEST(DicomSeriesWriter, what_does_not_fit_dicom_is_refused_naming_it) {
 }
 
 // pydicom, an independent reader, on every file: the geometry against the
-// truth above, the values of the tags, and every pixel. pydicom validates the
-// values of every VR as it reads (reading_validation_mode = RAISE).
+// truth above, the values of the tags, and every pixel. pydicom validates
+// every value against its VR as it converts it (reading_validation_mode =
+// RAISE), and the script converts them all.
 TEST(DicomSeriesWriter, pydicom_reads_every_file_with_the_right_position_spacing_thickness_and_pixels) {
   if (!test::python_has("pydicom")) VAKHUM_SKIP_OR_FAIL("python3-pydicom is not installed");
   ScratchDirectory scratch;
@@ -253,6 +254,8 @@ files = {}
 for folder in ('sequence1', 'sequence2'):
     for name in os.listdir(root + '/dataset1/' + folder):
         ds = pydicom.dcmread(root + '/dataset1/' + folder + '/' + name)
+        for element in ds:  # every value converted, and so validated
+            element.value
         files[(folder, int(ds.InstanceNumber))] = ds
 assert len(files) == len(expected), len(files)
 close = lambda a, b, tol: all(abs(float(x) - float(y)) <= tol for x, y in zip(a, b)) and len(a) == len(b)

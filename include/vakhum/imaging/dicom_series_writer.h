@@ -29,7 +29,7 @@
 // every UID is name-based (name_based_uid): derived from a root and the
 // patient, study and series, never random.
 //
-// Speed: each file is built in memory (about 40 elements, then the pixels);
+// Speed: each file is built in memory (about 45 elements, then the pixels);
 // the slices are made in parallel (imaging/parallel_for.h). The bytes can go
 // straight into a zip archive (io/zip_writer.h) with no temporary files.
 
@@ -48,8 +48,9 @@ namespace vakhum {
 /// What identifies one series, and what it says about itself. Every text is
 /// printable ASCII without a backslash, within the length of its VR.
 struct DicomSeriesInfo {
-  /// The UIDs' root: "2.25" (the default) gives UUID-based UIDs (ITU-T X.667
-  /// §6.3, a name-based UUID of version 8, RFC 9562 §5.8), any other root
+  /// The UIDs' root: "2.25" (the default) gives UUID-based UIDs (the UUID
+  /// arc of ITU-T X.667, PS3.5 B.2; a name-based UUID of version 8, RFC
+  /// 9562 §5.8), any other root
   /// ROOT.<decimal digits>. At most 40 characters.
   std::string uid_root = "2.25";
   std::string patient_name;        ///< (0010,0010) PN, e.g. "VAKHUM^synthetic"
