@@ -17,6 +17,7 @@
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/zip_writer.h"
 
@@ -144,6 +145,38 @@ TEST(DicomSeriesWriter, bytes_in_memory_go_into_one_zip_per_sequence_that_our_re
   ASSERT_EQ(datasets.size(), 1u);
   std::vector<std::string> problems;
   expect_same_volume(load_volume(datasets[0], problems), truth);
+}
+
+// `vakhum ct info`, as a user runs it, on a folder of one zip per sequence.
+TEST(DicomSeriesWriter, ct_info_lists_the_two_sequences_of_the_zips_as_one_dataset_of_12_mm) {
+  ScratchDirectory scratch;
+  const Volume truth = truth_volume();
+  for (int s : {1, 2}) {
+    std::vector<ZipOutputMember> members;
+    for (auto& [name, bytes] : dicom_series_files(truth, sequence(s, s == 1 ? 1.0 : 3.0), s == 1 ? 0 : 4, 4)) {
+      members.push_back({name, std::move(bytes)});
+    }
+    fs::create_directories(scratch / "vakhum_dicom");
+    write_zip_archive(scratch / "vakhum_dicom" / ("subject900_dataset1_sequence" + std::to_string(s) + ".zip"), members,
+                      {.deflate_level = 1});
+  }
+  const std::string command = std::string(VAKHUM_CLI) + " ct info " + (scratch / "vakhum_dicom").string() +
+                              " --json >" + (scratch / "info.json").string();
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const auto info = nlohmann::json::parse(read_file(scratch / "info.json"));
+  ASSERT_EQ(info["datasets"].size(), 1u) << info.dump(2);
+  const auto& dataset = info["datasets"][0];
+  EXPECT_NEAR(dataset["coverage"].get<double>(), 12.0, 1e-9);  // offsets 0 .. 12 (guide Table 1's coverage)
+  EXPECT_EQ(dataset["stacked_slices"], 7);
+  ASSERT_EQ(dataset["sequences"].size(), 2u);
+  EXPECT_EQ(dataset["sequences"][0]["slices"], 4);
+  EXPECT_EQ(dataset["sequences"][0]["thickness"], 1.0);
+  EXPECT_EQ(dataset["sequences"][1]["slices"], 3);
+  EXPECT_EQ(dataset["sequences"][1]["thickness"], 3.0);
+  EXPECT_EQ(dataset["sequences"][1]["size"], nlohmann::json({40, 30}));
+  EXPECT_EQ(dataset["sequences"][1]["pixel_spacing"], nlohmann::json({0.9, 0.7}));
+  EXPECT_TRUE(info["problems"].empty()) << info["problems"].dump();
+  EXPECT_TRUE(dataset["problems"].empty()) << dataset["problems"].dump();
 }
 
 TEST(DicomSeriesWriter, output_is_bit_identical_from_run_to_run_and_thread_count_to_thread_count) {
