@@ -83,6 +83,7 @@ add_library(vakhum
   src/io/gzip.cpp
   src/io/xml_text.cpp
   src/io/zip_archive.cpp
+  src/io/zip_writer.cpp
   src/io/input_file.cpp
   src/io/sha256.cpp
   src/io/progress_text.cpp
@@ -128,6 +129,7 @@ add_library(vakhum
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp
   src/imaging/dicom_pixels.cpp
+  src/imaging/dicom_series_writer.cpp
   src/imaging/parallel_for.cpp
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp
