@@ -27,6 +27,7 @@ packages=(
   python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)
   python3-scipy          # scipy.signal.filtfilt, the reference of the smoothing test
   python3-vtk9           # VTK reads back the NRRD export and the bake's .pvd series (a skip fails with CI=true)
+  view3dscene            # its tovrmlx3d parses the synthetic subject's VRML and H-Anim files (tests/cli/demo_cli_tests.sh)
 )
 if [[ " $* " == *" --bench "* ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)

@@ -230,6 +230,23 @@ double bone_distance(Bone bone, Side side, const Eigen::Vector3d& p) {
   return right_bone(bone, side == Side::right ? p : mirrored(p));
 }
 
+Eigen::Vector3d interior_point(Bone bone, Side side) {
+  const auto right = [&]() -> V {
+    switch (bone) {
+      case Bone::hemipelvis: return supra_acetabular;
+      case Bone::femur: return hip_centre;
+      case Bone::patella: return patella_centre;
+      case Bone::tibia: return plateau_centre;
+      case Bone::fibula: return fibular_head_centre;
+      case Bone::talus: return talus_centre;
+      case Bone::calcaneus: return {-15, 30, 104};
+      case Bone::forefoot: return {84, 44, 92};
+    }
+    return V::Zero();
+  }();
+  return on_side(right, side);
+}
+
 Eigen::AlignedBox3d bone_box(Bone bone, Side side) {
   // Found once by sampling each right bone on a 2 mm grid over its search
   // region (a margin of 2 mm beyond the last inside sample covers the step).

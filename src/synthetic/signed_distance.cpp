@@ -30,8 +30,8 @@ double round_cone_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
   const double sine = (ra - rb) / length;
   const double cosine = std::sqrt(1.0 - sine * sine);
   const double s = h * cosine - q * sine;
-  if (s < 0.0) return std::hypot(h, q) - ra;
-  if (s > length * cosine) return std::hypot(h - length, q) - rb;
+  if (s < 0.0) return std::sqrt(h * h + q * q) - ra;
+  if (s > length * cosine) return std::sqrt((h - length) * (h - length) + q * q) - rb;
   return h * sine + q * cosine - ra;
 }
 

@@ -275,4 +275,41 @@ Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options
   return volume;
 }
 
+void erase_fiducials(Volume& ct, const CtDatasetPlan& plan) {
+  const RigidTransform ct_to_standing = inverse(plan.standing_to_ct);
+  constexpr double reach = 2.0;
+  for (const Fiducial& f : fiducials()) {
+    // The voxels of the box around the ball and the pin, in CT index space.
+    Eigen::AlignedBox3d box;
+    for (const V& p : {f.centre, f.pin_base}) {
+      box.extend(plan.standing_to_ct(p) - V::Constant(f.radius + reach));
+      box.extend(plan.standing_to_ct(p) + V::Constant(f.radius + reach));
+    }
+    const auto first = [&](double lo, double origin, double step) {
+      return static_cast<std::ptrdiff_t>(std::floor((lo - origin) / step));
+    };
+    const std::ptrdiff_t c0 = first(box.min().x(), ct.origin.x(), ct.column_spacing);
+    const std::ptrdiff_t c1 = first(box.max().x(), ct.origin.x(), ct.column_spacing) + 1;
+    const std::ptrdiff_t r0 = first(box.min().y(), ct.origin.y(), ct.row_spacing);
+    const std::ptrdiff_t r1 = first(box.max().y(), ct.origin.y(), ct.row_spacing) + 1;
+    for (std::size_t k = 0; k < ct.slices; ++k) {
+      const double z = ct.origin.z() + ct.slice_offsets[k];
+      if (z < box.min().z() || z > box.max().z()) continue;
+      for (std::ptrdiff_t r = std::max<std::ptrdiff_t>(r0, 0); r <= std::min<std::ptrdiff_t>(r1, ct.rows - 1); ++r) {
+        for (std::ptrdiff_t c = std::max<std::ptrdiff_t>(c0, 0); c <= std::min<std::ptrdiff_t>(c1, ct.columns - 1);
+             ++c) {
+          const V standing = ct_to_standing(V(ct.origin.x() + static_cast<double>(c) * ct.column_spacing,
+                                              ct.origin.y() + static_cast<double>(r) * ct.row_spacing, z));
+          const bool near = sphere_distance(standing, f.centre, f.radius) < reach ||
+                            pin_distance(f, standing) < reach;
+          if (near && bone_distance(f.bone, f.side, standing) > 0.5) {
+            ct.voxels[voxel_index(ct, static_cast<std::size_t>(c), static_cast<std::size_t>(r), k)] =
+                static_cast<std::int16_t>(muscle_hu);
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace vakhum::synthetic

@@ -44,6 +44,10 @@ std::string_view bone_word(Bone bone);
 /// the standing global frame.
 double bone_distance(Bone bone, Side side, const Eigen::Vector3d& p);
 
+/// A point well inside a bone (in its trabecular or marrow space): the seed
+/// that picks the bone's surface among an isosurface's components.
+Eigen::Vector3d interior_point(Bone bone, Side side);
+
 /// A box that holds the bone (its surface and inside), with 2 mm to spare.
 Eigen::AlignedBox3d bone_box(Bone bone, Side side);
 

@@ -74,4 +74,10 @@ double tissue_hu(const Eigen::Vector3d& standing_point);
 Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options,
                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The segmentation's first step for the bone models (guide chapter II,
+/// "Important note 2": the fiducials "do not appear on the 3D models"):
+/// every voxel within 2 mm of a ball or of a pin's part outside the bones
+/// becomes muscle, so that a bone threshold finds the bones alone.
+void erase_fiducials(Volume& ct, const CtDatasetPlan& plan);
+
 }  // namespace vakhum::synthetic
