@@ -97,6 +97,11 @@ add_library(vakhum
   src/kinematics/simulation.cpp
   src/kinematics/missing_motion.cpp
   src/kinematics/smoothing.cpp
+  src/kinematics/jcs_angles.cpp
+  src/kinematics/segment_anatomical_frame.cpp
+  src/kinematics/joint_angles.cpp
+  src/kinematics/joint_angles_csv.cpp
+  src/kinematics/joint_angle_plot.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
   src/landmarks/landmark_table_writer.cpp
@@ -183,6 +188,7 @@ add_library(vakhum
   src/fe/fe_boundary_faces.cpp
   src/fe/mesh_quality.cpp
   src/surface/inside_grid.cpp
+  src/imaging/line_chart.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -204,6 +210,7 @@ add_executable(vakhum_cli
   cli/main.cpp
   cli/rotation_command.cpp
   cli/pgd_command.cpp
+  cli/pgd_angles_command.cpp
   cli/demo_command.cpp
   cli/mesh_command.cpp
   cli/mesh_info_command.cpp

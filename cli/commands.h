@@ -42,6 +42,8 @@ void add_fe_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
+// The commands of the `pgd` group in their own file.
+void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd angles
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
 void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info

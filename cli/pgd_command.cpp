@@ -1,4 +1,4 @@
-// vakhum pgd info|pose|simulate|format: chapter VI from the command line.
+// vakhum pgd info|pose|simulate|format (angles: pgd_angles_command.cpp): chapter VI from the command line.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -295,6 +295,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       write_pgd(read_pgd(o->file), o->output);
     };
   });
+  add_pgd_angles_command(*pgd, globals, run);
 }
 
 }  // namespace vakhum::cli

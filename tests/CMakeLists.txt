@@ -14,6 +14,8 @@ add_executable(vakhum_tests
   kinematics/segment_motion.tests.cpp
   kinematics/example_trial.tests.cpp
   kinematics/smoothing.tests.cpp
+  kinematics/joint_angles.tests.cpp
+  imaging/line_chart.tests.cpp
   landmarks/landmark_table.tests.cpp
   landmarks/anatomical_frame.tests.cpp
   landmarks/reorder.tests.cpp
@@ -117,3 +119,6 @@ add_test(NAME cli_fe_mesh COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:v
 add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
+add_test(NAME cli_pgd_angles COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE_PGD=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-walking.pgd
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pgd_angles_cli_tests.sh)

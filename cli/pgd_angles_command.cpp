@@ -1,0 +1,101 @@
+// vakhum pgd angles: hip, knee and ankle angles of a PGD trial in the JCS
+// (kinematics/joint_angles.h, docs/joint-angles.md).
+#include <algorithm>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "vakhum/kinematics/joint_angle_plot.h"
+#include "vakhum/kinematics/joint_angles.h"
+#include "vakhum/kinematics/joint_angles_csv.h"
+#include "vakhum/kinematics/pgd.h"
+
+namespace vakhum::cli {
+namespace {
+
+struct AnglesOptions {
+  std::string file, output, plot, assign;
+  std::string side = "both";
+  bool json = false;
+};
+
+// [min, max] of a series, degrees.
+nlohmann::json range_json(const std::vector<double>& values) {
+  if (values.empty()) return nlohmann::json::array();
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  return {*low, *high};
+}
+
+void run_angles(const Globals& globals, const AnglesOptions& o) {
+  const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o.assign); });
+  OutputSet outputs;
+  const std::filesystem::path csv = add_output(outputs, o.output, {.extensions = {".csv"}});
+  const std::filesystem::path plot =
+      o.plot.empty() ? std::filesystem::path() : add_output(outputs, o.plot, {.extensions = {".svg", ".png"}});
+
+  std::vector<Side> sides;
+  if (o.side != "left") sides.push_back(Side::right);
+  if (o.side != "right") sides.push_back(Side::left);
+  const Trial trial = read_pgd(o.file);
+  const JointAngles angles = joint_angles(trial, sides, overrides);
+  write_joint_angles_csv(csv, angles);
+  if (!o.plot.empty()) {
+    write_joint_angle_plot(plot, angles,
+                           "Joint angles (JCS, z-x-y), " + std::filesystem::path(o.file).filename().string());
+  }
+  outputs.commit();  // the CSV and the plot, or neither
+
+  const std::size_t rows = angles.frames * angles.series.size();
+  if (o.json) {
+    nlohmann::ordered_json ranges;
+    for (const JointAngleSeries& s : angles.series) {
+      ranges[std::string(side_name(s.side))][std::string(joint_name(s.joint))] = {
+          {"flexion", range_json(s.flexion)}, {"adduction", range_json(s.adduction)}, {"rotation", range_json(s.rotation)}};
+    }
+    nlohmann::ordered_json out = {{"file", o.file}, {"output", o.output}};
+    if (!o.plot.empty()) out["plot"] = o.plot;
+    out["frames"] = angles.frames;
+    out["interval"] = angles.interval;
+    out["rows"] = rows;
+    out["ranges"] = ranges;
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  note(globals, "wrote " + std::to_string(rows) + " rows (" + std::to_string(angles.frames) + " frames, " + o.side +
+                    (o.side == "both" ? " sides" : " side") + ") to " + o.output +
+                    (o.plot.empty() ? "" : ", plot " + o.plot));
+}
+
+}  // namespace
+
+void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) {
+  auto o = std::make_shared<AnglesOptions>();
+  CLI::App* angles = pgd.add_subcommand(
+      "angles",
+      "Hip, knee and ankle angles at every frame, in the joint coordinate system of Grood & Suntay, order\n"
+      "z-x-y (ERRATA, frame annex): each segment's anatomical frame from its CAL landmarks (§7.3 recipes,\n"
+      "Table 4 layout; the thigh's hip centre is its own CAL FH), carried to each frame by its DOF row;\n"
+      "R_proximal^T R_distal = Rz(a) Rx(b) Ry(c) for hip = pelvis->thigh, knee = thigh->shank, ankle =\n"
+      "shank->foot. CSV columns: frame,time,side,joint,flexion,adduction,rotation (degrees).\n"
+      "Signs, on both sides unless said:\n"
+      "  flexion    hip  +a: flexion +, extension -\n"
+      "             knee -a: flexion +, (hyper)extension -\n"
+      "             ankle +a: dorsiflexion +, plantarflexion -\n"
+      "  adduction  right +b, left -b: adduction + / abduction - (knee varus +, ankle inversion +)\n"
+      "  rotation   right +c, left -c: internal rotation +, external -\n"
+      "See docs/joint-angles.md.\n"
+      "Example: vakhum pgd angles vakhum_example-walking.pgd --side both -o angles.csv --plot angles.svg");
+  angles->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
+  angles->add_option("--side", o->side, "right, left or both (default both)")
+      ->check(CLI::IsMember({"right", "left", "both"}));
+  angles->add_option("-o,--output", o->output, "Output CSV")->required();
+  angles->add_option("--plot", o->plot,
+                     "Also draw the angles over time: a 3 x 3 grid (rows hip, knee, ankle; columns flexion,\n"
+                     "adduction, rotation; right green, left red), .svg or .png");
+  angles->add_option("--assign", o->assign,
+                     "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  angles->add_flag("--json", o->json, "Print a summary as JSON: frames, rows, and [min, max] of every angle");
+  angles->callback([o, &globals, &run] { run = [o, &globals] { run_angles(globals, *o); }; });
+}
+
+}  // namespace vakhum::cli
