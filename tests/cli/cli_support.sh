@@ -18,3 +18,6 @@ exits() {  # exits CODE COMMAND...: the command exits with CODE
   local got=$?
   [[ $got -eq $code ]] || { echo "exit $got, expected $code: $*" >&2; cat "$work/stderr" >&2; return 1; }
 }
+magic() {  # magic FILE N: the first N bytes of FILE in hex ("89504e47..." for a PNG)
+  head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'
+}

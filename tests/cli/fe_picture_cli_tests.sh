@@ -6,8 +6,7 @@ set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 : "${VAKHUM_EXAMPLE:?set VAKHUM_EXAMPLE to data/example/vakhum_example-hexa.bdf}"
 VAKHUM=$(realpath "$VAKHUM")
-source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
-magic() { head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'; }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits, magic
 
 # Pictures: TIFF (little-endian "II*\0") and PNG by the extension.
 check "render to .tiff exits 0" exits 0 "$VAKHUM" fe render "$VAKHUM_EXAMPLE" -o "$work/hexa.tiff"

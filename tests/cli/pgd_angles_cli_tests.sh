@@ -6,8 +6,7 @@ set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 : "${VAKHUM_EXAMPLE_PGD:?set VAKHUM_EXAMPLE_PGD to data/example/vakhum_example-walking.pgd}"
 VAKHUM=$(realpath "$VAKHUM")
-source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
-magic() { head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'; }
+source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits, magic
 trial=$VAKHUM_EXAMPLE_PGD
 
 # Both sides: one row per frame, side and joint.
