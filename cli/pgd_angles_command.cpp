@@ -16,6 +16,7 @@ namespace {
 struct AnglesOptions {
   std::string file, output, plot, assign;
   std::string side = "both";
+  std::string hip_centre = "fh";
   bool json = false;
 };
 
@@ -37,7 +38,8 @@ void run_angles(const Globals& globals, const AnglesOptions& o) {
   if (o.side != "left") sides.push_back(Side::right);
   if (o.side != "right") sides.push_back(Side::left);
   const Trial trial = read_pgd(o.file);
-  const JointAngles angles = joint_angles(trial, sides, overrides);
+  const JointAngles angles = joint_angles(trial, sides, overrides,
+                                          o.hip_centre == "ac" ? HipCentre::acetabulum : HipCentre::femoral_head);
   write_joint_angles_csv(csv, angles);
   if (!o.plot.empty()) {
     write_joint_angle_plot(plot, angles,
@@ -74,7 +76,7 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
       "angles",
       "Hip, knee and ankle angles at every frame, in the joint coordinate system of Grood & Suntay, order\n"
       "z-x-y (ERRATA, frame annex): each segment's anatomical frame from its CAL landmarks (§7.3 recipes,\n"
-      "Table 4 layout; the thigh's hip centre is its own CAL FH), carried to each frame by its DOF row;\n"
+      "Table 4 layout; the thigh's hip centre: --hip-centre), carried to each frame by its DOF row;\n"
       "R_proximal^T R_distal = Rz(a) Rx(b) Ry(c) for hip = pelvis->thigh, knee = thigh->shank, ankle =\n"
       "shank->foot. CSV columns: frame,time,side,joint,flexion,adduction,rotation (degrees).\n"
       "Signs, on both sides unless said:\n"
@@ -92,6 +94,11 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
   angles->add_option("--plot", o->plot,
                      "Also draw the angles over time: a 3 x 3 grid (rows hip, knee, ankle; columns flexion,\n"
                      "adduction, rotation; right green, left red), .svg or .png");
+  angles->add_option("--hip-centre", o->hip_centre,
+                     "The thigh frame's hip centre: fh (default), the thigh's own CAL RFH/LFH; or ac, the\n"
+                     "pelvis's CAL RAC/LAC carried into the thigh through the URP records (as §7.3 suggests\n"
+                     "for motion analysis data)")
+      ->check(CLI::IsMember({"fh", "ac"}));
   angles->add_option("--assign", o->assign,
                      "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
   angles->add_flag("--json", o->json, "Print a summary as JSON: frames, rows, and [min, max] of every angle");

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "vakhum/io/parse_error.h"
-#include "vakhum/kinematics/segment_anatomical_frame.h"
 #include "vakhum/kinematics/segment_motion.h"
 
 namespace vakhum {
@@ -22,23 +21,25 @@ struct MovingFrame {
   }
 };
 
-MovingFrame moving_frame(const Trial& trial, std::string_view segment, const LandmarkAssignment& overrides) {
-  return {segment_anatomical_frame(trial, segment, overrides).anatomical_to_table.rotation,
+MovingFrame moving_frame(const Trial& trial, std::string_view segment, const LandmarkAssignment& overrides,
+                         HipCentre hip_centre) {
+  return {segment_anatomical_frame(trial, segment, overrides, hip_centre).anatomical_to_table.rotation,
           &segment_dof(trial, segment)};
 }
 
 }  // namespace
 
-JointAngles joint_angles(const Trial& trial, const std::vector<Side>& sides, const LandmarkAssignment& overrides) {
-  const MovingFrame pelvis = moving_frame(trial, "IPE", overrides);
+JointAngles joint_angles(const Trial& trial, const std::vector<Side>& sides, const LandmarkAssignment& overrides,
+                         HipCentre hip_centre) {
+  const MovingFrame pelvis = moving_frame(trial, "IPE", overrides, hip_centre);
   JointAngles result;
   result.frames = pelvis.dof->frame_count();
   result.interval = pelvis.dof->interval;
   for (const Side side : sides) {
     const std::string s = side == Side::right ? "R" : "L";
-    const std::array<MovingFrame, 4> chain = {pelvis, moving_frame(trial, s + "TH", overrides),
-                                              moving_frame(trial, s + "SH", overrides),
-                                              moving_frame(trial, s + "FO", overrides)};
+    const std::array<MovingFrame, 4> chain = {pelvis, moving_frame(trial, s + "TH", overrides, hip_centre),
+                                              moving_frame(trial, s + "SH", overrides, hip_centre),
+                                              moving_frame(trial, s + "FO", overrides, hip_centre)};
     for (std::size_t i = 1; i < chain.size(); ++i) {
       if (chain[i].dof->frame_count() != result.frames) {
         throw InputError("segment " + chain[i].dof->segment + " (" + std::string(segment_name(chain[i].dof->segment)) +

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/reference_posture.h"
 #include "vakhum/landmarks/landmark_table.h"
 
 namespace vakhum {
@@ -37,8 +38,38 @@ const FrameRecipe& segment_frame_recipe(std::string_view segment) {
   throw InputError(segment_label(segment) + ": no anatomical frame recipe");  // unreachable for the 7 codes
 }
 
+namespace {
+
+// The thigh's hip centre in its technical frame (the header's two choices).
+Eigen::Vector3d hip_centre_in_thigh(const Trial& trial, std::string_view thigh, const CalRecord* head,
+                                    const LandmarkAssignment& overrides, HipCentre hip_centre) {
+  const FrameRecipe& recipe = segment_frame_recipe(thigh);
+  const std::string side(1, thigh.front());
+  if (hip_centre == HipCentre::femoral_head) {
+    if (head == nullptr) {
+      throw InputError(segment_label(thigh) + ": no CAL record " + side + "FH (femoral head centre): the thigh's " +
+                       "anatomical frame (§7.3 " + recipe.segment + ") needs the hip centre in the thigh");
+    }
+    return head->position;
+  }
+  const std::string name = side + "AC";
+  const auto cals = calibration_landmarks(trial);
+  const auto it = std::find_if(cals.begin(), cals.end(), [&](const CalRecord* cal) {
+    return cal->landmark == name && segment_of_landmark(name, overrides) == "IPE";
+  });
+  if (it == cals.end()) {
+    throw InputError(segment_label(thigh) + ": no CAL record " + name + " of the pelvis (IPE): the hip centre " +
+                     "from the acetabulum needs it");
+  }
+  const RigidTransform pelvis_to_global = reference_pose(trial, "IPE");
+  const RigidTransform thigh_to_global = reference_pose(trial, thigh);
+  return inverse(thigh_to_global)(pelvis_to_global((*it)->position));
+}
+
+}  // namespace
+
 AnatomicalFrame segment_anatomical_frame(const Trial& trial, std::string_view segment,
-                                         const LandmarkAssignment& overrides) {
+                                         const LandmarkAssignment& overrides, HipCentre hip_centre) {
   const FrameRecipe& recipe = segment_frame_recipe(segment);
   LandmarkTable table;
   table.has_status = true;
@@ -50,14 +81,9 @@ AnatomicalFrame segment_anatomical_frame(const Trial& trial, std::string_view se
     if (cal->landmark == head_name) head = cal;
   }
   if (is_thigh(segment)) {
-    if (head == nullptr) {
-      throw InputError(segment_label(segment) + ": no CAL record " + head_name +
-                       " (femoral head centre): the thigh's anatomical frame (§7.3 " + recipe.segment +
-                       ") needs the hip centre in the thigh");
-    }
-    // Table 4's status-2 hip centre of the thigh (xAC): the thigh's own FH.
-    const std::string hip_centre = std::string(1, segment.front()) + "AC";
-    table.rows.push_back({static_cast<int>(table.rows.size()) + 1, hip_centre, recipe.body, 2, head->position});
+    // Table 4's status-2 hip centre of the thigh (xAC).
+    table.rows.push_back({static_cast<int>(table.rows.size()) + 1, std::string(1, segment.front()) + "AC",
+                          recipe.body, 2, hip_centre_in_thigh(trial, segment, head, overrides, hip_centre)});
   }
   try {
     return anatomical_frame(table, recipe);

@@ -37,6 +37,14 @@ check "--plot .png exits 0" exits 0 "$VAKHUM" pgd angles "$trial" --side right -
 check "the .png is a PNG" [ "$(magic "$work/b.PNG" 8)" = "89504e470d0a1a0a" ]
 check "the PNG is 1200 x 900" [ "$(od -An -j16 -N8 -tx1 "$work/b.PNG" | tr -d ' \n')" = "000004b000000384" ]
 
+# The hip centre from the pelvis's AC (through the URPs): other numbers, same rows.
+check "--hip-centre ac exits 0" exits 0 "$VAKHUM" pgd angles "$trial" --hip-centre ac -o "$work/ac.csv"
+check "--hip-centre ac: 1044 rows" [ "$(($(wc -l <"$work/ac.csv") - 1))" -eq 1044 ]
+check "--hip-centre ac changes the thigh's angles" [ "$(md5sum <"$work/ac.csv")" != "$(md5sum <"$work/both.csv")" ]
+check "--hip-centre fh is the default" exits 0 "$VAKHUM" pgd angles "$trial" --hip-centre fh -o "$work/fh.csv"
+check "the default is fh" cmp -s "$work/fh.csv" "$work/both.csv"
+check "an unknown --hip-centre exits 2" exits 2 "$VAKHUM" pgd angles "$trial" --hip-centre knee -o "$work/x.csv"
+
 # --json.
 out=$("$VAKHUM" pgd angles "$trial" -o "$work/j.csv" --json)
 check "--json reports 1044 rows" contains "$out" '"rows": 1044'

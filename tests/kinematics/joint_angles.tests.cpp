@@ -316,6 +316,71 @@ TEST(JointAngles, a_missing_landmark_or_dof_record_is_named) {
   EXPECT_EQ(input_error_of(without(trial, "DOFLFO"), {Side::right}), "");
 }
 
+// URP records for the composed trial that put each thigh's hip centre on
+// the pelvis's: pelvis upright at the origin; each thigh with its AF
+// upright and its FH at the pelvis's xAC, so that the AC carried into the
+// thigh through the URPs is FH itself. Then --hip-centre ac gives the FH frames.
+void add_urps_with_ac_on_fh(Trial& trial) {
+  const auto technical_to_global = [](const std::string& segment, const Eigen::Vector3d& af_origin) {
+    Eigen::Isometry3d af = Eigen::Isometry3d::Identity();
+    af.translation() = af_origin;
+    return af * anatomical_to_technical(segment).inverse();
+  };
+  const auto local = [](const std::string& segment, const std::string& name) {
+    for (const auto& [n, p] : local_landmarks().at(segment)) {
+      if (n == name) return p;
+    }
+    throw std::runtime_error(name);
+  };
+  for (const std::string segment : {"IPE", "RTH", "LTH"}) {
+    Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+    if (segment != "IPE") origin = local("IPE", segment.substr(0, 1) + "AC") - local(segment, segment.substr(0, 1) + "FH");
+    const Eigen::Isometry3d urp = technical_to_global(segment, origin);
+    trial.records.emplace_back(
+        UrpRecord{segment, "-3 -2", false, rotation_vector_from_matrix(urp.linear()) / deg, urp.translation()});
+  }
+}
+
+TEST(JointAngles, the_hip_centre_from_the_acetabulum_through_the_urps) {
+  KnownAngles known;
+  Trial trial = composed_trial(compose(20, known));
+  // No URP records: the acetabulum cannot be carried into the thigh.
+  const std::string no_urp = [&] {
+    try {
+      joint_angles(trial, {Side::right}, {}, HipCentre::acetabulum);
+    } catch (const InputError& error) {
+      return std::string(error.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(no_urp.find("URP"), std::string::npos) << no_urp;
+  add_urps_with_ac_on_fh(trial);
+  const JointAngles fh = joint_angles(trial, {Side::right, Side::left});
+  const JointAngles ac = joint_angles(trial, {Side::right, Side::left}, {}, HipCentre::acetabulum);
+  for (std::size_t i = 0; i < fh.series.size(); ++i) {
+    for (std::size_t n = 0; n < fh.frames; ++n) {
+      EXPECT_NEAR(ac.series[i].flexion[n], fh.series[i].flexion[n], 1e-9);
+      EXPECT_NEAR(ac.series[i].adduction[n], fh.series[i].adduction[n], 1e-9);
+      EXPECT_NEAR(ac.series[i].rotation[n], fh.series[i].rotation[n], 1e-9);
+    }
+  }
+  // The example's RAC lies 14 mm from its RFH (Table 6): the thigh frames
+  // turn by a few degrees, and the knees no longer turn about z alone.
+  const JointAngles example_fh = joint_angles(example_trial(), {Side::right});
+  const JointAngles example_ac = joint_angles(example_trial(), {Side::right}, {}, HipCentre::acetabulum);
+  const double knee_rotation_change = std::abs(example_ac.series[1].rotation[0] - example_fh.series[1].rotation[0]);
+  EXPECT_GT(knee_rotation_change, 0.3);
+  EXPECT_LT(knee_rotation_change, 10);
+  const std::string no_rac = input_error_of(without(example_trial(), "RAC"));
+  EXPECT_EQ(no_rac, "");  // the default needs no RAC
+  try {
+    joint_angles(without(example_trial(), "RAC"), {Side::right}, {}, HipCentre::acetabulum);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("RAC"), std::string::npos) << error.what();
+  }
+}
+
 TEST(JointAngles, frame_counts_that_differ_are_refused) {
   Trial trial = example_trial();
   for (auto& record : trial.records) {

@@ -7,13 +7,15 @@
 // global frame through the DOF row, R_AF,n = R_DOF,n R_AF,technical
 // (trial.h technical_to_global), then R_rel = R_proximal^T R_distal of
 // hip = pelvis -> thigh, knee = thigh -> shank, ankle = shank -> foot.
-// The URP records are not used: the angles are those between the segments
-// at each frame, not the motion from the upright posture.
+// The angles are those between the segments at each frame, not the motion
+// from the upright posture: the URP records are used only to carry the
+// pelvis's AC into the thighs when asked (HipCentre::acetabulum).
 
 #include <cstddef>
 #include <vector>
 
 #include "vakhum/kinematics/jcs_angles.h"
+#include "vakhum/kinematics/segment_anatomical_frame.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/trial.h"
 
@@ -39,8 +41,10 @@ struct JointAngles {
 /// InputError naming the segment and landmark when a CAL record a frame
 /// needs is missing, naming the segment when its DOF record is missing or
 /// its frame count differs from the pelvis's, and naming the frame, side and
-/// joint at gimbal lock.
+/// joint at gimbal lock. `hip_centre`: the thighs' hip centre
+/// (segment_anatomical_frame.h).
 JointAngles joint_angles(const Trial& trial, const std::vector<Side>& sides,
-                         const LandmarkAssignment& overrides = {});
+                         const LandmarkAssignment& overrides = {},
+                         HipCentre hip_centre = HipCentre::femoral_head);
 
 }  // namespace vakhum
