@@ -183,6 +183,9 @@ add_library(vakhum
   src/fe/fe_boundary_faces.cpp
   src/fe/mesh_quality.cpp
   src/surface/inside_grid.cpp
+  src/imaging/isosurface.cpp
+  src/surface/component_selection.cpp
+  src/surface/taubin_smoothing.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -210,6 +213,7 @@ add_executable(vakhum_cli
   cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp
   cli/ct_command.cpp
+  cli/ct_surface_command.cpp
   cli/skeleton_command.cpp
   cli/animate_command.cpp
   cli/db_command.cpp

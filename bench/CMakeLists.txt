@@ -26,3 +26,8 @@ vakhum_strict_warnings(bake_driver)
 add_executable(fe_mesh_bench fe_mesh_bench.cpp)
 target_link_libraries(fe_mesh_bench PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(fe_mesh_bench)
+
+# One timed isosurface (marching cubes) of a NRRD volume, for bench/ct_surface_bench.py.
+add_executable(ct_surface_driver ct_surface_driver.cpp)
+target_link_libraries(ct_surface_driver PRIVATE vakhum::vakhum)
+vakhum_strict_warnings(ct_surface_driver)

@@ -47,6 +47,12 @@ void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run); 
 void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info
 void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run);  // fe render, register
 void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);      // fe map
+// The commands of the `ct` group in files of their own.
+void add_ct_surface_command(CLI::App& ct, const Globals& globals, Action& run);  // ct surface
+
+/// The input options of a `ct` command: the DICOM folder, --dataset (unless
+/// `dataset` is null) and --threads (cli/ct_command.cpp).
+void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads);
 
 /// Scans `folder` for DICOM and loads dataset `choice` (from 1, as `vakhum ct
 /// info` lists them) stacked in the CT frame, with progress and notes on

@@ -258,20 +258,24 @@ Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::s
   return volume;
 }
 
+void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
+  command.add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
+                                       "the Part-10 header)")
+      ->required()
+      ->check(existing_input);
+  if (dataset != nullptr) {
+    command.add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
+        ->check(positive_number);
+  }
+  command.add_option("--threads", threads, "Threads for reading files (default: all cores)");
+}
+
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM: sequences stacked in the CT frame (guide chapter II)");
   ct->require_subcommand(1);
   ct->fallthrough();
   const auto add_common = [](CLI::App* command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
-    command->add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
-                                          "the Part-10 header)")
-        ->required()
-        ->check(existing_input);
-    if (dataset != nullptr) {
-      command->add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
-          ->check(positive_number);
-    }
-    command->add_option("--threads", threads, "Threads for reading files (default: all cores)");
+    add_ct_input_options(*command, folder, dataset, threads);
   };
 
   struct InfoOptions {
@@ -332,6 +336,8 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
   export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
+
+  add_ct_surface_command(*ct, globals, run);
 }
 
 }  // namespace vakhum::cli

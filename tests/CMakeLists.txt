@@ -63,6 +63,9 @@ add_executable(vakhum_tests
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp
+  imaging/isosurface.tests.cpp
+  surface/component_selection.tests.cpp
+  surface/taubin_smoothing.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -117,3 +120,5 @@ add_test(NAME cli_fe_mesh COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:v
 add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
+add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
