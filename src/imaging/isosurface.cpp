@@ -1,5 +1,6 @@
 #include "vakhum/imaging/isosurface.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -418,6 +419,9 @@ TriMesh isosurface(const Volume& volume, double threshold, const IsosurfaceOptio
   if (start.back() > std::numeric_limits<std::uint32_t>::max()) {
     throw InputError("isosurface: more than 2^32 vertices; use a higher threshold or a smaller volume");
   }
+  // The table winds facets for a right-handed grid; a mirrored one (an
+  // orthonormal direction of determinant -1) turns them inside out.
+  const bool mirrored = volume.direction.determinant() < 0;
   mesh.vertices.resize(start.back());
   mesh.triangles.resize(first_triangle.back());
   parallel_for(slab_count, threads, [&](std::size_t s, std::size_t) {
@@ -430,6 +434,7 @@ TriMesh isosurface(const Volume& volume, double threshold, const IsosurfaceOptio
     auto* out = mesh.triangles.data() + first_triangle[s];
     for (const auto& t : slab.triangles) {
       for (int c = 0; c < 3; ++c) (*out)[c] = t[c] < tail ? here + t[c] : after + (t[c] - tail);
+      if (mirrored) std::swap((*out)[1], (*out)[2]);
       ++out;
     }
     slab = Slab();

@@ -169,6 +169,16 @@ TEST(Isosurface, the_border_is_capped_in_the_ct_frame) {
   EXPECT_LT((report.bounding_box.max() - hi).norm(), 1e-9);
 }
 
+// A grid whose axes are mirrored (direction of determinant -1, as a file
+// may give): the facets still face the lower HU.
+TEST(Isosurface, a_mirrored_grid_keeps_the_normals_outward) {
+  EllipsoidCase c = ellipsoid_case();
+  c.volume.direction.col(2) = -c.volume.direction.col(2);
+  const MeshReport report = check_mesh(isosurface(c.volume, 550));
+  EXPECT_TRUE(report.consistently_oriented() && report.closed());
+  EXPECT_NEAR(report.signed_volume / (4.0 / 3.0 * M_PI * c.axes.prod()), 1.0, 0.01);
+}
+
 TEST(Isosurface, refuses_a_threshold_at_or_below_the_air_padding) {
   const EllipsoidCase c = ellipsoid_case();
   EXPECT_THROW(isosurface(c.volume, outside_hu), InputError);

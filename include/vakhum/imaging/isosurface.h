@@ -34,7 +34,8 @@
 // the neighbouring cube, every other one lies inside its cube.
 //
 // Orientation. Facets are counter-clockwise seen from the lower HU: the
-// normals point out of the bone (positive enclosed volume, mesh_checks.h).
+// normals point out of the bone (positive enclosed volume, mesh_checks.h),
+// on a mirrored grid (direction of determinant -1) too.
 //
 // Speed. One pass over the slices, in slabs of 16 cell layers run in
 // parallel (imaging/parallel_for.h); per slice a row of inside flags with
