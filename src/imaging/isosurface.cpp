@@ -400,8 +400,10 @@ TriMesh isosurface(const Volume& volume, double threshold, const IsosurfaceOptio
   parallel_for(
       slab_count, threads,
       [&](std::size_t s, std::size_t thread) {
+        Slab slab;  // filled here, not in place: neighbouring slabs would share cache lines
         extractor.run_slab(s * slab_layers, std::min((s + 1) * slab_layers, extractor.layers()), scratch[thread],
-                           slabs[s]);
+                           slab);
+        slabs[s] = std::move(slab);
       },
       options.progress);
   scratch.clear();
