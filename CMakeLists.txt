@@ -195,6 +195,9 @@ add_library(vakhum
   src/fe/mesh_quality.cpp
   src/surface/inside_grid.cpp
   src/imaging/line_chart.cpp
+  src/imaging/isosurface.cpp
+  src/surface/component_selection.cpp
+  src/surface/taubin_smoothing.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -223,6 +226,7 @@ add_executable(vakhum_cli
   cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp
   cli/ct_command.cpp
+  cli/ct_surface_command.cpp
   cli/skeleton_command.cpp
   cli/animate_command.cpp
   cli/db_command.cpp
