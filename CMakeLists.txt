@@ -144,8 +144,11 @@ add_library(vakhum
   src/imaging/rgb_image.cpp
   src/imaging/tiff_writer.cpp
   src/imaging/raster_text.cpp
+  src/imaging/find_fiducials.cpp
+  src/imaging/fiducial_table.cpp
   src/surface/plane_section.cpp
   src/skeleton/alignment.cpp
+  src/skeleton/fiducial_alignment.cpp
   src/skeleton/registration_table.cpp
   src/skeleton/bone_names.cpp
   src/skeleton/bone_registration.cpp
@@ -210,7 +213,9 @@ add_executable(vakhum_cli
   cli/mesh_convert_command.cpp
   cli/landmarks_command.cpp
   cli/ct_command.cpp
+  cli/ct_fiducials_command.cpp
   cli/skeleton_command.cpp
+  cli/skeleton_align_command.cpp
   cli/animate_command.cpp
   cli/db_command.cpp
   cli/fe_command.cpp

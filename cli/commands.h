@@ -42,6 +42,9 @@ void add_fe_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
+// Commands of the `ct` and `skeleton` groups in their own files.
+void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run);         // ct fiducials
+void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Action& run);  // skeleton align
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
 void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info

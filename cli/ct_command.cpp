@@ -1,6 +1,6 @@
 // vakhum ct info|slice|export: the CT datasets of guide chapter II from the
 // command line ("no software for visualising medical imaging datasets is
-// available from the VAKHUM database").
+// available from the VAKHUM database"). ct fiducials: ct_fiducials_command.cpp.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -332,6 +332,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
   export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
+  add_ct_fiducials_command(*ct, globals, run);
 }
 
 }  // namespace vakhum::cli

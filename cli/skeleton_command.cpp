@@ -1,5 +1,6 @@
 // vakhum skeleton vrml|assemble|register|table: guide chapter V (full
 // lower-limb skeleton from two CT datasets) and §6.4 (Eq. 9, Table 3).
+// skeleton align is in skeleton_align_command.cpp.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -230,6 +231,7 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run) {
       print_table(table, subject, o->json);
     };
   });
+  add_skeleton_align_command(*skeleton, globals, run);
 }
 
 }  // namespace vakhum::cli

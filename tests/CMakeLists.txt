@@ -31,7 +31,10 @@ add_executable(vakhum_tests
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
   imaging/volume_sampler.tests.cpp
+  imaging/find_fiducials.tests.cpp
   skeleton/alignment.tests.cpp
+  skeleton/fiducial_alignment.tests.cpp
+  imaging/fiducial_table.tests.cpp
   skeleton/registration.tests.cpp
   skeleton/bone_names.tests.cpp
   skeleton/bake.tests.cpp
@@ -117,3 +120,5 @@ add_test(NAME cli_fe_mesh COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:v
 add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_picture_cli_tests.sh)
+add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
