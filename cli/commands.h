@@ -44,6 +44,9 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
 // The commands of the `pgd` group in their own file.
 void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd angles
+// Commands of the `ct` and `skeleton` groups in their own files.
+void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run);         // ct fiducials
+void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Action& run);  // skeleton align
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
 void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info

@@ -1,6 +1,6 @@
 // vakhum ct info|slice|export: the CT datasets of guide chapter II from the
 // command line ("no software for visualising medical imaging datasets is
-// available from the VAKHUM database").
+// available from the VAKHUM database"). ct fiducials: ct_fiducials_command.cpp.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -338,6 +338,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
 
   add_ct_surface_command(*ct, globals, run);
+  add_ct_fiducials_command(*ct, globals, run);
 }
 
 }  // namespace vakhum::cli

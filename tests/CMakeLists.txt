@@ -33,7 +33,10 @@ add_executable(vakhum_tests
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp
   imaging/volume_sampler.tests.cpp
+  imaging/find_fiducials.tests.cpp
   skeleton/alignment.tests.cpp
+  skeleton/fiducial_alignment.tests.cpp
+  imaging/fiducial_table.tests.cpp
   skeleton/registration.tests.cpp
   skeleton/bone_names.tests.cpp
   skeleton/bake.tests.cpp
@@ -131,3 +134,5 @@ add_test(NAME cli_pgd_angles COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FIL
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pgd_angles_cli_tests.sh)
 add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
+add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
