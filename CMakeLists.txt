@@ -183,6 +183,7 @@ add_library(vakhum
   src/fe/fe_boundary_faces.cpp
   src/fe/mesh_quality.cpp
   src/surface/inside_grid.cpp
+  src/synthetic/gait_trial.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

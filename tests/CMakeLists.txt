@@ -63,6 +63,7 @@ add_executable(vakhum_tests
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp
+  synthetic/gait_trial.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
