@@ -104,7 +104,7 @@ const WalkingCurves& walking_curves() {
     const Knots knee_flexion = {5, 13, 18, 20, 18, 14, 10, 7, 5, 6, 10, 20, 35, 48, 57, 60, 57, 45, 28, 12};
     const Knots knee_adduction = {0, 1, 2, 2, 2, 1.5, 1, 1, 1, 0.5, 0, -1, -2, -2.5, -2, -1.5, -1, -0.5, 0, 0};
     const Knots knee_rotation = {-2, 1, 4, 5, 4, 3, 2, 1, 0, -1, -2, -4, -5, -5, -4, -3, -2, -2, -2, -2};
-    const Knots ankle_flexion = {0, -4, -5, -2, 2, 5, 7, 9, 10, 11, 9, 2, -10, -15, -12, -6, -2, 0, 1, 0.5};
+    const Knots ankle_flexion = {0, -4, -5, -2, 2, 5, 7, 9, 10, 11, 9, 2, -10, -15, -8, 0, 5, 8, 6, 3};
     const Knots ankle_adduction = {2, 0, -2, -3, -3, -2, -1, 0, 1, 2, 3, 5, 6, 5, 3, 2, 2, 2, 2, 2};
     const Knots ankle_rotation = {0, -1, -2, -2, -2, -1, -1, 0, 0, 1, 1, 2, 3, 3, 2, 1, 1, 0, 0, 0};
     WalkingCurves c;
@@ -588,11 +588,19 @@ void write_six(std::vector<double>& rows, const RigidTransform& transform) {
   for (int k = 0; k < 3; ++k) rows.push_back(transform.translation[k]);
 }
 
+double cycle_of(const GaitOptions& options) {
+  return options.cycle_s == 0.0 ? default_cycle_s(options.task) : options.cycle_s;
+}
+
 void check_options(const GaitOptions& options) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!positive(options.duration_s)) throw InputError("synthetic trial: the duration must be > 0 s");
-  if (!positive(options.cycle_s)) throw InputError("synthetic trial: the cycle must be > 0 s");
   if (!positive(options.frame_rate_hz)) throw InputError("synthetic trial: the frame rate must be > 0 Hz");
+  const double cycle = cycle_of(options);
+  if (!positive(cycle) || cycle * options.frame_rate_hz < 20.0) {
+    throw InputError("synthetic trial: the cycle must last at least 20 frames (" + std::to_string(20.0 / options.frame_rate_hz) +
+                     " s at this rate)");
+  }
   if (!std::isfinite(options.noise_mm) || options.noise_mm < 0.0) {
     throw InputError("synthetic trial: the marker noise must be >= 0 mm");
   }
@@ -611,14 +619,15 @@ GaitTrial generate_gait_trial(const StandingSubject& subject, const GaitOptions&
   check_options(options);
   const Model model = standing_model(subject);
   const double rate = options.frame_rate_hz;
+  const double cycle = cycle_of(options);
   const std::size_t count = static_cast<std::size_t>(std::llround(options.duration_s * rate)) + 1;
   GaitTrial result;
   std::vector<Frame> frames;
   if (options.task == GaitTask::walking) {
     // Two cycles before the first frame, so that the trial starts at a
     // right heel strike in the steady state.
-    const std::size_t warm_up = static_cast<std::size_t>(std::llround(2.0 * options.cycle_s * rate));
-    frames = walking_frames(model, warm_up, count, rate, options.cycle_s, result.truth.closure_mm);
+    const std::size_t warm_up = static_cast<std::size_t>(std::llround(2.0 * cycle * rate));
+    frames = walking_frames(model, warm_up, count, rate, cycle, result.truth.closure_mm);
     // Progression starts where the subject stands.
     const Eigen::Vector3d shift(model.standing[0].translation.x() - frames.front().pose[0].translation.x(), 0.0,
                                 model.standing[0].translation.z() - frames.front().pose[0].translation.z());
@@ -626,7 +635,7 @@ GaitTrial generate_gait_trial(const StandingSubject& subject, const GaitOptions&
       for (RigidTransform& segment : frame.pose) segment.translation += shift;
     }
   } else {
-    frames = sit_to_stand_frames(model, count, rate, options.cycle_s, result.truth.closure_mm);
+    frames = sit_to_stand_frames(model, count, rate, cycle, result.truth.closure_mm);
   }
 
   GaitTruth& truth = result.truth;

@@ -74,7 +74,6 @@ StandingSubject example_subject() {
 GaitOptions exact(GaitTask task = GaitTask::walking) {
   GaitOptions options;
   options.task = task;
-  options.cycle_s = default_cycle_s(task);
   options.noise_mm = 0.0;
   return options;
 }
@@ -349,6 +348,21 @@ TEST(GaitTrial, curves_are_typical_walking_curves) {
   for (std::size_t n = 0; n + 55 < right.size(); n += 7) EXPECT_NEAR(left[n + 55].x(), right[n].x(), 3.0) << n;
 }
 
+TEST(GaitTrial, swing_foot_clears_the_ground) {
+  const StandingSubject subject = hand_built_subject();
+  const GaitTrial generated = generate_gait_trial(subject, exact());
+  double lowest = 1e9;
+  for (int side = 0; side < 2; ++side) {
+    for (std::size_t n = 0; n < generated.truth.frame_count; ++n) {
+      if (generated.truth.contact[side][n] != FootContact::swing) continue;
+      const RigidTransform& foot = generated.truth.anatomical_to_global[3 + 3 * static_cast<std::size_t>(side)][n];
+      lowest = std::min({lowest, foot(generated.truth.heel_in_foot[side]).y(), foot(generated.truth.toe_in_foot[side]).y()});
+    }
+  }
+  std::printf("lowest heel or toe point in swing: %.2f mm above the ground\n", lowest - subject.heel[0].y());
+  EXPECT_GT(lowest, subject.heel[0].y());
+}
+
 TEST(GaitTrial, is_bit_identical_for_a_seed) {
   GaitOptions options;
   options.duration_s = 2.0;
@@ -429,6 +443,9 @@ TEST(GaitTrial, refuses_missing_landmarks_and_bad_options) {
   EXPECT_THROW(generate_gait_trial(hand_built_subject(), options), InputError);
   options = GaitOptions{};
   options.noise_mm = -1.0;
+  EXPECT_THROW(generate_gait_trial(hand_built_subject(), options), InputError);
+  options = GaitOptions{};
+  options.cycle_s = 0.15;  // 15 frames
   EXPECT_THROW(generate_gait_trial(hand_built_subject(), options), InputError);
 }
 

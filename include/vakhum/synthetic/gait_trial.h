@@ -63,7 +63,7 @@ std::string_view gait_task_name(GaitTask task);
 struct GaitOptions {
   GaitTask task = GaitTask::walking;
   double duration_s = 10.0;       ///< frames = round(duration * rate) + 1
-  double cycle_s = 1.1;           ///< one gait cycle; sit_to_stand: one rise and sit (default 4 s there)
+  double cycle_s = 0.0;           ///< one gait cycle, or one rise and sit; 0: default_cycle_s(task)
   double frame_rate_hz = 100.0;   ///< DOF interval = 1 / rate
   double noise_mm = 0.5;          ///< sigma of each virtual marker coordinate; 0 = the exact trial
   std::uint64_t seed = 1;         ///< std::mt19937_64 seed of the marker noise
@@ -124,8 +124,9 @@ struct GaitTrial {
 };
 
 /// Generates the trial. Throws InputError when a landmark the recipes need
-/// is missing or degenerate, or when an option is out of range (duration,
-/// cycle and rate > 0, noise >= 0, at most 10^6 frames).
+/// is missing or degenerate, or when an option is out of range (duration
+/// and rate > 0, cycle >= 0 with at least 20 frames a cycle, noise >= 0, at
+/// most 10^6 frames).
 GaitTrial generate_gait_trial(const StandingSubject& subject, const GaitOptions& options);
 
 }  // namespace vakhum
