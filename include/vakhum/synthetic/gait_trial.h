@@ -105,14 +105,17 @@ struct GaitTruth {
   /// Each segment's fixed marker-cluster offset: technical_to_global =
   /// anatomical_to_global o technical_to_anatomical.
   std::array<RigidTransform, 7> technical_to_anatomical;
-  /// The stance anchor of each frame.
+  /// The stance anchor that fixed each frame's pelvis translation (at a
+  /// switch, the outgoing one: the incoming one stays where it then is).
+  /// sit_to_stand: both feet are still; the right heel is named.
   std::vector<StanceAnchor> anchor;
   /// contact[side][frame].
   std::array<std::vector<FootContact>, 2> contact;
   /// The largest distance (mm) the closure corrections could not make up,
   /// over the trial: the trailing toe in double support (walking), the left
-  /// heel (sit_to_stand). 0 to rounding for a subject of ordinary build; a
-  /// foot or leg of odd proportions may leave some (then that foot slides).
+  /// heels (sit_to_stand). Below 0.1 mm for a subject of ordinary build
+  /// (1e-9 walking); a foot or leg of odd proportions may leave more, and
+  /// then that foot slides by as much.
   double closure_mm = 0.0;
   /// The subject's contact points in its foot's AF (heel, toe per side).
   std::array<Eigen::Vector3d, 2> heel_in_foot, toe_in_foot;
