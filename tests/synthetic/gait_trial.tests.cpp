@@ -9,8 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <sstream>
 
+#include "../imaging/python_check.h"
 #include "../surface/scratch_directory.h"
+#include "../test_support/skip.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
@@ -200,6 +203,51 @@ TEST(GaitTrial, exact_walking_recovers_the_joint_angles_from_the_written_pgd) {
     const Trial trial = written_and_read(generated.trial);
     EXPECT_LT(largest_angle_error(generated, trial), 1e-6);
   }
+}
+
+// The JCS note's peer: scipy's Rotation.from_matrix(R_rel).as_euler('ZXY')
+// (intrinsic z, x', y'') is (a, b, c), from AFs rebuilt from the re-read PGD.
+TEST(GaitTrial, scipy_reads_the_same_angles) {
+  if (!test::python_has("scipy.spatial.transform")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no scipy (Debian python3-scipy)");
+  GaitOptions options = exact();
+  options.duration_s = 2.0;
+  const GaitTrial generated = generate_gait_trial(hand_built_subject(), options);
+  ScratchDirectory scratch;
+  const Trial trial = written_and_read(generated.trial);
+  std::ostringstream script, expected;
+  script.precision(17);
+  expected.precision(17);
+  script << "from scipy.spatial.transform import Rotation\nimport numpy as np\nrows = [\n";
+  for (std::size_t n = 0; n < generated.truth.frame_count; n += 10) {
+    const std::vector<AnatomicalFrame> frames = frames_at(trial, n);
+    for (int side = 0; side < 2; ++side) {
+      const std::size_t thigh = 1 + 3 * static_cast<std::size_t>(side);
+      const std::array<std::size_t, 4> chain = {0, thigh, thigh + 1, thigh + 2};
+      for (int joint = 0; joint < 3; ++joint) {
+        const Eigen::Matrix3d r = frames[chain[joint]].anatomical_to_table.rotation.transpose() *
+                                  frames[chain[joint + 1]].anatomical_to_table.rotation;
+        script << "  [" << side << ", " << joint << ", [";
+        for (int i = 0; i < 9; ++i) script << r(i / 3, i % 3) << (i < 8 ? ", " : "]],\n");
+        const Eigen::Vector3d& truth = generated.truth.joint_angles[side][joint][n];
+        expected << truth.x() << " " << truth.y() << " " << truth.z() << "\n";
+      }
+    }
+  }
+  script << "]\nfor side, joint, m in rows:\n"
+            "    a, b, c = Rotation.from_matrix(np.array(m).reshape(3, 3)).as_euler('ZXY', degrees=True)\n"
+            "    s = 1 if side == 0 else -1\n"
+            "    print(repr(-a if joint == 1 else a), repr(s * b), repr(s * c))\n";
+  bool ok = false;
+  std::istringstream peer(test::run_python(scratch / "", script.str(), ok));
+  ASSERT_TRUE(ok) << peer.str();
+  std::istringstream truth(expected.str());
+  int compared = 0;
+  for (double want; truth >> want; ++compared) {
+    double got = 0.0;
+    ASSERT_TRUE(peer >> got);
+    EXPECT_NEAR(got, want, 1e-6);
+  }
+  EXPECT_EQ(compared, 3 * 3 * 2 * 21);
 }
 
 TEST(GaitTrial, exact_sit_to_stand_recovers_the_joint_angles) {
