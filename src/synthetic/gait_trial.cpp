@@ -139,7 +139,7 @@ struct Model {
   std::array<std::array<Eigen::Vector3d, 3>, 2> in_proximal, in_distal;  // joint centres, AF coordinates
   Legs standing_angles;
   std::array<Eigen::Vector3d, 2> heel, toe;  // contact points, foot AF coordinates
-  std::array<Eigen::Vector3d, 2> heel_world, toe_world;  // standing
+  std::array<Eigen::Vector3d, 2> heel_world;  // heel points, standing (global)
 };
 
 const Eigen::Vector3d& landmark(const StandingSubject& subject, const std::string& name) {
@@ -184,11 +184,10 @@ Model standing_model(const StandingSubject& subject) {
       model.in_distal[side][joint] = inverse(distal)(centres[joint]);
       model.standing_angles[side][joint] = jcs_angles_of(proximal.rotation.transpose() * distal.rotation);
     }
-    const RigidTransform foot_to_global = inverse(model.standing[foot_of(side)]);
-    model.heel[side] = foot_to_global(subject.heel[side]);
-    model.toe[side] = foot_to_global(subject.toe[side]);
+    const RigidTransform global_to_foot = inverse(model.standing[foot_of(side)]);
+    model.heel[side] = global_to_foot(subject.heel[side]);
+    model.toe[side] = global_to_foot(subject.toe[side]);
     model.heel_world[side] = subject.heel[side];
-    model.toe_world[side] = subject.toe[side];
   }
   return model;
 }
