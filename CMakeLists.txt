@@ -201,6 +201,7 @@ add_library(vakhum
   src/imaging/isosurface.cpp
   src/surface/component_selection.cpp
   src/surface/taubin_smoothing.cpp
+  src/synthetic/gait_trial.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

@@ -75,6 +75,7 @@ add_executable(vakhum_tests
   imaging/isosurface.tests.cpp
   surface/component_selection.tests.cpp
   surface/taubin_smoothing.tests.cpp
+  synthetic/gait_trial.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
