@@ -189,9 +189,11 @@ add_library(vakhum
   src/fe/abaqus_inp.cpp
   src/fe/vtu.cpp
   src/synthetic/anatomy.cpp
+  src/synthetic/demo_tour.cpp
   src/synthetic/signed_distance.cpp
   src/synthetic/subject_tables.cpp
   src/synthetic/synthetic_ct.cpp
+  src/synthetic/write_subject.cpp
   src/fe/element_quality.cpp
   src/fe/hex_mesh.cpp
   src/fe/fe_boundary_faces.cpp

@@ -1,77 +1,146 @@
-// vakhum demo: the main job on the bundled example trial.
+// vakhum demo: every chapter of the guide on the synthetic subject (issue 9).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "vakhum/geometry/rotation_vector.h"
-#include "vakhum/kinematics/example_trial.h"
-#include "vakhum/kinematics/pgd.h"
-#include "vakhum/kinematics/segment_motion.h"
-#include "vakhum/kinematics/simulation.h"
+#include "vakhum/synthetic/demo_tour.h"
+#include "vakhum/synthetic/write_subject.h"
 
 namespace vakhum::cli {
+namespace {
 
-void add_demo_command(CLI::App& app, const Globals&, Action& run) {
-  struct Options {
-    std::string directory = "vakhum_demo";
-    bool mkdir = false;
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string output = "vakhum_demo";
+  std::string subject_dir;
+  bool subject_only = false;
+  bool full_size = false;
+  double noise = 0.5;
+  std::uint64_t seed = 2002;
+  std::vector<int> fe_levels = {1, 2, 3, 4};
+  bool mkdir = false;
+  bool json = false;
+};
+
+synthetic::SubjectOptions subject_options(const Options& o, const Globals& globals) {
+  synthetic::SubjectOptions options;
+  options.ct.full_size = o.full_size;
+  options.marker_noise_mm = o.noise;
+  options.seed = o.seed;
+  options.fe_levels = o.fe_levels;
+  // One progress line per stage.
+  if (globals.quiet) return options;
+  auto reporters = std::make_shared<std::map<std::string, std::function<void(std::size_t, std::size_t)>>>();
+  options.progress = [reporters, &globals](std::string_view stage, std::size_t done, std::size_t total) {
+    auto& reporter = (*reporters)[std::string(stage)];
+    if (!reporter) reporter = progress_reporter(globals, "demo: " + std::string(stage));
+    if (reporter) reporter(done, total);
   };
-  auto o = std::make_shared<Options>();
-  CLI::App* demo = app.add_subcommand(
-      "demo",
-      "Motion simulation of the bundled example trial (a walking trial that carries the guide's\n"
-      "§6.2-6.3 right-thigh example). Prints the pose table (URP of each segment, and R_n, d_n of\n"
-      "Eq. 5 at the last frame) and writes the trial and the CSV of every landmark trajectory.\n"
-      "Example: vakhum demo -o /tmp/demo");
-  demo->add_option("-o,--output", o->directory, "Output folder (created if needed; the folders above it with --mkdir)")
-      ->capture_default_str();
-  demo->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
-  demo->callback([o, &run] {
-    run = [o] {
-      const std::filesystem::path folder(o->directory);
-      const std::filesystem::path stem = std::filesystem::path(example_trial_name).stem();
-      const std::filesystem::path poses = folder / (stem.string() + "_poses.csv");
-      const std::filesystem::path landmarks = folder / (stem.string() + "_landmarks.csv");
-      // The three files, checked first and committed together.
-      check_output_dir(folder, o->mkdir);
-      OutputSet outputs;
-      const std::filesystem::path trial_at = outputs.add(folder / example_trial_name, {.create_parents = true});
-      const std::filesystem::path poses_at = outputs.add(poses, {.create_parents = true});
-      const std::filesystem::path landmarks_at = outputs.add(landmarks, {.create_parents = true});
-      const Trial trial = example_trial();
-      write_pgd(trial, trial_at);
+  return options;
+}
 
-      std::printf("%s: pose of every segment (Eq. 1, Eq. 5)\n", std::string(example_trial_name).c_str());
-      std::printf("%-4s %6s | %-30s %-30s | %-30s %-36s\n", "seg", "frames", "theta_URP (deg)", "d_URP (mm)",
-                  "theta_n, last frame (deg)", "d_n, last frame (mm)");
-      for (const auto& segment : trial_segments(trial)) {
-        const UrpRecord* urp = find_urp(trial, segment);
-        const DofRecord* dof = find_dof(trial, segment);
-        if (urp == nullptr || dof == nullptr || dof->frame_count() == 0) continue;
-        const RigidTransform last = segment_motion(trial, segment, dof->frame_count() - 1);
-        const Eigen::Vector3d theta_n = rotation_vector_from_matrix(last.rotation) * (180.0 / pi);
-        std::printf("%-4s %6zu | %9.4f %9.4f %9.4f  %9.3f %9.3f %9.3f | %9.4f %9.4f %9.4f  %11.6f %11.6f %11.6f\n",
-                    segment.c_str(), dof->frame_count(), urp->rotation_vector.x(), urp->rotation_vector.y(),
-                    urp->rotation_vector.z(), urp->position.x(), urp->position.y(), urp->position.z(), theta_n.x(),
-                    theta_n.y(), theta_n.z(), last.translation.x(), last.translation.y(), last.translation.z());
-      }
-      std::vector<std::string> moved;
-      std::size_t pose_count = 0;
-      for (const auto& segment : trial_segments(trial)) {
-        if (const DofRecord* dof = find_dof(trial, segment)) {
-          moved.push_back(segment);
-          pose_count += dof->frame_count();
-        }
-      }
-      write_pose_table_csv(trial, moved, poses_at);
-      const SimulationSummary summary =
-          write_landmark_trajectories_csv(trial, SegmentLandmarks::all, {}, landmarks_at);
-      outputs.commit();
-      std::printf("wrote %s, %s (%zu poses) and %s (%zu landmark positions, %zu frames)\n",
-                  (folder / example_trial_name).string().c_str(), poses.string().c_str(),
-                  pose_count, landmarks.string().c_str(), summary.rows, summary.frames);
-    };
-  });
+/// The cache folder of a subject made with these options:
+/// $XDG_CACHE_HOME/vakhum/ (or ~/.cache/vakhum/) subject901-<options>.
+fs::path cache_folder(const Options& o) {
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  const fs::path base = xdg != nullptr && *xdg != '\0' ? fs::path(xdg)
+                        : home != nullptr && *home != '\0' ? fs::path(home) / ".cache"
+                                                           : fs::temp_directory_path();
+  std::string key = std::string(synthetic::subject_name) + (o.full_size ? "-512" : "-256") + "-noise" +
+                    std::to_string(o.noise) + "-seed" + std::to_string(o.seed) + "-fe";
+  for (int level : o.fe_levels) key += std::to_string(level);
+  return base / "vakhum" / key;
+}
+
+/// Writes the subject into `folder` as one output: all of it, or nothing.
+void write_subject(const fs::path& folder, const Options& o, const Globals& globals, bool mkdir) {
+  OutputSet outputs;
+  const fs::path staged =
+      add_output(outputs, folder, {.create_parents = mkdir, .folder = true, .folder_marker = "DOC"}, true);
+  const synthetic::SubjectSummary summary = synthetic::write_synthetic_subject(staged, subject_options(o, globals));
+  outputs.commit();
+  note(globals, "wrote the synthetic " + std::string(synthetic::subject_name) + " into " + folder.string() + ": " +
+                    std::to_string(summary.files.size()) + " files in " + std::to_string(summary.archives) +
+                    " archives (" + std::to_string(summary.ct_slices) + " CT slices, " +
+                    std::to_string(summary.bone_surfaces) + " bone models, " + std::to_string(summary.trial_frames) +
+                    " walking frames)");
+}
+
+void demo(const Options& o, const Globals& globals) {
+  if (o.subject_only) {
+    write_subject(o.output, o, globals, o.mkdir);
+    return;
+  }
+  check_output_dir(o.output, o.mkdir);
+  const fs::path subject = o.subject_dir.empty() ? cache_folder(o) : fs::path(o.subject_dir);
+  if (!fs::exists(subject / "DOC/truth.json")) write_subject(subject, o, globals, true);
+  OutputSet outputs;
+  const fs::path staged = add_output(outputs, o.output,
+                                     {.create_parents = o.mkdir,
+                                      .folder = true,
+                                      .folder_marker = std::string(synthetic::subject_name) + "_frontal.png"},
+                                     true);
+  fs::create_directories(staged);
+  const auto reporter = progress_reporter(globals, "demo: the chapters");
+  const synthetic::DemoTour tour = synthetic::run_demo_tour(
+      subject, staged, [&](std::string_view, std::size_t done, std::size_t total) {
+        if (reporter) reporter(done, total);
+      });
+  outputs.commit();
+  if (o.json) {
+    nlohmann::ordered_json chapters = nlohmann::ordered_json::array();
+    for (const auto& c : tour.chapters) {
+      chapters.push_back({{"chapter", c.chapter}, {"text", c.text}, {"within_goal", c.within_goal}});
+    }
+    nlohmann::ordered_json files = nlohmann::ordered_json::array();
+    for (const fs::path& f : tour.files) files.push_back((fs::path(o.output) / f.lexically_relative(staged)).string());
+    std::cout << nlohmann::ordered_json{{"subject", subject.string()}, {"chapters", chapters}, {"files", files}}.dump(2)
+              << '\n';
+    return;
+  }
+  for (const auto& c : tour.chapters) {
+    std::printf("chapter %s: %s%s\n", c.chapter.c_str(), c.text.c_str(), c.within_goal ? "" : "  [MISSED]");
+  }
+  std::printf("wrote %zu files into %s (the subject: %s)\n", tour.files.size(), o.output.c_str(), subject.c_str());
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* demo_app = app.add_subcommand(
+      "demo",
+      "Every chapter of the guide on the synthetic subject (docs/synthetic-subject.md): writes the\n"
+      "subject as the guide's repository (DOC/ and DATA/ of .zip archives, DOC/truth.json) into a cache\n"
+      "folder, then catalogues it (I), reads the CT and draws the frontal slice with the femur contour\n"
+      "(II), checks the bone models (III) and the FE meshes (IV), aligns the datasets by their fiducials\n"
+      "and writes the skeleton (V), computes poses, joint angles and the bones in motion (VI) and the\n"
+      "anatomical frames (VII), each line with its error against the truth.\n"
+      "--subject writes the database only, into -o DIR.\n"
+      "Examples: vakhum demo -o /tmp/demo\n"
+      "          vakhum demo --subject -o /tmp/subject901");
+  demo_app->add_option("-o,--output", o->output, "Output folder (replaced if an earlier demo made it)")
+      ->capture_default_str();
+  demo_app->add_flag("--subject", o->subject_only, "Write the synthetic subject's database into -o and stop");
+  demo_app->add_option("--subject-dir", o->subject_dir,
+                       "Where the subject is (written there if missing); default: a cache folder");
+  demo_app->add_flag("--full-size", o->full_size, "CT of 512 x 512 pixels of 0.8 mm (default 256 x 256 of 1.6 mm)");
+  demo_app->add_option("--noise", o->noise, "Skin-marker noise of the trials, mm (0: the exact trial)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 50.0));
+  demo_app->add_option("--seed", o->seed, "Seed of the marker noise")->capture_default_str();
+  demo_app->add_option("--fe-levels", o->fe_levels, "FE refinement levels of the right femur (1-6; none: --fe-levels '')")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  demo_app->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
+  demo_app->add_flag("--json", o->json, "Print the chapters and files as JSON");
+  demo_app->callback([o, &globals, &run] { run = [o, &globals] { demo(*o, globals); }; });
 }
 
 }  // namespace vakhum::cli

@@ -121,6 +121,9 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
+set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)
 add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)

@@ -399,8 +399,8 @@ FootContacts foot_contacts(Side side, double scale) {
   return {scale * on_side({-45, ground_height, 104}, side), scale * on_side({165, ground_height, 86}, side)};
 }
 
-const std::vector<Fiducial>& fiducials() {
-  static const std::vector<Fiducial> balls = [] {
+const std::vector<FiducialBall>& fiducials() {
+  static const std::vector<FiducialBall> balls = [] {
     // Right-side balls: a name, the bone, a point inside it and the pin's
     // direction; the pin enters where that ray leaves the bone, and the
     // ball sits 14 mm out along it.
@@ -419,11 +419,11 @@ const std::vector<Fiducial>& fiducials() {
         {"IL1", Bone::hemipelvis, iliac_crest, {0.2, 0.6, 1}},      // iliac crest (dataset1 only)
         {"CA1", Bone::calcaneus, {-40, 26, 104}, {-0.3, 0, 1}},      // lateral calcaneus (dataset2 only)
     }};
-    std::vector<Fiducial> all;
+    std::vector<FiducialBall> all;
     for (Side side : {Side::right, Side::left}) {
       for (const Ball& ball : right) {
         const V base = on_surface(ball.bone, ball.inside, ball.direction);
-        Fiducial f;
+        FiducialBall f;
         f.name = std::string(1, side_letter(side)) + ball.name;
         f.bone = ball.bone;
         f.side = side;

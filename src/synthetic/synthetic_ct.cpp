@@ -33,7 +33,7 @@ std::vector<BoneRef> every_bone() {
   return all;
 }
 
-double pin_distance(const Fiducial& f, const V& p) {
+double pin_distance(const FiducialBall& f, const V& p) {
   const V into_bone = f.pin_base + pin_depth * (f.pin_base - f.centre).normalized();
   return round_cone_distance(p, into_bone, f.centre, pin_radius, pin_radius);
 }
@@ -54,7 +54,7 @@ struct Sample {
 };
 
 Sample sample(const V& p, const Candidates& c, const std::vector<BoneRef>& bones) {
-  const std::vector<Fiducial>& balls = fiducials();
+  const std::vector<FiducialBall>& balls = fiducials();
   double nearest = 1e9;
   for (int i : c.fiducials) {
     const double ball = sphere_distance(p, balls[i].centre, balls[i].radius);
@@ -102,18 +102,6 @@ double gaussian(std::uint64_t seed, std::uint64_t index) {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
 }
 
-/// The slices of one sequence from `top_y` down, standing-frame heights.
-void add_sequence(CtDatasetPlan& plan, std::vector<double>& heights, int number, std::string description,
-                  double top_y, double bottom_y, double thickness) {
-  CtSequence sequence;
-  sequence.number = number;
-  sequence.description = std::move(description);
-  sequence.thickness = thickness;
-  for (double y = top_y; y >= bottom_y - 1e-9; y -= thickness) heights.push_back(y);
-  sequence.slice_count = static_cast<std::size_t>(std::floor((top_y - bottom_y) / thickness + 1e-9)) + 1;
-  plan.sequences.push_back(sequence);
-}
-
 CtDatasetPlan make_plan(int number, const RigidTransform& standing_to_ct, const SyntheticCtOptions& options,
                         const std::vector<std::tuple<std::string, double, double, double>>& sequences) {
   CtDatasetPlan plan;
@@ -125,16 +113,23 @@ CtDatasetPlan make_plan(int number, const RigidTransform& standing_to_ct, const 
   // The field of view centred on the legs, as the radiographer would.
   const V centre = standing_to_ct(V(10, 500, 0));
   plan.centre = Eigen::Vector2d(std::round(centre.x() * 10) / 10, std::round(centre.y() * 10) / 10);
-  std::vector<double> heights;
+  // The table moves by exactly one thickness from slice to slice: the first
+  // slice at the CT z of the first sequence's top height, then each
+  // sequence from one of its own steps below the last one, as many slices
+  // as its heights span. The volume stacks slices by increasing z (foot to
+  // head), so the last sequence of Table 1 comes first.
+  double z = std::round(standing_to_ct(V(0, std::get<1>(sequences.front()), 0)).z() * 10) / 10;
+  std::vector<double> descending;
   int n = 1;
   for (const auto& [description, top, bottom, thickness] : sequences) {
-    add_sequence(plan, heights, n++, description, top, bottom, thickness);
+    CtSequence sequence{n++, description, thickness, 0,
+                        static_cast<std::size_t>(std::floor((top - bottom) / thickness + 1e-9)) + 1};
+    if (!descending.empty()) z -= thickness;
+    for (std::size_t k = 0; k < sequence.slice_count; ++k, z -= thickness) descending.push_back(z);
+    z += thickness;
+    plan.sequences.push_back(sequence);
   }
-  // CT z of each slice: the height's image on the dataset's axis. The
-  // volume stacks slices by increasing z (foot to head), so the last
-  // sequence of Table 1 comes first.
-  for (double y : heights) plan.slice_z.push_back(std::round(standing_to_ct(V(0, y, 0)).z() * 1000) / 1000);
-  std::reverse(plan.slice_z.begin(), plan.slice_z.end());
+  plan.slice_z.assign(descending.rbegin(), descending.rend());
   std::size_t first = plan.slice_z.size();
   for (CtSequence& s : plan.sequences) {
     first -= s.slice_count;
@@ -202,7 +197,7 @@ Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options
   const std::vector<BoneRef> bones = every_bone();
   std::vector<Eigen::AlignedBox3d> boxes;
   for (const BoneRef& b : bones) boxes.push_back(bone_box(b.bone, b.side));
-  const std::vector<Fiducial>& balls = fiducials();
+  const std::vector<FiducialBall>& balls = fiducials();
   const std::uint64_t seed = splitmix64(options.seed) ^ static_cast<std::uint64_t>(plan.number);
   constexpr std::size_t tile = 8;
   const double h = plan.pixel_spacing;
@@ -278,7 +273,7 @@ Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options
 void erase_fiducials(Volume& ct, const CtDatasetPlan& plan) {
   const RigidTransform ct_to_standing = inverse(plan.standing_to_ct);
   constexpr double reach = 2.0;
-  for (const Fiducial& f : fiducials()) {
+  for (const FiducialBall& f : fiducials()) {
     // The voxels of the box around the ball and the pin, in CT index space.
     Eigen::AlignedBox3d box;
     for (const V& p : {f.centre, f.pin_base}) {

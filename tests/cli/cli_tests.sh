@@ -165,18 +165,13 @@ for command in "" "rotation" "pgd" "pgd info" "pgd pose" "pgd simulate" "pgd for
   fi
 done
 
-# demo: the main job
-out=$(cd "$work" && "$VAKHUM" demo -o demo)
-# The RTH row: seg frames | theta_URP d_URP | theta_n d_n (last frame); the guide's example (§6.2-6.3).
-rth=$(awk '$1 == "RTH" && $2 == 174' <<<"$out")
-check "demo prints the right thigh, 174 frames" test -n "$rth"
-# shellcheck disable=SC2046,SC2086
-check "demo prints the guide's URPRTH (theta to 4, d to 3 decimals)" matches URPRTH 0.0005 $(cut -d'|' -f2 <<<"$rth")
-# shellcheck disable=SC2046,SC2086
-check "demo prints the guide's d_rthigh174" matches d_rthigh174 0 $(cut -d'|' -f3 <<<"$rth" | awk '{ print $4, $5, $6 }')
-check "demo writes the landmark CSV" test -s "$work/demo/vakhum_example-walking_landmarks.csv"
+# The bundled example trial (the guide's §6.2-6.3 right thigh), a fixture of the tests below.
+example_trial="$VAKHUM_TEST_DATA_DIR/../../data/example/vakhum_example-walking.pgd"
+mkdir -p "$work/demo" "$work/anim"
+cp "$example_trial" "$work/demo/"
+cp "$example_trial" "$work/anim/"
 "$VAKHUM" pgd format "$work/demo/vakhum_example-walking.pgd" -o "$work/demo_again.pgd"
-check "demo writes the trial in canonical form" cmp -s "$work/demo_again.pgd" "$work/demo/vakhum_example-walking.pgd"
+check "the example trial is in canonical form" cmp -s "$work/demo_again.pgd" "$work/demo/vakhum_example-walking.pgd"
 
 # landmarks: the guide's Table 6 -> Table 7 -> Table 8, as typed into tests/data
 # same_table OURS GUIDE TOLERANCE [SKIP_ROWS]: the same rows (N, Name, B, S) as the
@@ -282,7 +277,6 @@ check "ct info on an empty folder: exit 4" test $? -eq 4
 check "ct info on an empty folder: says so" contains "$message" "no DICOM CT image found"
 
 # animate: the example trial's segments as glTF and as H-Anim VRML in HANIMsimulation/
-"$VAKHUM" --quiet demo -o "$work/anim" >/dev/null
 "$VAKHUM" --quiet animate "$work/anim/vakhum_example-walking.pgd" -o "$work/anim/walking_seg.glb"
 check "animate writes a glTF 2.0 binary (magic, version 2, length, JSON then BIN chunk, 7 moving joints)" python3 -c "
 import json, struct, sys
@@ -430,7 +424,7 @@ check "missing folder inside an archive: the message names it" contains "$messag
 # Issue 13 §2: the CLI's promises (exit codes, outputs all or none, one error format)
 p2="$work/promises"
 mkdir -p "$p2"
-trial="$work/anim/vakhum_example-walking.pgd"  # the demo's trial, all seven segments
+trial="$work/anim/vakhum_example-walking.pgd"  # the example trial, all seven segments
 nothing_left() { test -z "$(ls -A "$1")"; }   # no output and no staging folder
 
 # 1. pgd info|pose|simulate refuse what is not a PGD file (exit 3, FILE:LINE); a gzipped PGD is read
@@ -511,8 +505,6 @@ check "assemble into a folder whose parent is missing: exit 2" test $? -eq 2 -a 
 check "skeleton vrml -o into a missing folder: exit 2, nothing made" test $? -eq 2 -a ! -e "$p2/no"
 "$VAKHUM" demo -o "$p2/no/demo" >/dev/null 2>&1
 check "demo -o in a missing folder: exit 2, nothing made" test $? -eq 2 -a ! -e "$p2/no"
-"$VAKHUM" demo --mkdir -o "$p2/no/demo" >/dev/null 2>&1
-check "demo --mkdir: the three files, and nothing else" test "$(ls -A "$p2/no/demo" | wc -l)" -eq 3
 rm -rf "$p2/no"
 
 # 7. exit codes: command-line mistakes are 2, found before any input is read

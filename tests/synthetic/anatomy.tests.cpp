@@ -120,7 +120,7 @@ TEST(SyntheticAnatomy, neighbouring_bones_are_apart_by_a_joint_space) {
 
 TEST(SyntheticAnatomy, fiducial_balls_sit_outside_the_bones_on_pins) {
   int knee = 0;
-  for (const Fiducial& f : fiducials()) {
+  for (const FiducialBall& f : fiducials()) {
     EXPECT_GT(bone_distance(f.bone, f.side, f.centre), f.radius + 5.0) << f.name;
     EXPECT_NEAR(std::abs(bone_distance(f.bone, f.side, f.pin_base)), 0.0, 3.0) << f.name;
     if (f.centre.y() > 400 && f.centre.y() < 560) ++knee;

@@ -24,9 +24,11 @@
 #include <string_view>
 #include <vector>
 
+#include "vakhum/kinematics/jcs_angles.h"
+
 namespace vakhum::synthetic {
 
-enum class Side { right, left };
+// Side is kinematics/jcs_angles.h's: right, left.
 
 /// "R" / "L": the landmark prefix.
 char side_letter(Side side);
@@ -81,7 +83,7 @@ FootContacts foot_contacts(Side side, double scale = 1.0);
 
 /// An aluminium fiducial ball on a pin screwed into a bone (guide chapter
 /// II, "Important note 2").
-struct Fiducial {
+struct FiducialBall {
   std::string name;          ///< e.g. "RFE1": side, bone, number
   Bone bone = Bone::femur;
   Side side = Side::right;
@@ -93,6 +95,6 @@ struct Fiducial {
 /// The balls: three on each distal femur and two on each proximal tibia (the
 /// knee region both CT datasets cover), one on each iliac crest and one on
 /// each calcaneus (seen by one dataset only).
-const std::vector<Fiducial>& fiducials();
+const std::vector<FiducialBall>& fiducials();
 
 }  // namespace vakhum::synthetic

@@ -1,0 +1,480 @@
+// The synthetic subject as the guide's repository (synthetic/write_subject.h).
+// The stages, in the order of the guide's chapters, each writing its
+// section's archives: the CT (II), the bone models (III), the landmark
+// files (V, VII), the FE meshes (IV), the trials (VI) and their simulations,
+// then DOC/truth.json.
+#include "vakhum/synthetic/write_subject.h"
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "vakhum/fe/bonemat.h"
+#include "vakhum/fe/fe_mesh_io.h"
+#include "vakhum/fe/hex_mesh.h"
+#include "vakhum/geometry/rotation_vector.h"
+#include "vakhum/imaging/dicom_series_writer.h"
+#include "vakhum/imaging/isosurface.h"
+#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/io/zip_writer.h"
+#include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/segment_codes.h"
+#include "vakhum/kinematics/smoothing.h"
+#include "vakhum/landmarks/anatomical_frame.h"
+#include "vakhum/landmarks/landmark_table_io.h"
+#include "vakhum/skeleton/animation.h"
+#include "vakhum/skeleton/bone_names.h"
+#include "vakhum/skeleton/bone_registration.h"
+#include "vakhum/skeleton/hanim_vrml.h"
+#include "vakhum/surface/component_selection.h"
+#include "vakhum/surface/decimate_shells.h"
+#include "vakhum/surface/mesh_io.h"
+#include "vakhum/surface/model_resolution.h"
+#include "vakhum/surface/taubin_smoothing.h"
+#include "vakhum/synthetic/anatomy.h"
+#include "vakhum/synthetic/gait_trial.h"
+#include "vakhum/synthetic/subject_tables.h"
+
+namespace vakhum::synthetic {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+/// "subj901": the short form the guide's file names use.
+std::string short_name(std::string_view subject) { return "subj" + std::string(subject.substr(7)); }
+
+/// The smoothing of vakhum_pgd_register's smoothed/ trials, Hz.
+constexpr double smoothing_hz = 6.0;
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary);
+  out << bytes;
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot be written");
+}
+
+std::string read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+/// Writes the archives of the tree and lists every file.
+class Tree {
+ public:
+  Tree(fs::path root, SubjectSummary& summary) : root_(std::move(root)), summary_(summary) {
+    fs::create_directories(root_ / ".scratch");
+  }
+  ~Tree() {
+    std::error_code ignored;
+    fs::remove_all(root_ / ".scratch", ignored);
+  }
+
+  /// The bytes a path writer gives (the mesh and FE writers take paths).
+  std::string through_file(const std::string& name, const std::function<void(const fs::path&)>& write) {
+    const fs::path path = root_ / ".scratch" / name;
+    write(path);
+    std::string bytes = read_bytes(path);
+    fs::remove(path);
+    return bytes;
+  }
+
+  void archive(const fs::path& relative, const std::vector<ZipOutputMember>& members) {
+    archive_bytes(relative, members, zip_archive_bytes(members, {}, relative.string()));
+  }
+
+  /// An archive already built from `members`.
+  void archive_bytes(const fs::path& relative, const std::vector<ZipOutputMember>& members, const std::string& bytes) {
+    fs::create_directories((root_ / relative).parent_path());
+    write_bytes(root_ / relative, bytes);
+    for (const ZipOutputMember& m : members) {
+      if (!m.name.ends_with('/')) summary_.files.push_back((relative / m.name).generic_string());
+    }
+    ++summary_.archives;
+  }
+
+  void file(const fs::path& relative, const std::string& bytes) {
+    fs::create_directories((root_ / relative).parent_path());
+    write_bytes(root_ / relative, bytes);
+    summary_.files.push_back(relative.generic_string());
+  }
+
+ private:
+  fs::path root_;
+  SubjectSummary& summary_;
+};
+
+json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json transform_json(const RigidTransform& t) {
+  json rows = json::array();
+  for (int r = 0; r < 3; ++r) {
+    rows.push_back({t.rotation(r, 0), t.rotation(r, 1), t.rotation(r, 2), t.translation(r)});
+  }
+  rows.push_back({0.0, 0.0, 0.0, 1.0});
+  return rows;
+}
+
+/// The bone model's name in the files: "femur_r".
+std::string model_name(Bone bone, Side side) {
+  return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
+}
+
+/// The Table 2 row of a bone (the forefoot block counts as a foot).
+std::string_view table2_word(Bone bone) { return bone == Bone::forefoot ? "foot" : bone_word(bone); }
+
+struct BoneModel {
+  Bone bone;
+  Side side;
+  TriMesh full, medium, small;
+};
+
+void report(const SubjectOptions& options, std::string_view stage, std::size_t done, std::size_t total) {
+  if (options.progress) options.progress(stage, done, total);
+}
+
+// ---- chapter II ------------------------------------------------------------
+
+void write_ct(Tree& tree, const std::vector<CtDatasetPlan>& plans, const std::vector<Volume>& volumes,
+              const std::string& subj, SubjectSummary& summary) {
+  struct Sequence {
+    std::size_t dataset;
+    const CtSequence* sequence;
+    fs::path archive;
+    std::vector<ZipOutputMember> members;
+    std::string bytes;
+  };
+  std::vector<Sequence> sequences;
+  for (std::size_t d = 0; d < plans.size(); ++d) {
+    for (const CtSequence& s : plans[d].sequences) {
+      sequences.push_back({d, &s,
+                           fs::path("DATA/vakhum_dicom") / (subj + "_dataset" + std::to_string(plans[d].number) +
+                                                             "_sequence" + std::to_string(s.number) + ".zip"),
+                           {}, {}});
+    }
+  }
+  // Each archive deflates on one thread (io/zip_writer.h): the six go in
+  // parallel, at level 1 (CT noise leaves deflate little to gain).
+  parallel_for(sequences.size(), 0, [&](std::size_t i, std::size_t) {
+    Sequence& q = sequences[i];
+    const CtDatasetPlan& plan = plans[q.dataset];
+    DicomSeriesInfo info;
+    info.patient_name = "VAKHUM^SYNTHETIC^" + std::string(subject_name);
+    info.patient_id = std::string(subject_name);
+    info.study_id = "dataset" + std::to_string(plan.number);
+    info.study_description = info.study_id + " (" + plan.name + ")";
+    info.series_number = q.sequence->number;
+    info.series_description = "sequence" + std::to_string(q.sequence->number) + ": " + q.sequence->description;
+    info.slice_thickness = q.sequence->thickness;
+    info.file_extension = ".dcm";
+    for (auto& [name, bytes] :
+         dicom_series_files(volumes[q.dataset], info, q.sequence->first_slice, q.sequence->slice_count, 1)) {
+      q.members.push_back({name, std::move(bytes), ZipMethod::deflate});
+    }
+    q.bytes = zip_archive_bytes(q.members, {.deflate_level = 1}, q.archive.string());
+  });
+  for (Sequence& q : sequences) {
+    summary.ct_slices += q.members.size();
+    tree.archive_bytes(q.archive, q.members, q.bytes);
+  }
+}
+
+// ---- chapter III -----------------------------------------------------------
+
+std::vector<BoneModel> extract_bones(const std::vector<CtDatasetPlan>& plans, const std::vector<Volume>& volumes,
+                                     const SubjectOptions& options) {
+  std::vector<BoneModel> models;
+  for (std::size_t d = 0; d < plans.size(); ++d) {
+    Volume segmented = volumes[d];
+    erase_fiducials(segmented, plans[d]);
+    const TriMesh isosurface_mesh = isosurface(segmented, options.surface_threshold);
+    for (Side side : {Side::right, Side::left}) {
+      for (Bone bone : all_bones) {
+        if (dataset_of(bone) != plans[d].number) continue;
+        BoneModel model{bone, side, {}, {}, {}};
+        const Eigen::Vector3d seed = plans[d].standing_to_ct(interior_point(bone, side));
+        model.full = seeded_component(isosurface_mesh, seed).mesh;
+        if (options.smoothing_iterations > 0) {
+          model.full = taubin_smoothing(model.full, {.iterations = options.smoothing_iterations});
+        }
+        for (ModelResolution resolution : {ModelResolution::medium, ModelResolution::small}) {
+          const std::size_t target = model_resolution_facets(table2_word(bone), resolution);
+          TriMesh& out = resolution == ModelResolution::medium ? model.medium : model.small;
+          out = decimate_shells(model.full, shell_targets(model.full, target, resolution), {}).result.mesh;
+        }
+        models.push_back(std::move(model));
+        report(options, "bone models", models.size(), 2 * all_bones.size());
+      }
+    }
+  }
+  return models;
+}
+
+void write_bones(Tree& tree, const std::vector<BoneModel>& models, const std::string& subj) {
+  struct Format {
+    const char* section;
+    const char* extension;
+  };
+  for (const BoneModel& m : models) {
+    const std::string name = model_name(m.bone, m.side);
+    for (const auto& [resolution, mesh] : {std::pair<const char*, const TriMesh*>{"full", &m.full},
+                                           {"medium", &m.medium},
+                                           {"small", &m.small}}) {
+      for (const Format f : {Format{"vakhum_stl", ".stl"}, Format{"vakhum_surf", ".surf"},
+                             Format{"vakhum_vrml", ".wrl"}}) {
+        const std::string member = name + f.extension;
+        std::string bytes = tree.through_file(member, [&](const fs::path& p) { write_mesh(*mesh, p); });
+        tree.archive(fs::path("DATA") / f.section / (subj + "_" + name + "_" + resolution + ".zip"),
+                     {{member, std::move(bytes), ZipMethod::deflate}});
+      }
+    }
+  }
+}
+
+// ---- chapters V and VII ----------------------------------------------------
+
+void write_landmarks(Tree& tree, const std::vector<CtDatasetPlan>& plans, const RegistrationTable& registration,
+                     const std::string& subj) {
+  std::vector<ZipOutputMember> members;
+  for (const CtDatasetPlan& plan : plans) {
+    for (Side side : {Side::right, Side::left}) {
+      members.push_back({subj + "_dataset" + std::to_string(plan.number) + "_landmarks_" +
+                             (side == Side::right ? "right" : "left") + ".txt",
+                         format_landmark_table(palpated_landmarks(plan, side)), ZipMethod::deflate});
+    }
+  }
+  members.push_back({subj + "_alignment.txt", format_alignment(subject_alignment()), ZipMethod::deflate});
+  members.push_back({subj + "_registration.tsv", format_registration_table_tsv(registration), ZipMethod::deflate});
+  tree.archive(fs::path("DATA/vakhum_landmarks") / (subj + "_landmarks.zip"), members);
+}
+
+// ---- chapter IV ------------------------------------------------------------
+
+json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const SubjectOptions& options,
+              const std::string& subj) {
+  std::vector<ZipOutputMember> members;
+  json levels = json::array();
+  for (int level : options.fe_levels) {
+    HexMeshOptions hex;
+    hex.level = level;
+    hex.name = "femur_r";
+    const FeMesh mesh = hex_mesh(femur.full, hex);
+    const BonematResult mapped = map_materials(mesh, ct, {});
+    const std::string stem = "femur_r_level" + std::to_string(level);
+    for (const char* extension : {".neu", ".bdf", ".cdb"}) {
+      const std::string member = stem + extension;
+      members.push_back({member, tree.through_file(member, [&](const fs::path& p) { write_fe_mesh(mapped.mesh, p); }),
+                         ZipMethod::deflate});
+    }
+    levels.push_back({{"level", level},
+                      {"nodes", mesh.nodes.size()},
+                      {"elements", mesh.elements.size()},
+                      {"materials", mapped.mesh.materials.size()}});
+    report(options, "FE meshes", levels.size(), options.fe_levels.size());
+  }
+  tree.archive(fs::path("DATA/vakhum_fem") / (subj + "_fem.zip"), members);
+  return levels;
+}
+
+// ---- chapter VI ------------------------------------------------------------
+
+StandingSubject standing_subject(double scale) {
+  StandingSubject subject;
+  for (const auto& [name, position] : standing_landmarks(scale)) {
+    if (!segment_of_landmark(name).empty()) subject.landmarks[name] = position;
+  }
+  for (Side side : {Side::right, Side::left}) {
+    const FootContacts contacts = foot_contacts(side, scale);
+    subject.heel[static_cast<std::size_t>(side)] = contacts.heel;
+    subject.toe[static_cast<std::size_t>(side)] = contacts.toe;
+  }
+  return subject;
+}
+
+std::vector<PosedBone> posed_bones(const std::vector<BoneModel>& models, const RegistrationTable& registration) {
+  std::vector<PosedBone> posed;
+  for (const BoneModel& m : models) {
+    const std::string name = model_name(m.bone, m.side);
+    const std::string segment = table3_segment_of(*find_bone(name));
+    const RigidTransform ct_to_reference = ct_to_kinematics(registration, subject_name, segment);  // Eq. 9
+    PosedBone bone{name, pgd_segment_of(segment), m.small};
+    for (Eigen::Vector3d& v : bone.mesh.vertices) v = ct_to_reference(v);
+    posed.push_back(std::move(bone));
+  }
+  return posed;
+}
+
+}  // namespace
+
+SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOptions& options) {
+  if (fs::exists(root) && !fs::is_empty(root)) {
+    throw InputError(root.string() + ": the synthetic subject needs an empty folder");
+  }
+  SubjectSummary summary;
+  Tree tree(root, summary);
+  const std::string subj = short_name(subject_name);
+  const std::string registered_subj = subj + "-" + std::string(registered_subject_name.substr(7));
+
+  // Chapter II: the CT datasets.
+  const std::vector<CtDatasetPlan> plans = plan_ct_datasets(options.ct);
+  std::vector<Volume> volumes;
+  for (const CtDatasetPlan& plan : plans) {
+    volumes.push_back(synthetic_ct(plan, options.ct, [&](std::size_t done, std::size_t total) {
+      report(options, "CT dataset" + std::to_string(plan.number), done, total);
+    }));
+  }
+  write_ct(tree, plans, volumes, subj, summary);
+
+  // Chapter III: the bone models, extracted from the CT in its frames.
+  const std::vector<BoneModel> models = extract_bones(plans, volumes, options);
+  summary.bone_surfaces = models.size();
+  write_bones(tree, models, subj);
+
+  // Chapters V and VII: landmarks, alignment, Table 3.
+  const RegistrationTable registration = subject_registration(std::string(subject_name), plans);
+  write_landmarks(tree, plans, registration, subj);
+
+  // Chapter IV: the right femur's hexahedral meshes with materials from dataset1.
+  json fe_levels = json::array();
+  if (!options.fe_levels.empty()) {
+    const auto femur = std::find_if(models.begin(), models.end(), [](const BoneModel& m) {
+      return m.bone == Bone::femur && m.side == Side::right;
+    });
+    fe_levels = write_fe(tree, *femur, volumes[0], options, subj);
+  }
+
+  // Chapter VI: the trials, registered to the second morphology, and their simulations.
+  const StandingSubject standing = standing_subject(1.0);
+  GaitOptions walking_options{.task = GaitTask::walking, .duration_s = options.walking_s,
+                              .noise_mm = options.marker_noise_mm, .seed = options.seed};
+  walking_options.cycle_s = default_cycle_s(GaitTask::walking);
+  GaitOptions rising_options{.task = GaitTask::sit_to_stand, .duration_s = options.sit_to_stand_s,
+                             .noise_mm = options.marker_noise_mm, .seed = options.seed + 1};
+  rising_options.cycle_s = default_cycle_s(GaitTask::sit_to_stand);
+  const GaitTrial walking = generate_gait_trial(standing, walking_options);
+  const GaitTrial rising = generate_gait_trial(standing, rising_options);
+  summary.trial_frames = walking.truth.frame_count;
+  const std::string walking_name = "vakhum_" + subj + "walking";
+  tree.archive(fs::path("DATA/vakhum_pgd_invivo") / (subj + "_pgd_invivo.zip"),
+               {{walking_name + ".pgd", format_pgd(walking.trial), ZipMethod::deflate},
+                {"vakhum_" + subj + "sittostand.pgd", format_pgd(rising.trial), ZipMethod::deflate}});
+  const GaitTrial registered = generate_gait_trial(standing_subject(registered_scale), walking_options);
+  const std::string registered_name = "vakhum_" + registered_subj + "walking.pgd";
+  tree.archive(fs::path("DATA/vakhum_pgd_register") / (registered_subj + "_pgd_register.zip"),
+               {{"raw/" + registered_name, format_pgd(registered.trial), ZipMethod::deflate},
+                {"smoothed/" + registered_name, format_pgd(smooth_trial(registered.trial, smoothing_hz)),
+                 ZipMethod::deflate}});
+
+  const std::vector<PosedBone> posed = posed_bones(models, registration);
+  const Trial smoothed = smooth_trial(walking.trial, smoothing_hz);
+  std::vector<ZipOutputMember> simulations;
+  for (const auto& [trial, suffix] : {std::pair<const Trial*, const char*>{&walking.trial, ""}, {&smoothed, "_sm"}}) {
+    const std::string stem = "HANIMsimulation/" + walking_name;
+    simulations.push_back({stem + "_seg" + suffix + ".wrl",
+                           hanim_vrml_text(segment_animation(*trial, walking_name), AnimationStyle::segments),
+                           ZipMethod::deflate});
+    simulations.push_back({stem + "_bon" + suffix + ".wrl",
+                           hanim_vrml_text(bone_animation(*trial, walking_name, posed), AnimationStyle::bones),
+                           ZipMethod::deflate});
+  }
+  tree.archive(fs::path("DATA/vakhum_simulation") / (subj + "_simulation.zip"), simulations);
+
+  // DOC/truth.json: every generating parameter.
+  json truth;
+  truth["subject"] = subject_name;
+  truth["registered_to"] = registered_subject_name;
+  truth["registered_scale"] = registered_scale;
+  truth["frames"] = {{"standing", "y up, x anterior, z right, mm; the ground at y = -10 (ERRATA, Reference frames)"},
+                     {"ct", "DICOM patient coordinates (LPS), mm, one frame per dataset"}};
+  truth["seeds"] = {{"ct_noise", options.ct.seed}, {"marker_noise", options.seed}};
+  json datasets = json::array();
+  for (const CtDatasetPlan& plan : plans) {
+    json sequences = json::array();
+    for (const CtSequence& s : plan.sequences) {
+      sequences.push_back({{"sequence", s.number},
+                           {"description", s.description},
+                           {"thickness_mm", s.thickness},
+                           {"slices", s.slice_count},
+                           {"first_z_mm", plan.slice_z[s.first_slice]},
+                           {"last_z_mm", plan.slice_z[s.first_slice + s.slice_count - 1]}});
+    }
+    datasets.push_back({{"dataset", plan.number},
+                        {"name", plan.name},
+                        {"columns", plan.columns},
+                        {"pixel_spacing_mm", plan.pixel_spacing},
+                        {"noise_hu", options.ct.noise_hu},
+                        {"standing_to_ct", transform_json(plan.standing_to_ct)},
+                        {"sequences", sequences}});
+  }
+  truth["ct"] = datasets;
+  const RigidTransform c = low_to_up();
+  truth["low_to_up"] = {{"matrix", transform_json(c)},
+                        {"rotation_vector_deg", vector_json(rotation_vector_from_matrix(c.rotation) * 180.0 / M_PI)},
+                        {"translation_mm", vector_json(c.translation)}};
+  truth["hu"] = {{"air", -1000}, {"fat", -100}, {"muscle", 40}, {"marrow", "25 to 50"},
+                 {"trabecular", "150 to 600, rising toward the epiphyses"}, {"cortical", "1900 to 1300"},
+                 {"aluminium", 2500}, {"pin", 1400}};
+  const BoneDensityRelations law;
+  truth["hu_to_density"] = {{"law", "rho_QCT = a + b HU (g/cm^3), E = b_E rho^c_E (MPa): BONEMAT's defaults"},
+                            {"a", law.calibration.a}, {"b", law.calibration.b},
+                            {"b_E", law.elasticity.relations[0].b}, {"c_E", law.elasticity.relations[0].c}};
+  json landmarks;
+  for (const auto& [name, p] : standing_landmarks()) landmarks[name] = vector_json(p);
+  truth["landmarks_standing"] = landmarks;
+  json balls = json::array();
+  for (const FiducialBall& f : fiducials()) {
+    json ball = {{"name", f.name}, {"bone", bone_word(f.bone)}, {"radius_mm", f.radius},
+                 {"standing", vector_json(f.centre)}};
+    for (const CtDatasetPlan& plan : plans) {
+      const Eigen::Vector3d ct = plan.standing_to_ct(f.centre);
+      if (ct.z() > plan.slice_z.front() + f.radius && ct.z() < plan.slice_z.back() - f.radius) {
+        ball["dataset" + std::to_string(plan.number)] = vector_json(ct);
+      }
+    }
+    balls.push_back(ball);
+  }
+  truth["fiducials"] = balls;
+  json registration_json = json::array();
+  for (const SegmentRegistration& r : registration.entries) {
+    registration_json.push_back(
+        {{"segment", r.segment}, {"theta_deg", vector_json(r.theta)}, {"d_mm", vector_json(r.translation)}});
+  }
+  truth["registration"] = registration_json;
+  truth["fe_levels"] = fe_levels;
+  const auto angle_curves = [](const GaitTruth& t) {
+    json sides;
+    for (Side side : {Side::right, Side::left}) {
+      json joints;
+      const char* joint_names[] = {"hip", "knee", "ankle"};
+      for (std::size_t j = 0; j < 3; ++j) {
+        json flexion = json::array(), adduction = json::array(), rotation = json::array();
+        for (const Eigen::Vector3d& a : t.joint_angles[static_cast<std::size_t>(side)][j]) {
+          flexion.push_back(a.x());
+          adduction.push_back(a.y());
+          rotation.push_back(a.z());
+        }
+        joints[joint_names[j]] = {{"flexion", flexion}, {"adduction", adduction}, {"rotation", rotation}};
+      }
+      sides[side == Side::right ? "right" : "left"] = joints;
+    }
+    return sides;
+  };
+  truth["trials"] = json::array({{{"file", "DATA/vakhum_pgd_invivo/" + subj + "_pgd_invivo.zip/" + walking_name + ".pgd"},
+                                   {"task", "walking"}, {"frames", walking.truth.frame_count},
+                                   {"interval_s", walking.truth.interval_s}, {"marker_noise_mm", options.marker_noise_mm},
+                                   {"seed", walking_options.seed}},
+                                  {{"file", "DATA/vakhum_pgd_invivo/" + subj + "_pgd_invivo.zip/vakhum_" + subj +
+                                                "sittostand.pgd"},
+                                   {"task", "sit_to_stand"}, {"frames", rising.truth.frame_count},
+                                   {"interval_s", rising.truth.interval_s}, {"marker_noise_mm", options.marker_noise_mm},
+                                   {"seed", rising_options.seed}}});
+  truth["joint_angles"] = angle_curves(walking.truth);
+  tree.file("DOC/truth.json", truth.dump(1) + "\n");
+  return summary;
+}
+
+}  // namespace vakhum::synthetic
