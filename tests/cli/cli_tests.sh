@@ -317,37 +317,16 @@ done
 zipdir="$work/zip"
 mkdir -p "$zipdir/loose/ct/seq2" "$zipdir/out"
 "$VAKHUM" --quiet mesh convert "$work/octahedron.obj" "$zipdir/loose/femur.stl" >/dev/null
-python3 - "$zipdir" <<'PY'
-import os, struct, sys, zipfile
+PYTHONPATH="$(dirname "${BASH_SOURCE[0]}")" python3 - "$zipdir" <<'PY'
+import dicom_fixture, os, struct, sys, zipfile
 top = sys.argv[1]
 loose = os.path.join(top, "loose")
 
-def element(group, number, vr, value):  # explicit VR little endian
-    if isinstance(value, str):
-        value = value.encode()
-        value += (b"\0" if vr == "UI" else b" ") if len(value) % 2 else b""
-    if vr in ("OB", "OW"):
-        return struct.pack("<HH2sHI", group, number, vr.encode(), 0, len(value)) + value
-    return struct.pack("<HH2sH", group, number, vr.encode(), len(value)) + value
-
 def slice_file(z, instance):  # an 8 x 8 CT image at z, bone (1000 HU) in the middle
-    root, sop = "1.2.826.0.1.3680043.2.1125.77", "1.2.826.0.1.3680043.2.1125.77.3.%d" % instance
-    meta = element(2, 1, "OB", b"\0\1") + element(2, 2, "UI", "1.2.840.10008.5.1.4.1.1.2") + \
-        element(2, 3, "UI", sop) + element(2, 0x10, "UI", "1.2.840.10008.1.2.1")
+    root = "1.2.826.0.1.3680043.2.1125.77"
     pixels = b"".join(struct.pack("<h", 2024 if 2 <= r < 6 and 2 <= c < 6 else 24) for r in range(8) for c in range(8))
-    data = [element(8, 0x16, "UI", "1.2.840.10008.5.1.4.1.1.2"), element(8, 0x18, "UI", sop),
-            element(8, 0x60, "CS", "CT"), element(0x18, 0x50, "DS", "1"),
-            element(0x20, 0x0D, "UI", root + ".1"), element(0x20, 0x0E, "UI", root + ".2"),
-            element(0x20, 0x11, "IS", "2"), element(0x20, 0x13, "IS", str(instance)),
-            element(0x20, 0x32, "DS", "-3.5\\-3.5\\%d" % z), element(0x20, 0x37, "DS", "1\\0\\0\\0\\1\\0"),
-            element(0x20, 0x52, "UI", root + ".4"), element(0x28, 2, "US", struct.pack("<H", 1)),
-            element(0x28, 4, "CS", "MONOCHROME2"), element(0x28, 0x10, "US", struct.pack("<H", 8)),
-            element(0x28, 0x11, "US", struct.pack("<H", 8)), element(0x28, 0x30, "DS", "1\\1"),
-            element(0x28, 0x100, "US", struct.pack("<H", 16)), element(0x28, 0x101, "US", struct.pack("<H", 16)),
-            element(0x28, 0x102, "US", struct.pack("<H", 15)), element(0x28, 0x103, "US", struct.pack("<H", 1)),
-            element(0x28, 0x1052, "DS", "-1024"), element(0x28, 0x1053, "DS", "1"),
-            element(0x7FE0, 0x10, "OW", pixels)]
-    return b"\0" * 128 + b"DICM" + element(2, 0, "UL", struct.pack("<I", len(meta))) + meta + b"".join(data)
+    return dicom_fixture.ct_slice(root + ".3.%d" % instance, root + ".1", root + ".2", root + ".4", 2, instance,
+                                  (-3.5, -3.5, z), 8, 1, 1, pixels)
 
 for i, z in enumerate([3, 0, 4, 1, 2]):  # file order is not slice order
     with open(os.path.join(loose, "ct", "seq2", "IM%d" % (i + 1)), "wb") as out:

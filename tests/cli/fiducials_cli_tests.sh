@@ -11,8 +11,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains
 
 # The truth: C_low->up (4 degrees about a tilted axis, a few mm) and the
 # balls in each frame, written by the same script as the DICOM files.
-python3 - "$work" <<'PY'
-import json, math, os, random, struct, sys
+PYTHONPATH="$(dirname "${BASH_SOURCE[0]}")" python3 - "$work" <<'PY'
+import dicom_fixture, json, math, os, random, struct, sys
 top = sys.argv[1]
 random.seed(11)
 
@@ -29,14 +29,6 @@ common = [((-8.0, -6.2, 5.3), 2.5), ((7.2, -5.1, 9.6), 2.5), ((-3.3, 8.4, 12.7),
 up_balls = common + [((-10.0, 9.0, 30.0), 2.5)]
 low_balls = [(tuple(up_to_low(c)), r) for c, r in common] + [((9.0, -9.0, 4.0), 2.5)]
 slices = [(z, 1.0) for z in range(0, 15)] + [(z, 3.0) for z in range(17, 36, 3)]  # 1 mm, then 3 mm
-
-def element(group, number, vr, value):  # explicit VR little endian
-    if isinstance(value, str):
-        value = value.encode()
-        value += (b"\0" if vr == "UI" else b" ") if len(value) % 2 else b""
-    if vr in ("OB", "OW"):
-        return struct.pack("<HH2sHI", group, number, vr.encode(), 0, len(value)) + value
-    return struct.pack("<HH2sH", group, number, vr.encode(), len(value)) + value
 
 def hu(p, balls):
     for c, r in balls:
@@ -59,24 +51,12 @@ def write_dataset(name, balls, root):
                 else:
                     value = hu(p, balls)
                 pixels.append(struct.pack("<h", round(value + random.gauss(0, 15)) + 1024))
-        sop = "%s.3.%d" % (root, index + 1)
-        meta = element(2, 1, "OB", b"\0\1") + element(2, 2, "UI", "1.2.840.10008.5.1.4.1.1.2") + \
-            element(2, 3, "UI", sop) + element(2, 0x10, "UI", "1.2.840.10008.1.2.1")
         series = root + (".21" if thickness == 1 else ".23")
-        data = [element(8, 0x16, "UI", "1.2.840.10008.5.1.4.1.1.2"), element(8, 0x18, "UI", sop),
-                element(8, 0x60, "CS", "CT"), element(0x18, 0x50, "DS", "%g" % thickness),
-                element(0x20, 0x0D, "UI", root + ".1"), element(0x20, 0x0E, "UI", series),
-                element(0x20, 0x11, "IS", "1" if thickness == 1 else "2"), element(0x20, 0x13, "IS", str(index + 1)),
-                element(0x20, 0x32, "DS", "%g\\%g\\%g" % (corner, corner, z)), element(0x20, 0x37, "DS", "1\\0\\0\\0\\1\\0"),
-                element(0x20, 0x52, "UI", root + ".4"), element(0x28, 2, "US", struct.pack("<H", 1)),
-                element(0x28, 4, "CS", "MONOCHROME2"), element(0x28, 0x10, "US", struct.pack("<H", size)),
-                element(0x28, 0x11, "US", struct.pack("<H", size)), element(0x28, 0x30, "DS", "1\\1"),
-                element(0x28, 0x100, "US", struct.pack("<H", 16)), element(0x28, 0x101, "US", struct.pack("<H", 16)),
-                element(0x28, 0x102, "US", struct.pack("<H", 15)), element(0x28, 0x103, "US", struct.pack("<H", 1)),
-                element(0x28, 0x1052, "DS", "-1024"), element(0x28, 0x1053, "DS", "1"),
-                element(0x7FE0, 0x10, "OW", b"".join(pixels))]
+        image = dicom_fixture.ct_slice("%s.3.%d" % (root, index + 1), root + ".1", series, root + ".4",
+                                       1 if thickness == 1 else 2, index + 1, (corner, corner, z), size, 1, thickness,
+                                       b"".join(pixels))
         with open(os.path.join(top, name, "IM%d" % (len(slices) - index)), "wb") as out:  # names not in slice order
-            out.write(b"\0" * 128 + b"DICM" + element(2, 0, "UL", struct.pack("<I", len(meta))) + meta + b"".join(data))
+            out.write(image)
 
 write_dataset("up", up_balls, "1.2.826.0.1.3680043.2.1125.81")
 write_dataset("low", low_balls, "1.2.826.0.1.3680043.2.1125.82")
