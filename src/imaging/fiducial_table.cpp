@@ -101,8 +101,13 @@ std::string format_fiducial_table(const std::vector<Fiducial>& fiducials, const 
   out += "n\tx\ty\tz\tradius\tpeak_hu\tvoxels\n";
   for (const Fiducial& f : fiducials) {
     out += std::to_string(f.number);
-    for (int a = 0; a < 3; ++a) out += "\t" + format_rounded(f.centre[a], 6);
-    out += "\t" + format_rounded(f.radius, 3) + "\t" + format_rounded(f.peak_hu, 1) + "\t" + std::to_string(f.voxels) + "\n";
+    for (const std::string& field : {format_rounded(f.centre.x(), 6), format_rounded(f.centre.y(), 6),
+                                     format_rounded(f.centre.z(), 6), format_rounded(f.radius, 3),
+                                     format_rounded(f.peak_hu, 1), std::to_string(f.voxels)}) {
+      out += '\t';
+      out += field;
+    }
+    out += '\n';
   }
   return out;
 }

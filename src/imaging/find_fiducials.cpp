@@ -11,6 +11,7 @@
 
 #include "vakhum/imaging/parallel_for.h"
 #include "vakhum/io/number_format.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -21,8 +22,10 @@ constexpr double subsample_step = 0.2;
 // Re-weighting rounds (each a Levenberg-Marquardt fit with the weights and
 // backgrounds of the round before).
 constexpr int fit_rounds = 6;
+// A round that moves the centre and the radius less than this ends the fit, mm.
+constexpr double settled_mm = 1e-3;
 // Huber's constant, in robust standard deviations of the residuals, and the
-// least standard deviation assumed (the scanner's noise is about 15 HU).
+// least standard deviation assumed (CT noise is some 10-20 HU).
 constexpr double huber_k = 1.345;
 constexpr double min_sigma_hu = 10.0;
 // The prior on the ball's HU: a standard deviation, HU. Weak (it weighs as
@@ -30,6 +33,8 @@ constexpr double min_sigma_hu = 10.0;
 // only matters where a ball smaller than its voxels leaves H and r traded
 // against each other (a tiny ball of huge HU fills a voxel alike).
 constexpr double ball_hu_deviation = 300.0;
+// The most voxels at or above the threshold: a few hundred balls of 5 mm.
+constexpr std::size_t max_candidates = 500000;
 
 bool equal_steps(double a, double b) { return std::abs(a - b) <= 1e-3 * std::max(a, b); }
 
@@ -123,6 +128,12 @@ std::vector<Component> threshold_components(const Grid& grid, const FiducialSear
         }
       },
       progress);
+  std::size_t total = 0;
+  for (const auto& slice : found) total += slice.size();
+  if (total > max_candidates) {
+    throw InputError(std::to_string(total) + " voxels at or above " + format_rounded(search.min_hu, 1) +
+                     " HU: far more than fiducial balls hold (bone, an implant?); the threshold is too low");
+  }
 
   std::vector<std::size_t> parent;
   std::vector<Component> stats;
@@ -398,10 +409,12 @@ BallFit fit_from(const Grid& grid, BallFit fit, const FiducialSearch& search) {
     x << 0, 0, 0, fit.radius, fit.hu;
     const auto status = lm.minimize(x);
     if (status == Eigen::LevenbergMarquardtSpace::ImproperInputParameters || !x.allFinite()) return fit;
+    const double moved = std::max(x.head<3>().norm(), std::abs(x[3] - fit.radius));
     fit.centre += x.head<3>();
     fit.radius = x[3];
     fit.hu = x[4];
     if (!(fit.radius > 0.25 * search.min_radius && fit.radius < 2.0 * search.max_radius)) return fit;
+    if (moved < settled_mm) break;  // the weights and backgrounds no longer change the fit
   }
   fit.converged = true;
   return fit;

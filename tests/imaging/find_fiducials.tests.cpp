@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "fiducial_scene.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
@@ -28,7 +29,7 @@ FiducialScene ball_scene() {
   const Eigen::Vector3d& n = scene.slab_normal;
   // Touching the bone, 1 mm slices.
   scene.balls.push_back({on_slab(scene, 20.37, 10.31) + n * 2.5, 2.5});
-  // Half in the bone (inserted), 1 mm slices.
+  // Inserted in the bone, the centre 1 mm out of it, 1 mm slices.
   scene.balls.push_back({on_slab(scene, 70.12, 80.64) + n * 1.0, 2.0});
   // On a pin 4 mm out of the bone, 1 mm slices.
   const Eigen::Vector3d base = on_slab(scene, 50.71, 15.77);
@@ -109,6 +110,23 @@ TEST(FindFiducials, nothing_above_the_threshold_finds_nothing) {
   const FiducialScan scan = find_fiducials(scene.volume());
   EXPECT_TRUE(scan.fiducials.empty());
   EXPECT_TRUE(scan.rejected.empty());
+}
+
+TEST(FindFiducials, a_threshold_that_takes_in_the_bone_is_refused) {
+  Volume bone;  // 100 x 100 x 60 voxels of cortical bone
+  bone.columns = bone.rows = 100;
+  bone.slices = 60;
+  for (std::size_t k = 0; k < bone.slices; ++k) bone.slice_offsets.push_back(static_cast<double>(k));
+  bone.voxels.assign(100 * 100 * 60, 1500);
+  FiducialSearch search;
+  search.min_hu = 1000;
+  try {
+    find_fiducials(bone, search);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("voxels at or above 1000 HU: far more than fiducial balls hold"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SliceThickness, each_slice_is_as_thick_as_the_step_of_its_own_sequence) {

@@ -70,6 +70,8 @@ struct FiducialScan {
 
 /// Finds the balls of `volume` (check_volume's geometry), each fit on its
 /// own thread. `progress` (done, total) follows the scan of the slices.
+/// Throws InputError when more than 500 000 voxels reach min_hu (a
+/// threshold that takes in bone).
 FiducialScan find_fiducials(const Volume& volume, const FiducialSearch& search = {},
                             const std::function<void(std::size_t, std::size_t)>& progress = {});
 
