@@ -19,7 +19,8 @@ struct FiducialOptions {
 };
 
 nlohmann::ordered_json point_json(const Eigen::Vector3d& p) {
-  return {std::stod(format_rounded(p.x(), 6)), std::stod(format_rounded(p.y(), 6)), std::stod(format_rounded(p.z(), 6))};
+  return {std::stod(format_rounded(p.x(), 6)), std::stod(format_rounded(p.y(), 6)),
+          std::stod(format_rounded(p.z(), 6))};
 }
 
 std::string point_text(const Eigen::Vector3d& p) {
@@ -32,20 +33,23 @@ void run_fiducials(const Globals& globals, const FiducialOptions& o) {
   FiducialSearch search;
   search.min_hu = o.min_hu;
   search.threads = o.threads;
-  const FiducialScan scan = find_fiducials(volume, search, progress_reporter(globals, "fiducials in " + o.folder));
+  const FiducialScan scan =
+      find_fiducials(volume, search, progress_reporter(globals, "fitting the balls of " + o.folder));
   for (const auto& r : scan.rejected) {
     note(globals, "note: " + o.folder + ": not a ball: " + std::to_string(r.voxels) + " voxel(s) at or above " +
                       format_rounded(o.min_hu, 1) + " HU about " + point_text(r.centroid) + ": " + r.reason);
   }
   if (scan.fiducials.empty()) {
     throw InputError(o.folder + ": no fiducial ball found: " +
-                     (scan.rejected.empty() ? "no voxel at or above " + format_rounded(o.min_hu, 1) + " HU (--min-hu)"
-                                            : std::to_string(scan.rejected.size()) + " group(s) of voxels at or above " +
-                                                  format_rounded(o.min_hu, 1) + " HU, none a ball"));
+                     (scan.rejected.empty()
+                          ? "no voxel at or above " + format_rounded(o.min_hu, 1) + " HU (--min-hu)"
+                          : std::to_string(scan.rejected.size()) + " group(s) of voxels at or above " +
+                                format_rounded(o.min_hu, 1) + " HU, none a ball"));
   }
-  const std::string comment = "fiducial balls of " + o.folder + " (dataset " + std::to_string(o.dataset) +
-                              (volume.frame_of_reference_uid.empty() ? "" : ", frame " + volume.frame_of_reference_uid) +
-                              "), CT frame, mm (vakhum docs/fiducials.md)";
+  const std::string comment =
+      "fiducial balls of " + o.folder + " (dataset " + std::to_string(o.dataset) +
+      (volume.frame_of_reference_uid.empty() ? "" : ", frame " + volume.frame_of_reference_uid) +
+      "), CT frame, mm (vakhum docs/fiducials.md)";
   if (!o.output.empty()) {
     write_fiducial_table(scan.fiducials, o.output, comment);
     if (!o.json) note(globals, "wrote " + std::to_string(scan.fiducials.size()) + " ball(s) to " + o.output);
@@ -62,12 +66,9 @@ void run_fiducials(const Globals& globals, const FiducialOptions& o) {
     for (const auto& r : scan.rejected) {
       rejected.push_back({{"centroid_mm", point_json(r.centroid)}, {"voxels", r.voxels}, {"reason", r.reason}});
     }
-    nlohmann::ordered_json out = {{"folder", o.folder},
-                                  {"dataset", o.dataset},
-                                  {"frame_of_reference_uid", volume.frame_of_reference_uid},
-                                  {"min_hu", o.min_hu},
-                                  {"fiducials", balls},
-                                  {"rejected", rejected}};
+    nlohmann::ordered_json out = {
+        {"folder", o.folder}, {"dataset", o.dataset}, {"frame_of_reference_uid", volume.frame_of_reference_uid},
+        {"min_hu", o.min_hu}, {"fiducials", balls},   {"rejected", rejected}};
     if (!o.output.empty()) out["output"] = o.output;
     std::cout << out.dump(2) << '\n';
   } else if (o.output.empty()) {
@@ -93,8 +94,9 @@ void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run)
   command->add_option("--dataset", o->dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
       ->check(positive_number);
   command->add_option("--threads", o->threads, "Threads (default: all cores)");
-  command->add_option("--min-hu", o->min_hu,
-                      "Detection threshold, HU (default 2000: above cortical bone, 1200-1900, below aluminium, about 2500)");
+  command->add_option(
+      "--min-hu", o->min_hu,
+      "Detection threshold, HU (default 2000: above cortical bone, 1200-1900, below aluminium, about 2500)");
   command->add_option("-o,--output", o->output, "Write the table (TSV, docs/fiducials.md)");
   command->add_flag("--json", o->json, "Print the balls, and the groups left out, as JSON");
   command->callback([o, &globals, &run] { run = [o, &globals] { run_fiducials(globals, *o); }; });

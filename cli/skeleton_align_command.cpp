@@ -41,12 +41,14 @@ void run_align(const Globals& globals, const AlignOptions& o) {
   if (o.json) {
     nlohmann::ordered_json matrix = nlohmann::ordered_json::array(), pairs = nlohmann::ordered_json::array();
     for (int r = 0; r < 4; ++r) {
-      matrix.push_back({alignment.matrix(r, 0), alignment.matrix(r, 1), alignment.matrix(r, 2), alignment.matrix(r, 3)});
+      matrix.push_back(
+          {alignment.matrix(r, 0), alignment.matrix(r, 1), alignment.matrix(r, 2), alignment.matrix(r, 3)});
     }
     for (const auto& p : fit.pairs) {
       pairs.push_back({{"low", low[p.low].number}, {"up", up[p.up].number}, {"residual_mm", p.residual}});
     }
-    nlohmann::ordered_json unmatched_low = nlohmann::ordered_json::array(), unmatched_up = nlohmann::ordered_json::array();
+    nlohmann::ordered_json unmatched_low = nlohmann::ordered_json::array(),
+                           unmatched_up = nlohmann::ordered_json::array();
     for (const std::size_t i : fit.unmatched_low) unmatched_low.push_back(low[i].number);
     for (const std::size_t i : fit.unmatched_up) unmatched_up.push_back(up[i].number);
     std::cout << nlohmann::ordered_json{{"output", o.output},
@@ -59,7 +61,8 @@ void run_align(const Globals& globals, const AlignOptions& o) {
                                         {"unmatched_low", unmatched_low},
                                         {"unmatched_up", unmatched_up},
                                         {"rotation_deg", rotation.angle() * degrees},
-                                        {"rotation_axis", {rotation.axis().x(), rotation.axis().y(), rotation.axis().z()}},
+                                        {"rotation_axis",
+                                         {rotation.axis().x(), rotation.axis().y(), rotation.axis().z()}},
                                         {"translation_mm", {d.x(), d.y(), d.z()}},
                                         {"low_to_up", matrix}}
                      .dump(2)
@@ -76,8 +79,8 @@ void run_align(const Globals& globals, const AlignOptions& o) {
   for (const std::size_t i : fit.unmatched_up) unmatched += " up " + std::to_string(up[i].number);
   if (!unmatched.empty()) std::printf("  seen in one dataset only:%s\n", unmatched.c_str());
   std::printf("C_low->up: rotation %.4f deg about (%.4f, %.4f, %.4f), translation (%.3f, %.3f, %.3f) mm\n",
-              rotation.angle() * degrees, rotation.axis().x(), rotation.axis().y(), rotation.axis().z(), d.x(),
-              d.y(), d.z());
+              rotation.angle() * degrees, rotation.axis().x(), rotation.axis().y(), rotation.axis().z(), d.x(), d.y(),
+              d.z());
   note(globals, "wrote " + o.output);
 }
 
@@ -98,9 +101,10 @@ void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Acti
       ->check(existing_input_file);
   command->add_option("--low", o->low, "Fiducial table of the lower dataset")->required()->check(existing_input_file);
   command->add_option("-o,--output", o->output, "The alignment file C_low->up (docs/alignment-format.md)")->required();
-  command->add_option("--tolerance", o->tolerance,
-                      "mm: how far a distance between two balls may differ between the datasets, and a ball from\n"
-                      "its match once aligned (default 1)")
+  command
+      ->add_option("--tolerance", o->tolerance,
+                   "mm: how far a distance between two balls may differ between the datasets, and a ball from\n"
+                   "its match once aligned (default 1)")
       ->check(positive_number);
   command->add_flag("--json", o->json, "Print the matches, residuals and C as JSON");
   command->callback([o, &globals, &run] { run = [o, &globals] { run_align(globals, *o); }; });

@@ -35,35 +35,40 @@ std::vector<Fiducial> parse_fiducial_table(std::string_view text, const std::str
     const std::size_t count = split_fields(content, fields.data(), fields.size());
     const std::size_t at = scanner.line_number();
     if (width == 0) {
-      if (count > column_names.size()) throw ParseError(name, at, "expected a header of at most 7 columns: n x y z radius peak_hu voxels");
+      if (count > column_names.size())
+        throw ParseError(name, at, "expected a header of at most 7 columns: n x y z radius peak_hu voxels");
       for (std::size_t f = 0; f < count; ++f) {
         std::size_t known = 0;
         while (known < column_names.size() && column_names[known] != fields[f]) ++known;
         if (known == column_names.size()) {
-          throw ParseError(name, at, "unknown column '" + std::string(fields[f]) +
-                                         "': expected the header n x y z radius peak_hu voxels (x, y, z needed)");
+          throw ParseError(name, at,
+                           "unknown column '" + std::string(fields[f]) +
+                               "': expected the header n x y z radius peak_hu voxels (x, y, z needed)");
         }
         if (column[known] != absent) throw ParseError(name, at, "column '" + std::string(fields[f]) + "' given twice");
         column[known] = f;
       }
       for (const std::size_t needed : {1u, 2u, 3u}) {
         if (column[needed] == absent) {
-          throw ParseError(name, at, "the header has no column '" + std::string(column_names[needed]) +
-                                         "': expected n x y z radius peak_hu voxels (x, y, z needed)");
+          throw ParseError(name, at,
+                           "the header has no column '" + std::string(column_names[needed]) +
+                               "': expected n x y z radius peak_hu voxels (x, y, z needed)");
         }
       }
       width = count;
       continue;
     }
     if (count != width) {
-      throw ParseError(name, at, "expected " + std::to_string(width) + " fields as the header, found " + std::to_string(count));
+      throw ParseError(name, at,
+                       "expected " + std::to_string(width) + " fields as the header, found " + std::to_string(count));
     }
     const auto number = [&](std::size_t c, double fallback) {
       if (column[c] == absent) return fallback;
       double value = 0;
       if (!parse_number(fields[column[c]], value)) {
-        throw ParseError(name, at, "column " + std::string(column_names[c]) + ": expected a number, found '" +
-                                       std::string(fields[column[c]]) + "'");
+        throw ParseError(name, at,
+                         "column " + std::string(column_names[c]) + ": expected a number, found '" +
+                             std::string(fields[column[c]]) + "'");
       }
       return value;
     };
@@ -71,15 +76,17 @@ std::vector<Fiducial> parse_fiducial_table(std::string_view text, const std::str
       if (column[c] == absent) return fallback;
       std::size_t value = 0;
       if (!parse_count(fields[column[c]], value)) {
-        throw ParseError(name, at, "column " + std::string(column_names[c]) + ": expected a whole number, found '" +
-                                       std::string(fields[column[c]]) + "'");
+        throw ParseError(name, at,
+                         "column " + std::string(column_names[c]) + ": expected a whole number, found '" +
+                             std::string(fields[column[c]]) + "'");
       }
       return value;
     };
     Fiducial f;
     f.number = count_of(0, fiducials.size() + 1);
     if (f.number == 0) throw ParseError(name, at, "column n: expected a ball number from 1, found 0");
-    if (!numbers.insert(f.number).second) throw ParseError(name, at, "ball " + std::to_string(f.number) + " given twice");
+    if (!numbers.insert(f.number).second)
+      throw ParseError(name, at, "ball " + std::to_string(f.number) + " given twice");
     f.centre = {number(1, 0), number(2, 0), number(3, 0)};
     f.radius = number(4, 0);
     f.peak_hu = number(5, 0);
@@ -101,9 +108,9 @@ std::string format_fiducial_table(const std::vector<Fiducial>& fiducials, const 
   out += "n\tx\ty\tz\tradius\tpeak_hu\tvoxels\n";
   for (const Fiducial& f : fiducials) {
     out += std::to_string(f.number);
-    for (const std::string& field : {format_rounded(f.centre.x(), 6), format_rounded(f.centre.y(), 6),
-                                     format_rounded(f.centre.z(), 6), format_rounded(f.radius, 3),
-                                     format_rounded(f.peak_hu, 1), std::to_string(f.voxels)}) {
+    for (const std::string& field :
+         {format_rounded(f.centre.x(), 6), format_rounded(f.centre.y(), 6), format_rounded(f.centre.z(), 6),
+          format_rounded(f.radius, 3), format_rounded(f.peak_hu, 1), std::to_string(f.voxels)}) {
       out += '\t';
       out += field;
     }

@@ -2,12 +2,11 @@
 // robust partial-volume sphere fit per component (see the header).
 #include "vakhum/imaging/find_fiducials.h"
 
-#include <unsupported/Eigen/LevenbergMarquardt>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <tuple>
+#include <unsupported/Eigen/LevenbergMarquardt>
 
 #include "vakhum/imaging/parallel_for.h"
 #include "vakhum/io/number_format.h"
@@ -114,20 +113,16 @@ std::size_t find_root(std::vector<std::size_t>& parent, std::size_t x) {
 // The components of the voxels at or above min_hu: a parallel scan of the
 // slices, then one sequential labelling pass over the (few) voxels found,
 // with the labels of the previous and the current slice in two planes.
-std::vector<Component> threshold_components(const Grid& grid, const FiducialSearch& search,
-                                            const std::function<void(std::size_t, std::size_t)>& progress) {
+std::vector<Component> threshold_components(const Grid& grid, const FiducialSearch& search) {
   const Volume& v = grid.volume;
   const std::size_t plane = v.columns * v.rows;
   std::vector<std::vector<std::uint32_t>> found(v.slices);  // in-plane indices, ascending
-  parallel_for(
-      v.slices, search.threads,
-      [&](std::size_t k, std::size_t) {
-        const std::int16_t* slice = v.voxels.data() + k * plane;
-        for (std::size_t p = 0; p < plane; ++p) {
-          if (slice[p] >= search.min_hu) found[k].push_back(static_cast<std::uint32_t>(p));
-        }
-      },
-      progress);
+  parallel_for(v.slices, search.threads, [&](std::size_t k, std::size_t) {
+    const std::int16_t* slice = v.voxels.data() + k * plane;
+    for (std::size_t p = 0; p < plane; ++p) {
+      if (slice[p] >= search.min_hu) found[k].push_back(static_cast<std::uint32_t>(p));
+    }
+  });
   std::size_t total = 0;
   for (const auto& slice : found) total += slice.size();
   if (total > max_candidates) {
@@ -302,9 +297,12 @@ std::vector<FitVoxel> fit_voxels(const Grid& grid, const Eigen::Vector3d& c, dou
   const Volume& v = grid.volume;
   const double reach_xy = reach + 1.5 * std::max(v.column_spacing, v.row_spacing);
   std::vector<FitVoxel> voxels;
-  const auto range = [](double centre, double extent, double spacing, std::size_t count, std::size_t& lo, std::size_t& hi) {
-    lo = static_cast<std::size_t>(std::clamp(std::ceil((centre - extent) / spacing), 0.0, static_cast<double>(count - 1)));
-    hi = static_cast<std::size_t>(std::clamp(std::floor((centre + extent) / spacing), 0.0, static_cast<double>(count - 1)));
+  const auto range = [](double centre, double extent, double spacing, std::size_t count, std::size_t& lo,
+                        std::size_t& hi) {
+    lo = static_cast<std::size_t>(
+        std::clamp(std::ceil((centre - extent) / spacing), 0.0, static_cast<double>(count - 1)));
+    hi = static_cast<std::size_t>(
+        std::clamp(std::floor((centre + extent) / spacing), 0.0, static_cast<double>(count - 1)));
   };
   std::size_t i0, i1, j0, j1;
   range(region.x(), reach_xy, v.column_spacing, v.columns, i0, i1);
@@ -465,48 +463,54 @@ double slice_thickness(const Volume& volume, std::size_t slice) {
 FiducialScan find_fiducials(const Volume& volume, const FiducialSearch& search,
                             const std::function<void(std::size_t, std::size_t)>& progress) {
   const Grid grid(volume);
-  const std::vector<Component> components = threshold_components(grid, search, progress);
-  const auto to_ct = [&](const Eigen::Vector3d& local) { return Eigen::Vector3d(volume.origin + volume.direction * local); };
+  const std::vector<Component> components = threshold_components(grid, search);
+  const auto to_ct = [&](const Eigen::Vector3d& local) {
+    return Eigen::Vector3d(volume.origin + volume.direction * local);
+  };
   std::vector<Fiducial> fiducials(components.size());
   std::vector<std::string> reasons(components.size());
-  parallel_for(components.size(), search.threads, [&](std::size_t index, std::size_t) {
-    const Component& component = components[index];
-    // A ball fits in a box of 2 max_radius plus a voxel each side.
-    for (int a = 0; a < 3; ++a) {
-      const double extent = a == 2 ? volume.slice_offsets[component.hi[2]] - volume.slice_offsets[component.lo[2]]
-                                   : static_cast<double>(component.hi[a] - component.lo[a]) *
-                                         (a == 0 ? volume.column_spacing : volume.row_spacing);
-      if (extent > 2.0 * search.max_radius) {
-        reasons[index] = "too large for a ball: " + format_rounded(extent, 1) + " mm across (a ball is at most " +
-                         format_rounded(2.0 * search.max_radius, 1) + " mm)";
-        return;
-      }
-    }
-    const BallFit fit = fit_ball(grid, component, search);
-    if (!fit.converged) {
-      reasons[index] = "the sphere fit did not converge";
-      return;
-    }
-    if (fit.radius < search.min_radius || fit.radius > search.max_radius) {
-      reasons[index] = "fitted radius " + format_rounded(fit.radius, 2) + " mm, outside " +
-                       format_rounded(search.min_radius, 2) + "-" + format_rounded(search.max_radius, 2) + " mm";
-      return;
-    }
-    fiducials[index] = {0, to_ct(fit.centre), fit.radius, component.peak, component.voxels};
-  });
+  parallel_for(
+      components.size(), search.threads,
+      [&](std::size_t index, std::size_t) {
+        const Component& component = components[index];
+        // A ball fits in a box of 2 max_radius plus a voxel each side.
+        for (int a = 0; a < 3; ++a) {
+          const double extent = a == 2 ? volume.slice_offsets[component.hi[2]] - volume.slice_offsets[component.lo[2]]
+                                       : static_cast<double>(component.hi[a] - component.lo[a]) *
+                                             (a == 0 ? volume.column_spacing : volume.row_spacing);
+          if (extent > 2.0 * search.max_radius) {
+            reasons[index] = "too large for a ball: " + format_rounded(extent, 1) + " mm across (a ball is at most " +
+                             format_rounded(2.0 * search.max_radius, 1) + " mm)";
+            return;
+          }
+        }
+        const BallFit fit = fit_ball(grid, component, search);
+        if (!fit.converged) {
+          reasons[index] = "the sphere fit did not converge";
+          return;
+        }
+        if (fit.radius < search.min_radius || fit.radius > search.max_radius) {
+          reasons[index] = "fitted radius " + format_rounded(fit.radius, 2) + " mm, outside " +
+                           format_rounded(search.min_radius, 2) + "-" + format_rounded(search.max_radius, 2) + " mm";
+          return;
+        }
+        fiducials[index] = {0, to_ct(fit.centre), fit.radius, component.peak, component.voxels};
+      },
+      progress);
   FiducialScan scan;
   std::vector<std::pair<Eigen::Vector3d, Fiducial>> found;
   for (std::size_t index = 0; index < components.size(); ++index) {
     const Component& component = components[index];
     if (!reasons[index].empty()) {
-      scan.rejected.push_back({to_ct(component.sum / static_cast<double>(component.voxels)), component.voxels,
-                               reasons[index]});
+      scan.rejected.push_back(
+          {to_ct(component.sum / static_cast<double>(component.voxels)), component.voxels, reasons[index]});
       continue;
     }
     found.emplace_back(volume.direction.transpose() * (fiducials[index].centre - volume.origin), fiducials[index]);
   }
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) {
-    return std::make_tuple(a.first.z(), a.first.y(), a.first.x()) < std::make_tuple(b.first.z(), b.first.y(), b.first.x());
+    return std::make_tuple(a.first.z(), a.first.y(), a.first.x()) <
+           std::make_tuple(b.first.z(), b.first.y(), b.first.x());
   });
   for (auto& entry : found) {
     entry.second.number = scan.fiducials.size() + 1;

@@ -35,7 +35,8 @@ class Cliques {
   }
 
  private:
-  void expand(std::vector<std::size_t>& clique, std::vector<std::size_t> candidates, std::vector<std::size_t> excluded) {
+  void expand(std::vector<std::size_t>& clique, std::vector<std::size_t> candidates,
+              std::vector<std::size_t> excluded) {
     if (candidates.empty() && excluded.empty()) {
       if (clique.size() >= least_) found_.push_back(clique);
       return;
@@ -144,7 +145,8 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
                      std::to_string(std::min(low.size(), up.size())) + " fiducial ball(s); " + needed);
   }
   if (low.size() > max_balls || up.size() > max_balls) {
-    throw InputError("more than " + std::to_string(max_balls) + " fiducial balls in one dataset: these are not fiducials");
+    throw InputError("more than " + std::to_string(max_balls) +
+                     " fiducial balls in one dataset: these are not fiducials");
   }
   // The correspondence graph: node (i, a) for low i = up a; an edge where two agree.
   std::vector<Node> nodes;
@@ -170,7 +172,8 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
   for (const auto& clique : Cliques(adjacent, 3).all()) {
     Candidate candidate;
     for (const std::size_t n : clique) candidate.nodes.push_back(nodes[n]);
-    std::sort(candidate.nodes.begin(), candidate.nodes.end(), [](const Node& a, const Node& b) { return a.low < b.low; });
+    std::sort(candidate.nodes.begin(), candidate.nodes.end(),
+              [](const Node& a, const Node& b) { return a.low < b.low; });
     candidate.fit = fit_pairs(low, up, candidate.nodes);
     // A mirror image keeps every distance but no rotation maps it.
     const double residual = largest_residual(candidate.fit);
@@ -181,10 +184,12 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
       misfit_residual = residual;
     }
   }
-  const std::size_t best_size = candidates.empty() ? 0 : std::max_element(candidates.begin(), candidates.end(),
-                                                                          [](const Candidate& a, const Candidate& b) {
-                                                                            return a.nodes.size() < b.nodes.size();
-                                                                          })->nodes.size();
+  const std::size_t best_size =
+      candidates.empty()
+          ? 0
+          : std::max_element(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+              return a.nodes.size() < b.nodes.size();
+            })->nodes.size();
   if (largest_misfit > best_size) {
     throw InputError(std::to_string(largest_misfit) + " balls agree in their distances (within " + tolerance +
                      "), but no rotation and translation maps them onto each other (a ball " +
@@ -192,8 +197,9 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
                      "the match is wrong; " + needed);
   }
   if (candidates.empty()) {
-    throw InputError(std::string(agreeing_pairs == 0 ? "no two balls of one dataset are as far apart as two of the other"
-                                                     : "no 3 balls of one dataset are placed as 3 of the other") +
+    throw InputError(std::string(agreeing_pairs == 0
+                                     ? "no two balls of one dataset are as far apart as two of the other"
+                                     : "no 3 balls of one dataset are placed as 3 of the other") +
                      " (within " + tolerance + "); " + needed);
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
@@ -209,10 +215,11 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
                      " mm of it): the rotation about it is unknown; " + needed);
   }
   if (candidates.size() > 1 && candidates[1].nodes.size() == best.nodes.size()) {
-    throw InputError("the balls match in more than one way, each within " + tolerance + ": " + pairs_text(best.nodes) +
-                     " (RMS " + format_rounded(best.fit.rms, 3) + " mm), or " + pairs_text(candidates[1].nodes) +
-                     " (RMS " + format_rounded(candidates[1].fit.rms, 3) +
-                     " mm); the layout is symmetric: a ball more, off the symmetry, or fewer balls in one list, decides");
+    throw InputError(
+        "the balls match in more than one way, each within " + tolerance + ": " + pairs_text(best.nodes) + " (RMS " +
+        format_rounded(best.fit.rms, 3) + " mm), or " + pairs_text(candidates[1].nodes) + " (RMS " +
+        format_rounded(candidates[1].fit.rms, 3) +
+        " mm); the layout is symmetric: a ball more, off the symmetry, or fewer balls in one list, decides");
   }
   FiducialAlignment result = best.fit;
   std::vector<char> low_used(low.size(), 0), up_used(up.size(), 0);

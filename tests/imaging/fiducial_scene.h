@@ -84,7 +84,8 @@ struct FiducialScene {
       const int nz = static_cast<int>(std::ceil(n * thickness[k] / 1.6));
       for (std::size_t j = 0; j < rows; ++j) {
         for (std::size_t i = 0; i < columns; ++i) {
-          const Eigen::Vector3d centre(static_cast<double>(i) * column_spacing, static_cast<double>(j) * row_spacing, offsets[k]);
+          const Eigen::Vector3d centre(static_cast<double>(i) * column_spacing, static_cast<double>(j) * row_spacing,
+                                       offsets[k]);
           double value = hu(centre);
           if (near_edge(centre, 0.5 * size.norm())) {
             double sum = 0;

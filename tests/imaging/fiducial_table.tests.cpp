@@ -38,7 +38,8 @@ TEST(FiducialTable, the_canonical_text_and_its_round_trip) {
 }
 
 TEST(FiducialTable, a_hand_typed_table_needs_only_x_y_z_in_any_order) {
-  const auto balls = parse_fiducial_table("# measured by hand\r\nz y x\r\n3 2 1\r\n\r\n6 5 4 # the second\r\n", "h.tsv");
+  const auto balls =
+      parse_fiducial_table("# measured by hand\r\nz y x\r\n3 2 1\r\n\r\n6 5 4 # the second\r\n", "h.tsv");
   ASSERT_EQ(balls.size(), 2u);
   EXPECT_EQ(balls[1].number, 2u);  // the row's rank
   EXPECT_EQ(balls[1].centre, Eigen::Vector3d(4, 5, 6));
@@ -46,8 +47,10 @@ TEST(FiducialTable, a_hand_typed_table_needs_only_x_y_z_in_any_order) {
 }
 
 TEST(FiducialTable, malformed_tables_name_the_file_line_and_what_was_expected) {
-  EXPECT_EQ(parse_error_of("n x y\n1 2 3\n"), "f.tsv:1: the header has no column 'z': expected n x y z radius peak_hu voxels (x, y, z needed)");
-  EXPECT_EQ(parse_error_of("x y z w\n"), "f.tsv:1: unknown column 'w': expected the header n x y z radius peak_hu voxels (x, y, z needed)");
+  EXPECT_EQ(parse_error_of("n x y\n1 2 3\n"),
+            "f.tsv:1: the header has no column 'z': expected n x y z radius peak_hu voxels (x, y, z needed)");
+  EXPECT_EQ(parse_error_of("x y z w\n"),
+            "f.tsv:1: unknown column 'w': expected the header n x y z radius peak_hu voxels (x, y, z needed)");
   EXPECT_EQ(parse_error_of("x y z x\n"), "f.tsv:1: column 'x' given twice");
   EXPECT_EQ(parse_error_of("x y z\n1 2\n"), "f.tsv:2: expected 3 fields as the header, found 2");
   EXPECT_EQ(parse_error_of("x y z\n1 2 nan\n"), "f.tsv:2: column z: expected a number, found 'nan'");

@@ -19,7 +19,8 @@ using test::SceneBall;
 // A point on the slab's surface at height (y, z), and the scene's outward normal.
 Eigen::Vector3d on_slab(const FiducialScene& scene, double y, double z) {
   const Eigen::Vector3d& n = scene.slab_normal;
-  const double x = scene.slab_point.x() - (n.y() * (y - scene.slab_point.y()) + n.z() * (z - scene.slab_point.z())) / n.x();
+  const double x =
+      scene.slab_point.x() - (n.y() * (y - scene.slab_point.y()) + n.z() * (z - scene.slab_point.z())) / n.x();
   return {x, y, z};
 }
 
@@ -124,7 +125,8 @@ TEST(FindFiducials, a_threshold_that_takes_in_the_bone_is_refused) {
     find_fiducials(bone, search);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("voxels at or above 1000 HU: far more than fiducial balls hold"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("voxels at or above 1000 HU: far more than fiducial balls hold"),
+              std::string::npos)
         << e.what();
   }
 }

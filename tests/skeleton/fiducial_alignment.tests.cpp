@@ -36,7 +36,7 @@ RigidTransform true_low_to_up() {
 // crest): 8 balls on the femoral condyles and the tibial plateau, over the
 // 100 mm both datasets cover.
 std::vector<Eigen::Vector3d> knee_balls_up() {
-  return {{-115, 20, -440}, {-30, -25, -445}, {-70, 40, -470}, {-110, -30, -490},
+  return {{-115, 20, -440}, {-30, -25, -445}, {-70, 40, -470},  {-110, -30, -490},
           {-25, 15, -500},  {-95, 25, -530},  {-45, -35, -545}, {-65, 0, -520}};
 }
 
@@ -109,12 +109,15 @@ TEST(AlignFiducials, recovers_c_within_0_05_degrees_and_0_1_mm_from_shuffled_noi
     angles.push_back(angle);
     displacements.push_back(worst);
   }
-  const auto mean = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); };
+  const auto mean = [](const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+  };
   std::sort(angles.begin(), angles.end());
   std::sort(displacements.begin(), displacements.end());
-  std::printf("0.1 mm noise, %d trials: rotation error mean %.4f deg (95th percentile %.4f), largest displacement "
-              "in the knee mean %.4f mm (95th percentile %.4f)\n",
-              trials, mean(angles), angles[trials * 95 / 100], mean(displacements), displacements[trials * 95 / 100]);
+  std::printf(
+      "0.1 mm noise, %d trials: rotation error mean %.4f deg (95th percentile %.4f), largest displacement "
+      "in the knee mean %.4f mm (95th percentile %.4f)\n",
+      trials, mean(angles), angles[trials * 95 / 100], mean(displacements), displacements[trials * 95 / 100]);
   EXPECT_LE(mean(angles), 0.05);
   EXPECT_LE(mean(displacements), 0.1);
   // With the centre errors ct fiducials reaches (at most 0.04 mm RMS in 1 mm slices) every trial meets the goal.

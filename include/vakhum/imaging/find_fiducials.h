@@ -41,19 +41,19 @@ namespace vakhum {
 
 /// One ball found in a CT volume.
 struct Fiducial {
-  std::size_t number = 0;                           ///< from 1: the order found, or the table's n
+  std::size_t number = 0;                            ///< from 1: the order found, or the table's n
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< CT frame, mm
-  double radius = 0.0;                              ///< fitted radius, mm
-  double peak_hu = 0.0;                             ///< the largest voxel value of the ball, HU
-  std::size_t voxels = 0;                           ///< voxels at or above min_hu in its component
+  double radius = 0.0;                               ///< fitted radius, mm
+  double peak_hu = 0.0;                              ///< the largest voxel value of the ball, HU
+  std::size_t voxels = 0;                            ///< voxels at or above min_hu in its component
 };
 
 struct FiducialSearch {
-  double min_hu = 2000.0;    ///< detection threshold, HU: above cortical bone, below aluminium
-  double ball_hu = 2500.0;   ///< the balls' HU (aluminium): a weak prior of the fit
-  double min_radius = 1.0;   ///< a fitted radius outside [min_radius, max_radius] mm is not a ball
+  double min_hu = 2000.0;   ///< detection threshold, HU: above cortical bone, below aluminium
+  double ball_hu = 2500.0;  ///< the balls' HU (aluminium): a weak prior of the fit
+  double min_radius = 1.0;  ///< a fitted radius outside [min_radius, max_radius] mm is not a ball
   double max_radius = 5.0;
-  std::size_t threads = 0;   ///< for the threshold scan (imaging/parallel_for.h; 0: all cores)
+  std::size_t threads = 0;  ///< for the scan and the fits (imaging/parallel_for.h; 0: all cores)
 };
 
 /// A component at or above min_hu that is not taken as a ball, and why.
@@ -69,7 +69,8 @@ struct FiducialScan {
 };
 
 /// Finds the balls of `volume` (check_volume's geometry), each fit on its
-/// own thread. `progress` (done, total) follows the scan of the slices.
+/// own thread. `progress` (done, total) follows the fits, one per
+/// component (the threshold scan takes a few hundredths of a second).
 /// Throws InputError when more than 500 000 voxels reach min_hu (a
 /// threshold that takes in bone).
 FiducialScan find_fiducials(const Volume& volume, const FiducialSearch& search = {},

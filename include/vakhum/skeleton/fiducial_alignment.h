@@ -40,9 +40,9 @@ struct FiducialPair {
 };
 
 struct FiducialAlignment {
-  RigidTransform low_to_up;          ///< C_low->up: p_up = R p_low + d
-  std::vector<FiducialPair> pairs;   ///< the matches, by low index
-  double rms = 0.0;                  ///< root mean square of the residuals, mm
+  RigidTransform low_to_up;         ///< C_low->up: p_up = R p_low + d
+  std::vector<FiducialPair> pairs;  ///< the matches, by low index
+  double rms = 0.0;                 ///< root mean square of the residuals, mm
   std::vector<std::size_t> unmatched_low, unmatched_up;
 };
 
