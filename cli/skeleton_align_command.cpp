@@ -94,7 +94,8 @@ void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Acti
       "matched by their distances to each other (any order; balls seen by one dataset only are left out),\n"
       "then C is the least-squares rotation and translation (Umeyama) taking the low centres onto the up ones.\n"
       "Prints each ball's residual and their RMS. Refused (exit 4) with fewer than 3 matches, balls on one\n"
-      "line, or a symmetric layout that matches two ways. Writes the alignment file (docs/alignment-format.md).\n"
+      "line, a symmetric layout that matches two ways, or a mirror image. Writes the alignment file\n"
+      "(docs/alignment-format.md).\n"
       "Example: vakhum skeleton align --up up.tsv --low low.tsv -o C.txt");
   command->add_option("--up", o->up, "Fiducial table of the upper dataset (docs/fiducials.md)")
       ->required()
