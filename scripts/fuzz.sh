@@ -27,7 +27,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
 
-harnesses=(pgd stl surf vrml obj ply landmark_table registration_table alignment nrrd nifti dicom zip name_facts fe)
+harnesses=(pgd stl surf vrml obj ply landmark_table registration_table alignment nrrd nifti dicom zip name_facts fe fiducial_table)
 
 # Largest input per format: a few KiB for the text formats, 64 KiB where a
 # valid file needs room (binary STL, DICOM, zip).
@@ -35,7 +35,7 @@ max_len() {
   case "$1" in
     stl | dicom | zip) echo 65536 ;;
     surf | ply | obj | pgd | vrml | fe) echo 16384 ;;
-    nrrd | nifti | landmark_table | registration_table) echo 8192 ;;
+    nrrd | nifti | landmark_table | registration_table | fiducial_table) echo 8192 ;;
     alignment) echo 2048 ;;
     name_facts) echo 512 ;;
   esac

@@ -5,7 +5,7 @@
 # does here as the tests labelled fuzz-regression.
 set(VAKHUM_FUZZ_HARNESSES
   pgd stl surf vrml obj ply landmark_table registration_table alignment
-  nrrd nifti dicom zip name_facts fe)
+  nrrd nifti dicom zip name_facts fe fiducial_table)
 
 foreach(harness IN LISTS VAKHUM_FUZZ_HARNESSES)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)

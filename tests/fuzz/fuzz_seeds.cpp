@@ -18,6 +18,7 @@
 
 #include "../imaging/synthetic_ct.h"
 #include "vakhum/fe/fe_mesh_io.h"
+#include "vakhum/imaging/fiducial_table.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"
 #include "vakhum/io/gzip.h"
@@ -103,6 +104,9 @@ void tables(const fs::path& out) {
   alignment.from_frame = "up";
   alignment.to_frame = "low";
   write_alignment(alignment, out / "alignment" / "identity_up_low.txt");
+
+  write_fiducial_table({{1, {-12.503112, 84.2, -301.77}, 2.512, 2531, 43}, {2, {0.1, -5, 1e-6}, 3, 2498, 7}},
+                       out / "fiducial_table" / "up.tsv", "fiducial balls of up/");
 }
 
 Volume small_volume() {
@@ -228,7 +232,7 @@ int main(int argc, char** argv) {
   const fs::path out = argv[1];
   try {
     for (const char* harness : {"stl", "surf", "vrml", "obj", "ply", "pgd", "landmark_table", "registration_table",
-                                "alignment", "nrrd", "nifti", "dicom", "zip", "fe"}) {
+                                "alignment", "nrrd", "nifti", "dicom", "zip", "fe", "fiducial_table"}) {
       fs::create_directories(out / harness);
     }
     surfaces(out);
