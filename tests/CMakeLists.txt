@@ -69,6 +69,7 @@ add_executable(vakhum_tests
   fe/element_quality.tests.cpp
   synthetic/anatomy.tests.cpp
   synthetic/synthetic_ct.tests.cpp
+  synthetic/subject.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   surface/inside_grid.tests.cpp

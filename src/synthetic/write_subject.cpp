@@ -282,19 +282,6 @@ json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const Subjec
 
 // ---- chapter VI ------------------------------------------------------------
 
-StandingSubject standing_subject(double scale) {
-  StandingSubject subject;
-  for (const auto& [name, position] : standing_landmarks(scale)) {
-    if (!segment_of_landmark(name).empty()) subject.landmarks[name] = position;
-  }
-  for (Side side : {Side::right, Side::left}) {
-    const FootContacts contacts = foot_contacts(side, scale);
-    subject.heel[static_cast<std::size_t>(side)] = contacts.heel;
-    subject.toe[static_cast<std::size_t>(side)] = contacts.toe;
-  }
-  return subject;
-}
-
 std::vector<PosedBone> posed_bones(const std::vector<BoneModel>& models, const RegistrationTable& registration) {
   std::vector<PosedBone> posed;
   for (const BoneModel& m : models) {
@@ -309,6 +296,19 @@ std::vector<PosedBone> posed_bones(const std::vector<BoneModel>& models, const R
 }
 
 }  // namespace
+
+StandingSubject standing_subject(double scale) {
+  StandingSubject subject;
+  for (const auto& [name, position] : standing_landmarks(scale)) {
+    if (!segment_of_landmark(name).empty()) subject.landmarks[name] = position;
+  }
+  for (Side side : {Side::right, Side::left}) {
+    const FootContacts contacts = foot_contacts(side, scale);
+    subject.heel[static_cast<std::size_t>(side)] = contacts.heel;
+    subject.toe[static_cast<std::size_t>(side)] = contacts.toe;
+  }
+  return subject;
+}
 
 SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOptions& options) {
   if (fs::exists(root) && !fs::is_empty(root)) {

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vakhum/synthetic/gait_trial.h"
 #include "vakhum/synthetic/synthetic_ct.h"
 
 namespace vakhum::synthetic {
@@ -52,6 +53,11 @@ struct SubjectSummary {
   std::size_t bone_surfaces = 0;   ///< full-resolution bone models
   std::size_t trial_frames = 0;    ///< frames of the walking trial
 };
+
+/// The subject standing, as the gait generator takes it: every standing
+/// landmark that has a PGD segment, and the heel and toe contact points;
+/// `scale` as standing_landmarks' (the second morphology: registered_scale).
+StandingSubject standing_subject(double scale = 1.0);
 
 /// Writes the subject into `root` (made if missing; it must be empty).
 /// Deterministic: the same options give the same bytes.
