@@ -146,7 +146,7 @@ double forefoot(const V& p) {
 }
 
 // ---- hemi-pelvis ---------------------------------------------------------
-const V asis{55, 960, 122}, iliac_crest{-25, 1015, 145}, psis{-110, 955, 42}, piis{-112, 920, 48};
+const V asis{55, 960, 122}, iliac_crest{-25, 1015, 145}, psis{-110, 989, 42}, piis{-112, 952, 48};
 const V supra_acetabular{-25, 915, 105}, aiis{45, 925, 110};
 const V ischial_tuberosity_centre{-38, 815, 62};
 constexpr double ischial_tuberosity_radius = 11.0;
@@ -390,7 +390,7 @@ std::map<std::string, Eigen::Vector3d, std::less<>> standing_landmarks(double sc
   add("FH", hip_centre);
   // The patella's P1/P2 are named by the subject's right/left, not mirrored.
   std::swap(landmarks["LP1"], landmarks["LP2"]);
-  landmarks["IS2"] = scale * V(-118, 930, 0);  // the second sacral spinous process (no sacrum is modelled)
+  landmarks["IS2"] = scale * V(-118, 962, 0);  // the second sacral spinous process (no sacrum is modelled)
   landmarks["IPY"] = scale * V(symphysis_centre.x(), symphysis_centre.y(), 0);
   return landmarks;
 }

@@ -388,18 +388,9 @@ void frames_chapter(Context& c) {
   std::sort(all.rows.begin(), all.rows.end(), [](const LandmarkRow& a, const LandmarkRow& b) { return a.number < b.number; });
   const std::vector<AnatomicalFrame> found = anatomical_frames(all, Protocol::virtual_palpation);
   // The analytic frames: from the standing landmarks, into dataset1's frame.
-  LandmarkTable standing;
-  int n = 1;
-  for (Side side : {Side::right, Side::left}) {
-    for (const std::string_view acronym : table6_acronyms()) {
-      LandmarkRow row;
-      row.number = n++;
-      row.name = side_letter(side) + std::string(acronym);
-      row.body = table6_body(acronym, side);
-      row.position = vector_of(c.truth["landmarks_standing"][row.name]);
-      standing.rows.push_back(row);
-    }
-  }
+  std::map<std::string, V, std::less<>> truth_landmarks;
+  for (const auto& [name, position] : c.truth["landmarks_standing"].items()) truth_landmarks[name] = vector_of(position);
+  const LandmarkTable standing = table6_layout(truth_landmarks);
   const std::vector<AnatomicalFrame> analytic = anatomical_frames(standing, Protocol::virtual_palpation);
   const RigidTransform standing_to_up = c.plans[0].standing_to_ct;
   double angle = 0, shift = 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "vakhum/geometry/rotation_vector.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum::synthetic {
 
@@ -24,6 +25,24 @@ int table6_body(std::string_view acronym, Side side) {
   const int right_body = at < 8 ? 1 : at < 17 ? 2 : at < 24 ? 3 : at < 32 ? 4 : 5;
   if (side == Side::right || right_body == 1) return right_body;
   return right_body + 4;
+}
+
+LandmarkTable table6_layout(const std::map<std::string, Eigen::Vector3d, std::less<>>& landmarks) {
+  LandmarkTable table;
+  int n = 1;
+  for (Side side : {Side::right, Side::left}) {
+    for (const std::string_view acronym : table6_acronyms()) {
+      LandmarkRow row;
+      row.number = n++;
+      row.name = side_letter(side) + std::string(acronym);
+      row.body = table6_body(acronym, side);
+      const auto found = landmarks.find(row.name);
+      if (found == landmarks.end()) throw InputError("landmark " + row.name + " is missing");
+      row.position = found->second;
+      table.rows.push_back(row);
+    }
+  }
+  return table;
 }
 
 int dataset_of(Bone bone) {

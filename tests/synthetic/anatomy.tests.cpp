@@ -68,25 +68,15 @@ TEST(SyntheticAnatomy, the_left_side_mirrors_the_right) {
 
 TEST(SyntheticAnatomy, anatomical_frames_follow_the_frame_annex_axes) {
   // ERRATA "Reference frames": x anterior, y up, z right, on both sides; in
-  // an upright posture every AF is close to these axes.
+  // an upright posture every AF is close to these axes, the pelvis's tilted
+  // forward by the anatomical 10 deg (PSIS 29 mm above ASIS).
   const auto lm = standing_landmarks();
-  LandmarkTable table;
-  int n = 1;
-  for (Side side : {Side::right, Side::left}) {
-    for (const std::string_view acronym : table6_acronyms()) {
-      LandmarkRow row;
-      row.number = n++;
-      row.name = side_letter(side) + std::string(acronym);
-      row.body = table6_body(acronym, side);
-      row.position = lm.at(row.name);
-      table.rows.push_back(row);
-    }
-  }
+  const LandmarkTable table = table6_layout(lm);
   const auto frames = anatomical_frames(table, Protocol::virtual_palpation);
   ASSERT_EQ(frames.size(), 9u);
   for (const AnatomicalFrame& f : frames) {
     const double angle = Eigen::AngleAxisd(f.anatomical_to_table.rotation).angle() * 180 / M_PI;
-    EXPECT_LT(angle, 10.0) << f.segment;
+    EXPECT_LT(angle, f.segment == "IPELVI" ? 11.0 : 10.0) << f.segment;
   }
   // The knee AF origin is the midpoint of the epicondyles.
   EXPECT_TRUE(frames[1].anatomical_to_table.translation.isApprox(0.5 * (lm.at("RLE") + lm.at("RME")), 1e-12));

@@ -8,6 +8,7 @@
 //    for this subject is the standing frame of synthetic/anatomy.h (the
 //    trials' URP is the standing posture).
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -27,6 +28,11 @@ const std::vector<std::string_view>& table6_acronyms();
 
 /// The Table 6 body of a side's acronym: right 1-5, left 1, 6-9.
 int table6_body(std::string_view acronym, Side side);
+
+/// A Table 6 of both sides (N 1-78, the virtual bodies) from landmark
+/// positions by name (standing_landmarks, or truth.json's); InputError
+/// naming the first one missing.
+LandmarkTable table6_layout(const std::map<std::string, Eigen::Vector3d, std::less<>>& landmarks);
 
 /// The dataset that holds a bone: dataset1 (up) the pelvis, femora and
 /// patellae; dataset2 (low) the shank and foot bones (guide chapter II).
