@@ -146,7 +146,9 @@ double forefoot(const V& p) {
 }
 
 // ---- hemi-pelvis ---------------------------------------------------------
-const V asis{55, 960, 122}, iliac_crest{-25, 1015, 145}, psis{-110, 989, 42}, piis{-112, 952, 48};
+const V asis{55, 960, 122}, iliac_crest{-15, 1014, 147}, psis{-110, 989, 42}, piis{-112, 952, 48};
+// The iliac crest from the ASIS over the iliac tubercle to the PSIS.
+const std::array<V, 6> crest = {asis, V(25, 993, 140), iliac_crest, V(-52, 1015, 133), V(-86, 1004, 95), psis};
 const V supra_acetabular{-25, 915, 105}, aiis{45, 925, 110};
 const V ischial_tuberosity_centre{-38, 815, 62};
 constexpr double ischial_tuberosity_radius = 11.0;
@@ -155,20 +157,25 @@ const V pubic_tubercle_centre{46, 874, 24};
 const V socket_opening = V(0.3, -0.5, 0.8).normalized();  // lateral, inferior, anterior
 
 double hemipelvis(const V& p) {
-  // The iliac blade: slabs through its rim points, the rim thickened.
-  double d = plate_distance(p, asis, iliac_crest, supra_acetabular, 4.5);
-  d = smooth_union(d, plate_distance(p, iliac_crest, psis, supra_acetabular, 4.5), 14);
-  d = smooth_union(d, plate_distance(p, psis, piis, supra_acetabular, 5), 14);
-  d = smooth_union(d, plate_distance(p, asis, supra_acetabular, aiis, 5), 14);
-  d = smooth_union(d, round_cone_distance(p, asis, iliac_crest, 7, 9), 12);
-  d = smooth_union(d, round_cone_distance(p, iliac_crest, psis, 9, 9), 12);
+  // The iliac blade: a fan of slabs from above the acetabulum to the
+  // crest, curved as the crest is, the crest itself thickened; behind, the
+  // auricular part down to the PIIS; in front, the AIIS.
+  double d = plate_distance(p, supra_acetabular, crest[0], crest[1], 4.0);
+  for (std::size_t i = 1; i + 1 < crest.size(); ++i) {
+    d = smooth_union(d, plate_distance(p, supra_acetabular, crest[i], crest[i + 1], 4.0), 10);
+  }
+  d = smooth_union(d, plate_distance(p, psis, piis, supra_acetabular, 5), 12);
+  d = smooth_union(d, plate_distance(p, asis, supra_acetabular, aiis, 5), 12);
+  for (std::size_t i = 0; i + 1 < crest.size(); ++i) {
+    d = smooth_union(d, round_cone_distance(p, crest[i], crest[i + 1], i == 0 ? 7 : 8, 8), 10);
+  }
   d = smooth_union(d, round_cone_distance(p, psis, piis, 9, 9), 12);
   // The acetabular body, the pubis and the ischium.
   d = smooth_union(d, ellipsoid_distance(p, hip_centre + V(-6, 14, 6), {32, 36, 24}), 12);
-  d = smooth_union(d, round_cone_distance(p, hip_centre + V(20, -10, -22), {46, 866, 12}, 12, 10), 8);
+  d = smooth_union(d, round_cone_distance(p, hip_centre + V(20, -10, -22), {46, 866, 12}, 13, 10), 10);
   d = smooth_union(d, ellipsoid_distance(p, symphysis_centre, symphysis_radii), 6);
   d = smooth_union(d, sphere_distance(p, pubic_tubercle_centre, 4), 4);
-  d = smooth_union(d, round_cone_distance(p, {42, 845, 14}, {-25, 812, 52}, 7, 8), 6);
+  d = smooth_union(d, round_cone_distance(p, {42, 845, 14}, {-25, 812, 52}, 8, 9), 8);
   d = smooth_union(d, round_cone_distance(p, hip_centre + V(-22, -25, -8), ischial_tuberosity_centre, 14,
                                            ischial_tuberosity_radius), 8);
   // The socket: the joint space around the head, open toward the neck.
