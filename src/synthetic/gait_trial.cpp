@@ -43,12 +43,12 @@ Eigen::Matrix3d jcs_rotation(const Eigen::Vector3d& abc) {
   return rotation_about_z(abc.x()) * rotation_about_x(abc.y()) * rotation_about_y(abc.z());
 }
 
-// (a, b, c) with Rz(a) Rx(b) Ry(c) = r, |b| < 90 deg. Rz Rx Ry has row 2 =
-// (-cos b sin c, sin b, cos b cos c) and column 1 = (-sin a cos b, cos a cos b, sin b).
+// (a, b, c) with Rz(a) Rx(b) Ry(c) = r (kinematics/jcs_angles.h), radians.
 // Used for the standing angles and the corrections that set a segment's
 // orientation; the joint angles of the trial are generated forward.
 Eigen::Vector3d jcs_angles_of(const Eigen::Matrix3d& r) {
-  return {std::atan2(-r(0, 1), r(1, 1)), std::asin(std::clamp(r(2, 1), -1.0, 1.0)), std::atan2(-r(2, 0), r(2, 2))};
+  const JcsRotation jcs = jcs_decompose(r);
+  return {jcs.a, jcs.b, jcs.c};
 }
 
 // ---- Typical curves -----------------------------------------------------
