@@ -83,8 +83,10 @@ class Tree {
     return bytes;
   }
 
+  /// Deflate level 1 throughout: zlib is a third of the subject's time at
+  /// level 6, for archives 4 % smaller.
   void archive(const fs::path& relative, const std::vector<ZipOutputMember>& members) {
-    archive_bytes(relative, members, zip_archive_bytes(members, {}, relative.string()));
+    archive_bytes(relative, members, zip_archive_bytes(members, {.deflate_level = 1}, relative.string()));
   }
 
   /// An archive already built from `members`.
