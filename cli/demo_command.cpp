@@ -134,7 +134,7 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 50.0));
   demo_app->add_option("--seed", o->seed, "Seed of the marker noise")->capture_default_str();
-  demo_app->add_option("--fe-levels", o->fe_levels, "FE refinement levels of the right femur (1-6; none: --fe-levels '')")
+  demo_app->add_option("--fe-levels", o->fe_levels, "FE refinement levels of the right femur, 1-6, comma-separated")
       ->delimiter(',')
       ->check(CLI::Range(1, 6))
       ->capture_default_str();
