@@ -333,6 +333,13 @@ void kinematics_chapter(Context& c) {
   write_hanim_vrml(segment_animation(trial, name), AnimationStyle::segments, c.product(name + "_seg.wrl"));
   // Every CAL landmark against its palpated CT position taken by Eq. 9.
   const fs::path landmarks = c.root / "DATA/vakhum_landmarks" / (subj() + "_landmarks.zip");
+  std::map<std::string, const CalRecord*, std::less<>> cal_of;
+  for (const CalRecord* r : calibration_landmarks(trial)) cal_of[r->landmark] = r;
+  // The Table 3 segment of each PGD segment (the patellae move with the thighs, but have their own rows).
+  std::map<std::string, std::string, std::less<>> table3_of;
+  for (std::string_view t3 : table3_segments) {
+    if (!t3.ends_with("patella")) table3_of[pgd_segment_of(t3)] = std::string(t3);
+  }
   double eq9_worst = 0;
   std::size_t compared = 0;
   for (const CtDatasetPlan& plan : c.plans) {
@@ -341,20 +348,15 @@ void kinematics_chapter(Context& c) {
                                                                      "_landmarks_" + side + ".txt"));
       for (const LandmarkRow& row : palpated.rows) {
         const std::string segment = segment_of_landmark(row.name);
-        const CalRecord* cal = nullptr;
-        for (const CalRecord* r : calibration_landmarks(trial)) {
-          if (r->landmark == row.name) cal = r;
-        }
+        const auto cal = cal_of.find(row.name);
         const UrpRecord* urp = find_urp(trial, segment);
-        if (segment.empty() || cal == nullptr || urp == nullptr) continue;
+        if (segment.empty() || cal == cal_of.end() || urp == nullptr) continue;
         // The landmark's bone is in this dataset's frame only if its segment's is.
-        const std::string table3 = segment == "IPE" ? "pelvis"
-                                   : std::string(segment[0] == 'R' ? "right_" : "left_") +
-                                         (segment.substr(1) == "TH" ? "thigh" : segment.substr(1) == "SH" ? "shank" : "foot");
+        const std::string& table3 = table3_of.at(segment);
         const bool upper = table3 == "pelvis" || table3.ends_with("thigh");
         if (upper != (plan.number == 1)) continue;
         const V in_reference = ct_to_kinematics(table, subject_name, table3)(row.position);
-        eq9_worst = std::max(eq9_worst, (technical_to_global(*urp)(cal->position) - in_reference).norm());
+        eq9_worst = std::max(eq9_worst, (technical_to_global(*urp)(cal->second->position) - in_reference).norm());
         ++compared;
       }
     }

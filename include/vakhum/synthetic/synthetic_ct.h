@@ -77,7 +77,8 @@ Volume synthetic_ct(const CtDatasetPlan& plan, const SyntheticCtOptions& options
 /// The segmentation's first step for the bone models (guide chapter II,
 /// "Important note 2": the fiducials "do not appear on the 3D models"):
 /// every voxel within 2 mm of a ball or of a pin's part outside the bones
-/// becomes muscle, so that a bone threshold finds the bones alone.
+/// becomes muscle, so that a bone threshold finds the bones alone. `ct` is
+/// synthetic_ct(plan)'s: axes along the CT frame's (direction identity).
 void erase_fiducials(Volume& ct, const CtDatasetPlan& plan);
 
 }  // namespace vakhum::synthetic
