@@ -28,6 +28,8 @@ packages=(
   python3-scipy          # scipy.signal.filtfilt, the reference of the smoothing test
   python3-vtk9           # VTK reads back the NRRD export and the bake's .pvd series (a skip fails with CI=true)
   view3dscene            # its tovrmlx3d parses the synthetic subject's VRML and H-Anim files (tests/cli/demo_cli_tests.sh)
+  chromium               # the browser the website's tests drive (tests/browser, playwright-core)
+  nodejs                 # runs those tests; npm installs web/'s pinned packages (three, uplot, playwright-core)
 )
 if [[ " $* " == *" --bench "* ]]; then
   packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
@@ -45,11 +47,24 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [[ ${#missing[@]} -eq 0 ]]; then
-  exit 0
+if [[ ${#missing[@]} -gt 0 ]]; then
+  echo "setup: installing ${missing[*]}" >&2
+  if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  # Debian's nodejs comes without npm (NodeSource's includes it, and conflicts with Debian's npm package).
+  command -v npm >/dev/null || $SUDO apt-get install -y -qq --no-install-recommends npm >/dev/null
 fi
-echo "setup: installing ${missing[*]}" >&2
-if [[ $(id -u) -ne 0 ]]; then SUDO=sudo; else SUDO=; fi
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+
+# The website's JavaScript packages at the versions of web/package-lock.json,
+# into web/node_modules (served by `vakhum serve` as /vendor/...). Skipped when
+# node_modules was installed from this very lock file.
+web=$(cd "$(dirname "$0")/../web" && pwd)
+stamp=$web/node_modules/.vakhum-lock.sha256
+lock_sum=$(sha256sum "$web/package-lock.json" | cut -d' ' -f1)
+if [[ ! -f $stamp || $(cat "$stamp") != "$lock_sum" ]]; then
+  echo "setup: npm ci in web/" >&2
+  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error >/dev/null
+  echo "$lock_sum" > "$stamp"
+fi
