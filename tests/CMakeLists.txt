@@ -77,6 +77,8 @@ add_executable(vakhum_tests
   surface/component_selection.tests.cpp
   surface/taubin_smoothing.tests.cpp
   synthetic/gait_trial.tests.cpp
+  server/site_pages.tests.cpp
+  server/web_files.tests.cpp
 )
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
@@ -141,3 +143,22 @@ add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FIL
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
+
+# The website in a real browser (docs/website.md, "Browser tests"): node drives
+# Debian's chromium through playwright-core (web/node_modules, npm ci from
+# web/package-lock.json) against a `vakhum serve` on a free loopback port
+# over the synthetic subject written into the build folder. Skipped without
+# chromium, node or node_modules, failed instead when CI=true. One at a
+# time (each starts a browser and a server); screenshots in tests/browser/.
+set(VAKHUM_BROWSER_TREE ${CMAKE_CURRENT_BINARY_DIR}/browser/subject901)
+add_test(NAME browser_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_tree.sh
+         $<TARGET_FILE:vakhum_cli> ${VAKHUM_BROWSER_TREE})
+set_tests_properties(browser_tree PROPERTIES FIXTURES_SETUP browser_tree LABELS browser TIMEOUT 900)
+foreach(page home search download mesh fe ct trial landmarks)
+  add_test(NAME browser_${page} COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+           VAKHUM_TREE=${VAKHUM_BROWSER_TREE} VAKHUM_BROWSER_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser
+           VAKHUM_WEB_MODULES=${CMAKE_SOURCE_DIR}/web/node_modules
+           bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/run.sh ${page})
+  set_tests_properties(browser_${page} PROPERTIES FIXTURES_REQUIRED browser_tree LABELS browser
+                       SKIP_RETURN_CODE 77 RESOURCE_LOCK vakhum_browser TIMEOUT 300)
+endforeach()

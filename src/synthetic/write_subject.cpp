@@ -2,7 +2,7 @@
 // The stages, in the order of the guide's chapters, each writing its
 // section's archives: the CT (II), the bone models (III), the landmark
 // files (V, VII), the FE meshes (IV), the trials (VI) and their simulations,
-// then DOC/truth.json.
+// then DOC/truth.json and DOC/dataset_description.json.
 #include "vakhum/synthetic/write_subject.h"
 
 #include <fstream>
@@ -476,6 +476,24 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
                                    {"seed", rising_options.seed}}});
   truth["joint_angles"] = angle_curves(walking.truth);
   tree.file("DOC/truth.json", truth.dump(1) + "\n");
+
+  // DOC/dataset_description.json: the licence and how to cite, shaped like a
+  // BIDS dataset_description.json (the website's subject page shows it).
+  const json description = {
+      {"Name", "VAKHUM synthetic subject " + std::string(subject_name)},
+      {"BIDSVersion", "1.9.0"},
+      {"DatasetType", "raw"},
+      {"License", "CC0-1.0"},
+      {"Authors", {"vakhum (synthetic subject generator)"}},
+      {"HowToAcknowledge",
+       "Generated data with ground truth (DOC/truth.json): no acknowledgement is required. When you use it, cite the "
+       "procedures it follows: S. Van Sint Jan et al., How to use the VAKHUM database?, VAKHUM project, 2002."},
+      {"ReferencesAndLinks",
+       {"S. Van Sint Jan (coordinator), F. Taddei, I. Hilal, V. Sholukha: How to use the VAKHUM database?, v1.1, "
+        "VAKHUM project (EC IST programme), 2002",
+        "http://www.ulb.ac.be/project/vakhum/"}},
+      {"GeneratedBy", {{{"Name", "vakhum demo --subject"}, {"Description", "docs/synthetic-subject.md"}}}}};
+  tree.file("DOC/dataset_description.json", description.dump(1) + "\n");
   return summary;
 }
 

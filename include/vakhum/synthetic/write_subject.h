@@ -5,6 +5,7 @@
 // ground truth in DOC/truth.json (issue 9; docs/synthetic-subject.md).
 //
 //   DOC/truth.json
+//   DOC/dataset_description.json                                 licence and how to cite (BIDS-shaped)
 //   DATA/vakhum_dicom/subj901_dataset{1,2}_sequence{1,2,3}.zip    CT (chapter II)
 //   DATA/vakhum_stl|surf|vrml/subj901_<bone>_<r|l>_<full|medium|small>.zip   (chapter III)
 //   DATA/vakhum_landmarks/subj901_landmarks.zip                  landmarks, alignment, Table 3
