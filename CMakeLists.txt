@@ -44,6 +44,10 @@ find_package(SQLite3 3.35 REQUIRED)  # the repository catalog (FTS5 search, UPSE
 find_package(OpenSSL REQUIRED)       # SHA-256 of every catalog entry (EVP)
 find_package(TIFF REQUIRED)          # the TIFF image of each FE mesh (guide chapter IV)
 find_package(Freetype REQUIRED)      # the titles and colour-bar labels of rendered pictures
+# The website's HTTP server (vakhum serve): Boost.Beast over Boost.Asio,
+# header-only (Debian libboost-dev).
+find_package(Boost 1.74 REQUIRED)
+include(GNUInstallDirs)
 # The font of those texts (Debian fonts-dejavu-core); VAKHUM_FONT overrides it at run time.
 find_file(VAKHUM_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 
@@ -204,6 +208,14 @@ add_library(vakhum
   src/surface/component_selection.cpp
   src/surface/taubin_smoothing.cpp
   src/synthetic/gait_trial.cpp
+  src/io/zip_stream_writer.cpp
+  src/server/http_semantics.cpp
+  src/server/http_server.cpp
+  src/server/preview_cache.cpp
+  src/server/site.cpp
+  src/server/routes.cpp
+  src/server/api_routes.cpp
+  src/server/static_routes.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)
@@ -219,6 +231,11 @@ target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite:
 set_source_files_properties(src/imaging/raster_text.cpp PROPERTIES
                             INCLUDE_DIRECTORIES "${FREETYPE_INCLUDE_DIRS}"
                             COMPILE_DEFINITIONS VAKHUM_FONT_FILE="${VAKHUM_FONT_FILE}")
+# Where the website finds its front end (web/) and the docs it renders:
+# the sources' in a build tree, the installation's otherwise (server/site.h).
+set_source_files_properties(src/server/site.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VAKHUM_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";VAKHUM_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vakhum\"")
+target_link_libraries(vakhum PRIVATE Boost::headers)
 vakhum_strict_warnings(vakhum)
 
 add_executable(vakhum_cli
@@ -243,6 +260,7 @@ add_executable(vakhum_cli
   cli/fe_mesh_command.cpp
   cli/fe_render_command.cpp
   cli/fe_map_command.cpp
+  cli/serve_command.cpp
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -38,6 +38,12 @@ void add_skeleton_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_animate_command(CLI::App& app, const Globals& globals, Action& run);
 void add_db_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_fe_commands(CLI::App& app, const Globals& globals, Action& run);
+void add_serve_command(CLI::App& app, const Globals& globals, Action& run);
+
+/// The synthetic subject of `vakhum demo`'s defaults, the embedded default
+/// tree: its cache folder, where it is written first if missing
+/// (cli/demo_command.cpp).
+std::filesystem::path default_synthetic_subject(const Globals& globals);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance

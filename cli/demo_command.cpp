@@ -71,14 +71,25 @@ void write_subject(const fs::path& folder, const Options& o, const Globals& glob
                     " walking frames)");
 }
 
+/// The subject of these options in its cache folder, written there first if missing.
+fs::path cached_subject(const Options& o, const Globals& globals) {
+  const fs::path subject = cache_folder(o);
+  if (!fs::exists(subject / "DOC/truth.json")) write_subject(subject, o, globals, true);
+  return subject;
+}
+
 void demo(const Options& o, const Globals& globals) {
   if (o.subject_only) {
     write_subject(o.output, o, globals, o.mkdir);
     return;
   }
   check_output_dir(o.output, o.mkdir);
-  const fs::path subject = o.subject_dir.empty() ? cache_folder(o) : fs::path(o.subject_dir);
-  if (!fs::exists(subject / "DOC/truth.json")) write_subject(subject, o, globals, true);
+  fs::path subject = o.subject_dir;
+  if (subject.empty()) {
+    subject = cached_subject(o, globals);
+  } else if (!fs::exists(subject / "DOC/truth.json")) {
+    write_subject(subject, o, globals, true);
+  }
   OutputSet outputs;
   const fs::path staged = add_output(outputs, o.output,
                                      {.create_parents = o.mkdir,
@@ -110,6 +121,8 @@ void demo(const Options& o, const Globals& globals) {
 }
 
 }  // namespace
+
+fs::path default_synthetic_subject(const Globals& globals) { return cached_subject(Options{}, globals); }
 
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
   auto o = std::make_shared<Options>();

@@ -212,6 +212,7 @@ int main(int argc, char** argv) {
   add_animate_command(app, globals, run);
   add_landmarks_commands(app, globals, run);
   add_db_commands(app, globals, run);
+  add_serve_command(app, globals, run);
   add_fe_commands(app, globals, run);
 
   // Every command-line error, CLI11's or ours, reads "vakhum: error: ..."

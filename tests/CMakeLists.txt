@@ -46,6 +46,8 @@ add_executable(vakhum_tests
   skeleton/gltf.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
+  server/http_semantics.tests.cpp
+  io/zip_stream_writer.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp
   imaging/dicom_series_writer.tests.cpp
@@ -122,6 +124,8 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)

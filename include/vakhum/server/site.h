@@ -1,0 +1,88 @@
+#pragma once
+// The repository website of a VAKHUM tree (guide chapter I): what every
+// route shares. The catalog (database/catalog.h) says what the tree holds;
+// a file is only ever reached through its catalog entry, never through a
+// path taken from a URL. Static files of the front end (web/) are served
+// from a list made when the site opens, so neither can a URL reach them
+// by path.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "vakhum/database/catalog.h"
+#include "vakhum/server/http_exchange.h"
+#include "vakhum/server/preview_cache.h"
+
+namespace vakhum::server {
+
+struct SiteOptions {
+  std::filesystem::path root;     ///< the VAKHUM tree (DOC/ and DATA/)
+  std::filesystem::path catalog;  ///< empty: default_catalog_path(root)
+  /// The front end: web/ of the source tree or of the installation
+  /// (web_directory()).
+  std::filesystem::path web;
+  /// The project's documentation, rendered at /docs/ (docs/*.md).
+  std::filesystem::path docs;
+  std::size_t preview_budget_bytes = std::size_t{512} << 20;
+};
+
+/// web/ of the installation ($prefix/share/vakhum/web) or, in a build tree,
+/// of the sources; VAKHUM_WEB_DIR overrides both.
+std::filesystem::path web_directory();
+/// docs/ likewise ($prefix/share/doc/vakhum, or the sources'; VAKHUM_DOCS_DIR).
+std::filesystem::path docs_directory();
+
+class Site {
+ public:
+  /// Opens the catalog read-only and lists the front end's files. Throws
+  /// InputError when the catalog is missing or unreadable.
+  explicit Site(SiteOptions options);
+
+  const SiteOptions& options() const { return options_; }
+  const std::filesystem::path& root() const { return options_.root; }
+  const Catalog& catalog() const { return *catalog_; }
+  PreviewCache& previews() { return previews_; }
+
+  /// The entry of `id` (a decimal catalog id), or nullopt.
+  std::optional<CatalogEntry> entry(const std::string& id) const;
+
+  /// The bytes of an entry's file; nullopt unless it is a file inside ROOT
+  /// once symbolic links are resolved (a link out of the tree is never
+  /// followed). Its size, and for a loose file its modification time, must
+  /// be those indexed: throws InputError naming the entry when they are not.
+  /// A loose file is mapped, not copied.
+  struct FileBytes {
+    std::shared_ptr<const void> owner;
+    std::string_view bytes;
+  };
+  std::optional<FileBytes> file_bytes(const CatalogEntry& entry) const;
+
+  /// The front-end file served at `url_path` ("/static/site.js",
+  /// "/vendor/three/build/three.module.js"), read once, with its sha256;
+  /// nullptr when there is none.
+  struct WebFile {
+    std::filesystem::path path;
+    std::string bytes;
+    std::string sha256;
+  };
+  std::shared_ptr<const WebFile> web_file(const std::string& url_path);
+
+ private:
+  SiteOptions options_;
+  std::filesystem::path canonical_root_;
+  std::unique_ptr<Catalog> catalog_;
+  PreviewCache previews_;
+  std::map<std::string, std::filesystem::path> web_paths_;
+  std::mutex web_mutex_;
+  std::map<std::string, std::shared_ptr<const WebFile>> web_files_;
+};
+
+/// The MIME type of a file by its name ("femur_r.stl" -> model/stl).
+std::string content_type_of(const std::string& name);
+/// Whether a body of that type is worth gzip (text, JSON, JavaScript, SVG).
+bool is_compressible_type(const std::string& content_type);
+
+}  // namespace vakhum::server
