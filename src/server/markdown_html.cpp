@@ -43,7 +43,11 @@ std::string markdown_title(std::string_view markdown) {
     if (line.starts_with("# ")) {
       line.remove_prefix(2);
       while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '#')) line.remove_suffix(1);
-      return std::string(line);
+      std::string title;
+      for (char c : line) {
+        if (c != '`') title += c;  // inline code marks: the title is plain text
+      }
+      return title;
     }
     start = end + 1;
   }

@@ -3,16 +3,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cstdio>
 #include <optional>
 #include <set>
 #include <tuple>
 
-#include "vakhum/io/parse_error.h"
 #include "vakhum/io/xml_text.h"
-#include "vakhum/server/markdown_html.h"
-#include "vakhum/server/project_docs.h"
 
 namespace vakhum::server {
 namespace {
@@ -146,19 +142,10 @@ std::string figures_table(const json& figures) {
 
 // ---- listing ---------------------------------------------------------------
 
-const std::vector<std::string_view>& all_listing_keys() {
-  static const std::vector<std::string_view> keys = [] {
-    std::vector<std::string_view> k = {"subject"};
-    k.insert(k.end(), std::begin(listing_keys), std::end(listing_keys));
-    return k;
-  }();
-  return keys;
-}
-
 std::string listing_html(const Listing& listing, std::string_view action) {
   std::string html = "<section id=\"listing\" class=\"listing\">\n<h2>Files</h2>\n";
   html += "<form class=\"filters\" method=\"get\" action=\"" + esc(action) + "\">\n";
-  for (std::string_view key : all_listing_keys()) {
+  for (std::string_view key : listing_keys) {
     const auto chosen = listing.query.find(std::string(key));
     const std::string value = chosen == listing.query.end() ? "" : chosen->second;
     const auto choices = listing.choices.find(std::string(key));
@@ -529,7 +516,7 @@ std::string size_text(std::uint64_t bytes) {
 std::map<std::string, std::vector<std::string>> listing_choices(const std::vector<CatalogEntry>& entries) {
   std::map<std::string, std::set<std::string>> values;
   for (const CatalogEntry& e : entries) {
-    for (std::string_view key : all_listing_keys()) {
+    for (std::string_view key : listing_keys) {
       if (const auto v = key_value(e, key)) values[std::string(key)].insert(*v);
     }
   }
@@ -546,39 +533,13 @@ std::map<std::string, std::vector<std::string>> listing_choices(const std::vecto
   return choices;
 }
 
-EntryFilter listing_filter(const std::map<std::string, std::string>& query) {
-  EntryFilter filter;
-  const auto get = [&](const char* key) -> std::optional<std::string> {
-    const auto it = query.find(key);
-    return it == query.end() || it->second.empty() ? std::nullopt : std::optional(it->second);
-  };
-  filter.section = get("section");
-  filter.subject = get("subject");
-  filter.kind = get("kind");
-  filter.bone = get("bone");
-  filter.side = get("side");
-  filter.resolution = get("resolution");
-  filter.task = get("task");
-  if (const auto level = get("level")) {
-    int value = 0;
-    const auto [end, error] = std::from_chars(level->data(), level->data() + level->size(), value);
-    if (error != std::errc() || end != level->data() + level->size()) {
-      throw InputError("level: expected a number (1 to 6), got \"" + *level + "\"");
-    }
-    filter.level = value;
-  }
-  filter.text = get("q").value_or("");
-  return normalised_filter(std::move(filter));
-}
-
 std::string home_page(const HomeView& view) {
   std::string body = "<h1>The VAKHUM database</h1>\n<p class=\"lead\">Virtual Animation of the Kinematics of the "
                      "Human: CT datasets, bone surface models, finite-element meshes, anatomical landmarks and gait "
                      "kinematics of the lower limb. Look at any file in the browser before downloading it.</p>\n";
   body += "<section id=\"doc\"><h2>DOC</h2>\n<h3>The project's documentation</h3>\n<ul class=\"docs\">\n";
-  for (const ProjectDoc& doc : project_docs()) {
-    const std::string title = markdown_title(doc.markdown);
-    body += "<li>" + link("/docs/" + url_encoded(doc.name), title.empty() ? std::string(doc.name) : title) + "</li>\n";
+  for (const DocLink& doc : view.project_docs) {
+    body += "<li>" + link("/docs/" + url_encoded(doc.name), doc.title.empty() ? doc.name : doc.title) + "</li>\n";
   }
   body += "</ul>\n<h3>The tree's DOC section</h3>\n";
   if (view.doc_entries.empty()) {
@@ -639,7 +600,7 @@ std::string subject_page(const SubjectView& view) {
           "/skeleton.glb\">\n<h2>Skeleton</h2>\n<p>The full skeleton, the lower dataset's bones brought into the upper "
           "one's frame (chapter V).</p>\n<p class=\"controls\"><button type=\"button\" id=\"show-skeleton\">Show the "
           "skeleton</button></p>\n<div class=\"stage\" hidden></div>\n</section>\n";
-  body += listing_html(view.listing, subject_href(view.subject));
+  body += listing_html(view.listing, subject_href(view.subject) + "#listing");
   const auto q = view.listing.query.find("q");
   return layout(view.subject, body, {"listing.js", "skeleton_view.js"},
                 q == view.listing.query.end() ? "" : q->second);

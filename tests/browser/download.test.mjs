@@ -20,7 +20,7 @@ print(json.dumps({n: hashlib.sha256(z.read(n)).hexdigest() for n in names}))`;
 }
 
 run('download', async ({ page, url, shot }) => {
-  const id = await entryId(page, url, 'subject=subject901&kind=landmarks');
+  const id = await entryId(page, url, 'subject=subject901&kind=alignment');
   await page.goto(`${url}/entries/${id}`);
   const shownSum = (await page.locator('#sha256').textContent()).trim();
   const [download] = await Promise.all([page.waitForEvent('download'), page.locator('p.download a.button').click()]);
@@ -31,7 +31,7 @@ run('download', async ({ page, url, shot }) => {
   const truth = zipSums(path.join(process.env.VAKHUM_TREE, entry.archive), member)[member];
   check('and the bytes of the member in the tree (Python zipfile)', truth === shownSum, `${truth}`);
 
-  await page.goto(`${url}/subjects/subject901?kind=landmarks`);
+  await page.goto(`${url}/subjects/subject901?section=vakhum_landmarks`);
   const picks = page.locator('input.pick');
   const count = await picks.count();
   await picks.nth(0).check();

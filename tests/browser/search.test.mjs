@@ -24,13 +24,13 @@ run('search', async ({ page, url, shot }) => {
   const paths = await page.locator('table.entries td.path a').allTextContents();
   check('bone, side and resolution narrow it to the full right femur in 3 formats',
         femurs === 3 && paths.every((p) => /femur_r/.test(p) && /_full/.test(p)), JSON.stringify(paths));
-  await shot('filters');
+  await shot('filters', page.locator('#listing'));
 
   await page.goto(`${url}/`);
-  await page.locator('header.site input[type=search]').fill('sittostand');
+  await page.locator('header.site input[type=search]').fill('stand');
   await Promise.all([page.waitForNavigation(), page.locator('header.site input[type=search]').press('Enter')]);
   const found = await page.locator('table.entries td.path a').allTextContents();
-  check('the search box finds the sit-to-stand trial', found.length >= 1 &&
-        found.every((p) => /sittostand/i.test(p)), JSON.stringify(found));
+  check('the search box ("stand") finds the sit-to-stand trial alone', found.length === 1 &&
+        /sittostand/.test(found[0]), JSON.stringify(found));
   await shot('search');
 });

@@ -75,7 +75,7 @@ export async function run(name, body) {
   if (!modules || !existsSync(path.join(modules, 'playwright-core'))) {
     skipOrFail(`${modules}/playwright-core is missing (npm ci --prefix web; scripts/setup.sh)`);
   }
-  const { chromium } = createRequire(path.join(modules, 'x.js'))('playwright-core');
+  const { chromium } = createRequire(path.resolve(modules, 'x.js'))('playwright-core');
   mkdirSync(out, { recursive: true });
   const { server, url } = await startServer();
   const browser = await chromium.launch({

@@ -12,6 +12,6 @@ if [[ -f $tree/.written && $tree/.written -nt $vakhum ]]; then
 fi
 rm -rf "$tree"
 "$vakhum" demo --subject --fe-levels 1,2,3 --mkdir --quiet -o "$tree"
-"$vakhum" db index "$tree" --quiet
+"$vakhum" db index "$tree" --quiet >/dev/null
 touch "$tree/.written"
 echo "browser tree: wrote and catalogued $tree"

@@ -7,9 +7,7 @@
 
 #include <regex>
 
-#include "vakhum/io/parse_error.h"
 #include "vakhum/server/markdown_html.h"
-#include "vakhum/server/project_docs.h"
 
 namespace vakhum::server {
 namespace {
@@ -176,20 +174,18 @@ TEST(SitePages, the_subject_page_lists_what_exists_for_the_synthetic_subject) {
             std::string::npos);
 }
 
-TEST(SitePages, the_listing_filter_takes_the_query_and_its_choices_are_the_values_present) {
-  const EntryFilter f = listing_filter({{"kind", "mesh"}, {"side", "r"}, {"level", "3"}, {"q", "jump"}, {"bone", ""}});
-  EXPECT_EQ(f.kind, "mesh");
-  EXPECT_EQ(f.side, "right");
-  EXPECT_EQ(f.level, 3);
-  EXPECT_EQ(f.text, "jump");
-  EXPECT_FALSE(f.bone);
-  EXPECT_THROW(listing_filter({{"level", "3x"}}), InputError);
-  EXPECT_THROW(listing_filter({{"side", "up"}}), InputError);
-
+TEST(SitePages, the_listing_offers_the_values_present) {
   const auto choices = listing_choices(synthetic_tree());
   EXPECT_EQ(choices.at("level"), (std::vector<std::string>{"1", "2", "3", "4"}));
   EXPECT_EQ(choices.at("resolution"), (std::vector<std::string>{"full", "medium", "small"}));
   EXPECT_EQ(choices.at("task"), (std::vector<std::string>{"sit_to_stand", "walking"}));
+  EXPECT_EQ(choices.at("side"), (std::vector<std::string>{"left", "right"}));
+  // One subject: no subject filter to choose; several tasks: a task filter, the chosen one selected.
+  SubjectView view = synthetic_view();
+  view.listing.query = {{"task", "walking"}};
+  const std::string page = subject_page(view);
+  EXPECT_EQ(page.find("<select name=\"subject\">"), std::string::npos);
+  EXPECT_NE(page.find("<option selected value=\"walking\">walking</option>"), std::string::npos);
 }
 
 TEST(SitePages, an_fe_entry_switches_between_its_levels_and_a_trial_to_its_twin) {
@@ -227,15 +223,7 @@ TEST(Markdown, tables_render_and_raw_html_does_not) {
   EXPECT_EQ(html.find("<script>"), std::string::npos);
   EXPECT_EQ(html.find("javascript:"), std::string::npos);
   EXPECT_EQ(markdown_title("intro\n# The PGD format #\n"), "The PGD format");
-}
-
-TEST(ProjectDocs, the_docs_folder_is_embedded) {
-  const auto doc = project_doc("pgd-format.md");
-  ASSERT_TRUE(doc);
-  EXPECT_EQ(doc->name, "pgd-format");
-  EXPECT_FALSE(markdown_title(doc->markdown).empty());
-  EXPECT_GE(project_docs().size(), 15u);
-  EXPECT_FALSE(project_doc("../README"));
+  EXPECT_EQ(markdown_title("# Joint angles: `vakhum pgd angles`"), "Joint angles: vakhum pgd angles");
 }
 
 }  // namespace

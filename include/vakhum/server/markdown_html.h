@@ -14,7 +14,8 @@ namespace vakhum::server {
 /// The HTML of `markdown` (a fragment: no <html> or <body>).
 std::string markdown_html(std::string_view markdown);
 
-/// The text of the first ATX heading ("# Title") of `markdown`, or empty.
+/// The text of the first ATX heading ("# Title") of `markdown`, without
+/// inline-code backticks, or empty.
 std::string markdown_title(std::string_view markdown);
 
 }  // namespace vakhum::server

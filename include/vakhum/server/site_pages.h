@@ -29,8 +29,10 @@
 namespace vakhum::server {
 
 /// The keys of a listing's filter form, in the order it shows them; the
-/// same names as /api/entries' query parameters.
-inline constexpr std::string_view listing_keys[] = {"section", "kind", "bone", "side", "resolution", "level", "task"};
+/// same names as /api/entries' query parameters (routes.h entry_filter
+/// turns the query into the catalog's filter).
+inline constexpr std::string_view listing_keys[] = {"subject", "section", "kind", "bone", "side",
+                                                    "resolution", "level", "task"};
 
 /// A filtered listing: the entries that passed, with the filter's values as
 /// the URL gave them (listing_keys and "q", the full-text search).
@@ -45,12 +47,14 @@ struct Listing {
 /// The filter's choices of a set of entries: every value each listing key takes.
 std::map<std::string, std::vector<std::string>> listing_choices(const std::vector<CatalogEntry>& entries);
 
-/// The catalog filter of a listing's query (an empty value does not filter;
-/// "level" must be a number); throws InputError for a value that names
-/// nothing, as normalised_filter does.
-EntryFilter listing_filter(const std::map<std::string, std::string>& query);
+/// A project document (docs/NAME.md) as the home page links it.
+struct DocLink {
+  std::string name;   ///< "pgd-format"
+  std::string title;  ///< its first heading, or empty
+};
 
 struct HomeView {
+  std::vector<DocLink> project_docs;      ///< the project's documentation
   std::vector<CatalogEntry> doc_entries;  ///< the tree's DOC section
   std::map<std::string, std::size_t> subjects;  ///< with their entry counts
   std::vector<Catalog::KindCount> kind_counts;  ///< the DATA section's folders
