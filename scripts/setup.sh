@@ -20,6 +20,7 @@ packages=(
   libtiff-dev            # the TIFF image of each FE mesh (guide chapter IV: vakhum fe render)
   libfreetype-dev        # text on rendered pictures (titles, colour-bar labels)
   fonts-dejavu-core      # the font of that text (DejaVu Sans)
+  libcmark-gfm-dev libcmark-gfm-extensions-dev  # the website's DOC pages from markdown (GFM tables)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
   python3-meshio         # independent STL reader the conformance tests compare with

@@ -29,9 +29,26 @@ function showTime() {
   for (const chart of state.charts) chart.redraw(false, false);
 }
 
+// The camera follows the subject across the laboratory: it moves with the
+// centre of the humanoid's bounding box.
+const box = new THREE.Box3();
+const centre = new THREE.Vector3();
+let followed = null;
+function follow() {
+  if (!state.scene) return;
+  box.setFromObject(state.scene).getCenter(centre);
+  if (followed) {
+    const delta = centre.clone().sub(followed);
+    viewer.camera.position.add(delta);
+    viewer.controls.target.add(delta);
+  }
+  followed = centre.clone();
+}
+
 viewer.onFrame((dt) => {
   if (!state.mixer) return;
   if (state.playing) state.mixer.update(dt);
+  follow();
   showTime();
 });
 
@@ -61,6 +78,8 @@ async function load() {
     state.action.play();
     seek(keep);
     if (first) viewer.frame(gltf.scene, new THREE.Vector3(0, 1, 0));
+    followed = null;
+    follow();
     preview.dataset.duration = state.duration.toFixed(4);
     setState(preview, 'ready');
   } catch (error) {

@@ -52,9 +52,10 @@ export function createViewer(stage) {
   controls.enableDamping = false;
 
   const callbacks = [];
-  const clock = new THREE.Clock();
-  renderer.setAnimationLoop(() => {
-    const dt = clock.getDelta();
+  const timer = new THREE.Timer();
+  renderer.setAnimationLoop((timestamp) => {
+    timer.update(timestamp);
+    const dt = timer.getDelta();
     for (const callback of callbacks) callback(dt);
     controls.update();
     renderer.render(scene, camera);
