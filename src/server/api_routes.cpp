@@ -117,9 +117,16 @@ Response api_entries(Site& site, const Request& request, const Captures&) {
 }
 
 Response api_entry(Site& site, const Request&, const Captures& captures) {
-  const auto entry = site.entry(captures[0]);
-  if (!entry) return not_found("entry " + captures[0]);
-  return revalidated_json(entry_json(*entry));
+  const auto record = site.entry_record(captures[0]);
+  if (!record) return not_found("entry " + captures[0]);
+  Response response;
+  response.content_type = "application/json";
+  response.compressible = true;
+  response.headers.emplace_back("Cache-Control", "no-cache");
+  response.owner = record;
+  response.view = record->json;
+  response.etag = record->json_sha256;
+  return response;
 }
 
 Response api_entry_file(Site& site, const Request&, const Captures& captures) {

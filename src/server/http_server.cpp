@@ -129,20 +129,36 @@ class Session : public std::enable_shared_from_this<Session> {
     const std::uint64_t length = response_.stream ? response_.stream->length : response_.bytes().size();
     if (!no_body) m.content_length(length);
     m.keep_alive(keep_alive);
-    m.body().data = nullptr;
-    m.body().size = 0;
-    m.body().more = !(head || no_body);
-    pending_ = head || no_body ? std::string_view() : next_piece(true);
     serializer_.emplace(m);
     stream_.expires_after(shared_.options.limits.send_timeout);
-    http::async_write_header(stream_, *serializer_,
-                             beast::bind_front_handler(&Session::on_header, shared_from_this()));
+    // A stream, or a large body, goes as the header and then pieces, each
+    // write with its own send_timeout (a slow client may take long in all).
+    if (!head && !no_body && (response_.stream || response_.bytes().size() > piece_bytes)) {
+      m.body().data = nullptr;
+      m.body().size = 0;
+      m.body().more = true;
+      remaining_ = response_.stream ? std::string_view() : response_.bytes();
+      pending_ = next_piece();
+      http::async_write_header(stream_, *serializer_,
+                               beast::bind_front_handler(&Session::on_header, shared_from_this()));
+      return;
+    }
+    // The header and the whole body in one write.
+    const std::string_view bytes = head || no_body ? std::string_view() : response_.bytes();
+    m.body().data = bytes.empty() ? nullptr : const_cast<char*>(bytes.data());
+    m.body().size = bytes.size();
+    m.body().more = false;
+    http::async_write(stream_, *serializer_, beast::bind_front_handler(&Session::on_body, shared_from_this()));
   }
 
-  // The body's next piece: the whole of `body`/`view`, or the stream's.
-  std::string_view next_piece(bool first) {
+  static constexpr std::size_t piece_bytes = std::size_t{4} << 20;
+
+  // The body's next piece: the stream's, or the next piece_bytes of the body.
+  std::string_view next_piece() {
     if (response_.stream) return response_.stream->next();
-    return first ? response_.bytes() : std::string_view();
+    const std::string_view piece = remaining_.substr(0, piece_bytes);
+    remaining_.remove_prefix(piece.size());
+    return piece;
   }
 
   void on_header(beast::error_code ec, std::size_t) {
@@ -169,7 +185,7 @@ class Session : public std::enable_shared_from_this<Session> {
   void on_body(beast::error_code ec, std::size_t) {
     if (ec == http::error::need_buffer) {
       try {
-        pending_ = next_piece(false);
+        pending_ = next_piece();
       } catch (const std::exception& e) {  // a file changed while streamed: the length no longer holds
         std::cerr << "vakhum serve: " << e.what() << '\n';
         return close();
@@ -202,6 +218,7 @@ class Session : public std::enable_shared_from_this<Session> {
   std::optional<http::response<http::buffer_body>> message_;
   std::optional<http::response_serializer<http::buffer_body>> serializer_;
   std::string_view pending_;
+  std::string_view remaining_;
   bool keep_alive_ = false;
 };
 

@@ -75,32 +75,75 @@ Site::Site(SiteOptions options) : options_(std::move(options)), previews_(option
              web_paths_);
 }
 
-std::optional<CatalogEntry> Site::entry(const std::string& id) const {
+std::shared_ptr<const Site::EntryRecord> Site::entry_record(const std::string& id) {
   if (id.empty() || id.size() > 18 || !std::all_of(id.begin(), id.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-    return std::nullopt;
+    return nullptr;
   }
   std::int64_t value = 0;
   std::from_chars(id.data(), id.data() + id.size(), value);
-  return catalog_->entry(value);
+  const auto now = std::chrono::steady_clock::now();
+  {
+    std::lock_guard lock(entries_mutex_);
+    const auto it = entries_.find(value);
+    if (it != entries_.end() && now - it->second.read < entry_lifetime) return it->second.record;
+  }
+  std::optional<CatalogEntry> entry = catalog_->entry(value);
+  if (!entry) return nullptr;
+  auto record = std::make_shared<EntryRecord>();
+  record->json = entry_json(*entry).dump();
+  record->json_sha256 = sha256_hex(record->json);
+  record->entry = std::move(*entry);
+  std::lock_guard lock(entries_mutex_);
+  if (entries_.size() > 100000) entries_.clear();  // bounded: a crawler walking every id
+  entries_[value] = {record, now};
+  return record;
+}
+
+std::shared_ptr<const CatalogEntry> Site::entry(const std::string& id) {
+  auto record = entry_record(id);
+  if (!record) return nullptr;
+  return std::shared_ptr<const CatalogEntry>(record, &record->entry);
 }
 
 std::optional<Site::FileBytes> Site::file_bytes(const CatalogEntry& entry) const {
   const fs::path on_disk = options_.root / (entry.archive.empty() ? entry.path : entry.archive);
-  std::error_code error;
-  const fs::path resolved = fs::canonical(on_disk, error);
-  if (error || !inside(resolved, canonical_root_)) return std::nullopt;
+  // One stat per request; the path is resolved again (and checked to lie
+  // inside ROOT) only when the file it names is not the one seen before, so
+  // a link re-pointed out of the tree is caught.
+  struct stat status {};
+  if (::stat(on_disk.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) return std::nullopt;
+  const auto mtime = static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
+  const auto size = static_cast<std::uint64_t>(status.st_size);
+  std::unique_lock lock(mapped_mutex_);
+  SeenFile& seen = seen_[on_disk.string()];
+  if (seen.device != status.st_dev || seen.inode != status.st_ino || seen.size != size || seen.mtime_ns != mtime) {
+    std::error_code error;
+    const fs::path resolved = fs::canonical(on_disk, error);
+    if (error || !inside(resolved, canonical_root_)) {
+      seen_.erase(on_disk.string());
+      return std::nullopt;
+    }
+    if (seen_.size() > 4096) {  // bounded
+      seen_.clear();
+    }
+    SeenFile& fresh = seen_[on_disk.string()];
+    fresh = {status.st_dev, status.st_ino, size, mtime, nullptr, {}};
+    if (entry.archive.empty()) {
+      // Mapped once and kept while unchanged (not mapped per request).
+      auto file = std::make_shared<const MappedFile>(resolved);
+      fresh.bytes = file->text();
+      fresh.mapping = std::move(file);
+    }
+  }
+  const SeenFile& file = seen_[on_disk.string()];
   if (entry.archive.empty()) {
-    struct stat status {};
-    if (::stat(resolved.c_str(), &status) != 0 || !S_ISREG(status.st_mode)) return std::nullopt;
-    const auto mtime = static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
-    if (static_cast<std::uint64_t>(status.st_size) != entry.bytes || mtime != entry.mtime_ns) {
+    if (size != entry.bytes || mtime != entry.mtime_ns) {
       throw InputError(entry.path + ": changed since the catalog was made; run `vakhum db index` again");
     }
-    auto mapped = std::make_shared<const MappedFile>(resolved);
-    const std::string_view bytes = mapped->text();
-    return FileBytes{mapped, bytes};
+    return FileBytes{file.mapping, file.bytes};
   }
-  auto bytes = std::make_shared<const std::string>(read_file(resolved / entry.path.substr(entry.archive.size() + 1)));
+  lock.unlock();
+  auto bytes = std::make_shared<const std::string>(read_file(on_disk / entry.path.substr(entry.archive.size() + 1)));
   if (bytes->size() != entry.bytes) {
     throw InputError(entry.path + ": changed since the catalog was made; run `vakhum db index` again");
   }

@@ -5,12 +5,14 @@
 // path taken from a URL. Static files of the front end (web/) are served
 // from a list made when the site opens, so neither can a URL reach them
 // by path.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "vakhum/database/catalog.h"
 #include "vakhum/server/http_exchange.h"
@@ -46,8 +48,20 @@ class Site {
   const Catalog& catalog() const { return *catalog_; }
   PreviewCache& previews() { return previews_; }
 
-  /// The entry of `id` (a decimal catalog id), or nullopt.
-  std::optional<CatalogEntry> entry(const std::string& id) const;
+  /// The entry of `id` (a decimal catalog id) with its JSON form
+  /// (entry_json) and that JSON's sha256; nullptr when there is none.
+  /// Entries are kept in memory for entry_lifetime after being read from
+  /// the catalog, so that a busy entry costs no query per request; a
+  /// re-index is seen within that time.
+  struct EntryRecord {
+    CatalogEntry entry;
+    std::string json;
+    std::string json_sha256;
+  };
+  std::shared_ptr<const EntryRecord> entry_record(const std::string& id);
+  /// The entry alone, as entry_record has it.
+  std::shared_ptr<const CatalogEntry> entry(const std::string& id);
+  static constexpr std::chrono::milliseconds entry_lifetime{1000};
 
   /// The bytes of an entry's file; nullopt unless it is a file inside ROOT
   /// once symbolic links are resolved (a link out of the tree is never
@@ -75,6 +89,22 @@ class Site {
   std::filesystem::path canonical_root_;
   std::unique_ptr<Catalog> catalog_;
   PreviewCache previews_;
+  struct CachedRecord {
+    std::shared_ptr<const EntryRecord> record;
+    std::chrono::steady_clock::time_point read;
+  };
+  std::mutex entries_mutex_;
+  std::unordered_map<std::int64_t, CachedRecord> entries_;
+  // A file of the tree as last resolved: which file it was, and a loose
+  // file's mapping.
+  struct SeenFile {
+    std::uint64_t device = 0, inode = 0, size = 0;
+    std::int64_t mtime_ns = 0;
+    std::shared_ptr<const void> mapping;
+    std::string_view bytes;
+  };
+  mutable std::mutex mapped_mutex_;
+  mutable std::unordered_map<std::string, SeenFile> seen_;
   std::map<std::string, std::filesystem::path> web_paths_;
   std::mutex web_mutex_;
   std::map<std::string, std::shared_ptr<const WebFile>> web_files_;
