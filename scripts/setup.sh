@@ -19,6 +19,8 @@ packages=(
   libssl-dev             # SHA-256 of every catalog entry (OpenSSL EVP)
   libtiff-dev            # the TIFF image of each FE mesh (guide chapter IV: vakhum fe render)
   libfreetype-dev        # text on rendered pictures (titles, colour-bar labels)
+  libboost-dev           # the website's HTTP server, Boost.Beast (header-only; vakhum serve)
+  curl                   # the server's API tests drive it over HTTP (tests/cli/serve_cli_tests.sh)
   fonts-dejavu-core      # the font of that text (DejaVu Sans)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
@@ -30,7 +32,8 @@ packages=(
   view3dscene            # its tovrmlx3d parses the synthetic subject's VRML and H-Anim files (tests/cli/demo_cli_tests.sh)
 )
 if [[ " $* " == *" --bench "* ]]; then
-  packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
+  packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev
+             wrk nginx-light)  # bench/serve_bench.sh: load on vakhum serve side by side with nginx
 fi
 if [[ " $* " == *" --fuzz "* ]]; then
   packages+=(
