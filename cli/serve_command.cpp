@@ -1,7 +1,9 @@
 // vakhum serve: the repository website of a VAKHUM tree (guide chapter I),
 // a thin layer over server/ (docs/api.md).
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 
 #include "commands.h"
 #include "vakhum/database/index_repository.h"
@@ -37,6 +39,8 @@ void serve(Options o, const Globals& globals) {
   server::SiteOptions site_options;
   site_options.root = root;
   site_options.catalog = o.catalog;
+  site_options.preview_slots =
+      o.server.threads > 0 ? o.server.threads : std::max(1u, std::thread::hardware_concurrency());
   server::Site site(site_options);
   server::run_http_server(
       o.server, [&site](const server::Request& request) { return server::handle_request(site, request); },

@@ -47,6 +47,7 @@ add_executable(vakhum_tests
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
   server/http_semantics.tests.cpp
+  server/preview_cache.tests.cpp
   io/zip_stream_writer.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp

@@ -4,7 +4,6 @@
 namespace vakhum::server {
 
 PreviewCache::Bytes PreviewCache::get_or_make(const std::string& key, const std::function<std::string()>& make) {
-  std::promise<Bytes> promise;
   std::unique_lock lock(mutex_);
   if (auto it = slots_.find(key); it != slots_.end()) {
     ++hits_;
@@ -13,31 +12,44 @@ PreviewCache::Bytes PreviewCache::get_or_make(const std::string& key, const std:
     lock.unlock();
     return value.get();  // waits while another request makes it
   }
+  if (!slot_freed_.wait_for(lock, wait_, [this] { return slots_free_ > 0; })) {
+    throw PreviewBusy("every preview slot is busy; try again in a few seconds");
+  }
+  --slots_free_;
   ++misses_;
+  std::promise<Bytes> promise;
   ages_.push_front(key);
   slots_.emplace(key, Slot{promise.get_future().share(), ages_.begin(), 0});
   lock.unlock();
+
+  Bytes bytes;
+  std::exception_ptr error;
   try {
-    auto bytes = std::make_shared<const std::string>(make());
-    promise.set_value(bytes);
-    lock.lock();
-    auto it = slots_.find(key);
-    if (it != slots_.end()) {
-      it->second.bytes = bytes->size();
-      bytes_ += bytes->size();
-      evict_locked();
-    }
-    return bytes;
+    bytes = std::make_shared<const std::string>(make());
   } catch (...) {
-    promise.set_exception(std::current_exception());
-    lock.lock();
-    auto it = slots_.find(key);
+    error = std::current_exception();
+  }
+  lock.lock();
+  ++slots_free_;
+  slot_freed_.notify_one();
+  const auto it = slots_.find(key);
+  if (error) {
     if (it != slots_.end()) {
       ages_.erase(it->second.age);
       slots_.erase(it);
     }
-    throw;
+    lock.unlock();
+    promise.set_exception(error);
+    std::rethrow_exception(error);
   }
+  if (it != slots_.end()) {
+    it->second.bytes = bytes->size();
+    bytes_ += bytes->size();
+    evict_locked();
+  }
+  lock.unlock();
+  promise.set_value(bytes);
+  return bytes;
 }
 
 void PreviewCache::evict_locked() {

@@ -66,6 +66,10 @@ Response handle_request(Site& site, const Request& request) {
       return static_file(site, request, {});
     }
     return not_found(request.path);
+  } catch (const PreviewBusy& e) {
+    Response busy = error_response(503, e.what());
+    busy.headers.emplace_back("Retry-After", "5");
+    return busy;
   } catch (const ParseError& e) {
     return error_response(422, e.what());
   } catch (const InputError& e) {

@@ -60,7 +60,9 @@ fs::path docs_directory() {
   return configured_directory("VAKHUM_DOCS_DIR", VAKHUM_INSTALL_DATA_DIR "/docs", VAKHUM_SOURCE_DIR "/docs");
 }
 
-Site::Site(SiteOptions options) : options_(std::move(options)), previews_(options_.preview_budget_bytes) {
+Site::Site(SiteOptions options)
+    : options_(std::move(options)),
+      previews_(options_.preview_budget_bytes, options_.preview_slots, options_.preview_wait) {
   std::error_code error;
   canonical_root_ = fs::canonical(options_.root, error);
   if (error) throw InputError(options_.root.string() + ": cannot open the tree: " + error.message());

@@ -29,6 +29,10 @@ struct SiteOptions {
   /// The project's documentation, rendered at /docs/ (docs/*.md).
   std::filesystem::path docs;
   std::size_t preview_budget_bytes = std::size_t{512} << 20;
+  /// Previews made at once, and how long a request waits for a slot
+  /// (server/preview_cache.h).
+  std::size_t preview_slots = 2;
+  std::chrono::milliseconds preview_wait{10'000};
 };
 
 /// web/ of the installation ($prefix/share/vakhum/web) or, in a build tree,
