@@ -266,6 +266,18 @@ set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)
 vakhum_strict_warnings(vakhum_cli)
 
+# cmake --install: the command on PATH, and what `vakhum serve` reads at run
+# time from $prefix/share/vakhum (server/site.h): the front end with the npm
+# packages' files its pages import, and the docs it renders.
+install(TARGETS vakhum_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/web OPTIONAL
+        PATTERN node_modules EXCLUDE PATTERN package.json EXCLUDE PATTERN package-lock.json EXCLUDE)
+foreach(vendored three/build three/examples/jsm uplot/dist)
+  install(DIRECTORY web/node_modules/${vendored}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/web/node_modules/${vendored}
+          OPTIONAL)
+endforeach()
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/docs FILES_MATCHING PATTERN "*.md")
+
 if(VAKHUM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
