@@ -45,9 +45,14 @@ http {
   server { listen 127.0.0.1:18181; root $work/static; }
 }
 CONF
+chmod -R a+rX "$work"  # nginx's workers run as nobody
 nginx -c "$work/nginx.conf" &
 for _ in $(seq 50); do curl -s -o /dev/null http://127.0.0.1:18181/entry.json && break; sleep 0.1; done
 ngx=http://127.0.0.1:18181
+for f in entry.json notes.txt big.bin; do  # both serve the same bytes
+  cmp -s <(curl -s "$ngx/$f") "$work/static/$f" || { echo "nginx does not serve $f" >&2; exit 1; }
+done
+cmp -s <(curl -s "$url/api/entries/$big_id/file") "$work/static/big.bin" || { echo "vakhum: wrong bytes" >&2; exit 1; }
 
 rps() { wrk -t1 -c"$1" -d"${seconds}s" "${@:2}" | awk '/Requests\/sec/ {print $2}'; }
 rate() { wrk -t1 -c1 -d"${seconds}s" "$1" | awk '/Transfer\/sec/ {v=$2; u=substr(v,length(v)-1); n=v+0;
