@@ -273,18 +273,17 @@ set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)
 vakhum_strict_warnings(vakhum_cli)
 
-# `cmake --install`: the command, and what `vakhum serve` reads at run time
-# (server/site.h: DATADIR/vakhum/web and DATADIR/vakhum/docs): the front
-# end with the folders of its npm packages that the pages import
-# (web/node_modules, from scripts/setup.sh's npm ci), and the docs.
-set(VAKHUM_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum)
+# cmake --install: the command on PATH, and what `vakhum serve` reads at run
+# time from $prefix/share/vakhum (server/site.h): the front end with the npm
+# packages' files its pages import, and the docs it renders.
 install(TARGETS vakhum_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES web/style.css DESTINATION ${VAKHUM_DATA_DESTINATION}/web)
-install(DIRECTORY web/modules DESTINATION ${VAKHUM_DATA_DESTINATION}/web)
-install(DIRECTORY web/node_modules/three/build DESTINATION ${VAKHUM_DATA_DESTINATION}/web/node_modules/three)
-install(DIRECTORY web/node_modules/three/examples/jsm DESTINATION ${VAKHUM_DATA_DESTINATION}/web/node_modules/three/examples)
-install(DIRECTORY web/node_modules/uplot/dist DESTINATION ${VAKHUM_DATA_DESTINATION}/web/node_modules/uplot)
-install(DIRECTORY docs/ DESTINATION ${VAKHUM_DATA_DESTINATION}/docs FILES_MATCHING PATTERN "*.md")
+install(DIRECTORY web/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/web OPTIONAL
+        PATTERN node_modules EXCLUDE PATTERN package.json EXCLUDE PATTERN package-lock.json EXCLUDE)
+foreach(vendored three/build three/examples/jsm uplot/dist)
+  install(DIRECTORY web/node_modules/${vendored}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/web/node_modules/${vendored}
+          OPTIONAL)
+endforeach()
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/docs FILES_MATCHING PATTERN "*.md")
 
 if(VAKHUM_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,8 @@ packages=(
   libssl-dev             # SHA-256 of every catalog entry (OpenSSL EVP)
   libtiff-dev            # the TIFF image of each FE mesh (guide chapter IV: vakhum fe render)
   libfreetype-dev        # text on rendered pictures (titles, colour-bar labels)
+  libboost-dev           # the website's HTTP server, Boost.Beast (header-only; vakhum serve)
+  curl                   # the server's API tests drive it over HTTP (tests/cli/serve_cli_tests.sh)
   fonts-dejavu-core      # the font of that text (DejaVu Sans)
   libcmark-gfm-dev libcmark-gfm-extensions-dev  # the website's DOC pages from markdown (GFM tables)
   libgtest-dev libgmock-dev  # unit tests
@@ -33,7 +35,8 @@ packages=(
   nodejs                 # runs those tests; npm installs web/'s pinned packages (three, uplot, playwright-core)
 )
 if [[ " $* " == *" --bench "* ]]; then
-  packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev)
+  packages+=(libbenchmark-dev python3-numpy python3-vtk9 libmeshoptimizer-dev
+             wrk nginx-light)  # bench/serve_bench.sh: load on vakhum serve side by side with nginx
 fi
 if [[ " $* " == *" --fuzz "* ]]; then
   packages+=(
