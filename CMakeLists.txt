@@ -166,6 +166,7 @@ add_library(vakhum
   src/skeleton/hanim_vrml.cpp
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
+  src/skeleton/trial_animation.cpp
   src/skeleton/bake.cpp
   src/database/name_facts.cpp
   src/database/entry_content.cpp

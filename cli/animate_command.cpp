@@ -1,7 +1,6 @@
 // vakhum animate: the simulations of vakhum_simulation (guide chapter VI,
 // §6.4): a PGD trial's segments or bones in motion, as H-Anim 1.1 VRML97,
 // X3D or glTF 2.0 binary (docs/animation.md).
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,14 +9,12 @@
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
-#include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/pgd.h"
-#include "vakhum/kinematics/smoothing.h"
-#include "vakhum/skeleton/animation.h"
 #include "vakhum/skeleton/bake.h"
 #include "vakhum/skeleton/bone_registration.h"
 #include "vakhum/skeleton/gltf.h"
 #include "vakhum/skeleton/hanim_vrml.h"
+#include "vakhum/skeleton/trial_animation.h"
 #include "vakhum/skeleton/x3d.h"
 
 namespace vakhum::cli {
@@ -54,9 +51,9 @@ fs::path output_path(const Options& o, bool bones) {
     }
     return out;
   }
-  const std::string name = fs::path(o.trial).stem().string() + (bones ? "_bon" : "_seg") +
-                           (o.smooth_hz > 0.0 ? "_sm" : "") + "." + o.format;
-  return out / "HANIMsimulation" / name;
+  return out / "HANIMsimulation" /
+         simulation_file_name(fs::path(o.trial).stem().string(), bones ? AnimationStyle::bones : AnimationStyle::segments,
+                              o.smooth_hz > 0.0, o.format);
 }
 
 // The outputs, checked before any input is read (-o FOLDER is made if
@@ -103,29 +100,23 @@ void animate(const Options& o, const Globals& globals) {
 
   Trial trial = read_pgd(o.trial);
   // A segment of the humanoid without URP or DOF would be left out, its
-  // neighbours drawn around the gap (a foot floating below no shank).
-  std::vector<MissingMotion> missing = segments_without_motion(trial);
-  std::erase_if(missing, [](const MissingMotion& m) {
-    return std::find(segment_codes.begin(), segment_codes.end(), m.segment) == segment_codes.end();
-  });
-  check_missing_motion(missing, o.trial, o.allow_missing, globals, "not drawn");
-  if (o.smooth_hz > 0.0) trial = smooth_trial(trial, o.smooth_hz);
-  const std::string name = fs::path(o.trial).stem().string();
+  // neighbours drawn around the gap (a foot floating below no shank):
+  // refused before any bone is read, unless --allow-missing.
+  check_missing_motion(humanoid_segments_without_motion(trial), o.trial, o.allow_missing, globals, "not drawn");
   std::vector<PosedBone> posed;
   if (bones) {
     const RegistrationTable table = read_registration_table(o.registration);
     const std::vector<fs::path> meshes(o.meshes.begin(), o.meshes.end());
     posed = register_bones(table, choose_subject(table, o.subject, o.registration), meshes, assignment,
                            progress_reporter(globals, "animate: reading bones"));
-    std::erase_if(posed, [&](const PosedBone& bone) {  // with --allow-missing: the bones of those segments
-      const bool left_out = std::any_of(missing.begin(), missing.end(),
-                                        [&](const MissingMotion& m) { return m.segment == bone.segment; });
-      if (left_out) note(globals, "note: bone " + bone.name + " moves with segment " + bone.segment + ": not drawn");
-      return left_out;
-    });
   }
-  const Animation animation = bones ? bone_animation(trial, name, posed) : segment_animation(trial, name);
-  const AnimationStyle style = bones ? AnimationStyle::bones : AnimationStyle::segments;
+  const TrialAnimation made = trial_animation(std::move(trial), fs::path(o.trial).stem().string(), std::move(posed),
+                                              o.smooth_hz);
+  for (const PosedBone& bone : made.bones_not_drawn) {  // with --allow-missing: the bones of those segments
+    note(globals, "note: bone " + bone.name + " moves with segment " + bone.segment + ": not drawn");
+  }
+  const Animation& animation = made.animation;
+  const AnimationStyle style = made.style;
 
   const std::string extension = output.extension().string();
   const SceneOptions scene{.ground = o.ground};
@@ -138,7 +129,7 @@ void animate(const Options& o, const Globals& globals) {
   }
   BakeSummary summary;
   if (!o.bake.empty()) {
-    summary = bake_vertices(trial, posed, outputs.bake, outputs.bake_format, progress_reporter(globals, "animate --bake"));
+    summary = bake_vertices(made.trial, made.bones, outputs.bake, outputs.bake_format, progress_reporter(globals, "animate --bake"));
   }
   outputs.set.commit();  // the animation and the bake, or neither
   note(globals, "wrote " + output.string() + " (" + std::to_string(animation.joints.size()) + " joints, " +

@@ -28,6 +28,7 @@
 #include "vakhum/skeleton/bone_names.h"
 #include "vakhum/skeleton/bone_registration.h"
 #include "vakhum/skeleton/hanim_vrml.h"
+#include "vakhum/skeleton/trial_animation.h"
 #include "vakhum/surface/component_selection.h"
 #include "vakhum/surface/decimate_shells.h"
 #include "vakhum/surface/mesh_io.h"
@@ -372,16 +373,14 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
                  ZipMethod::deflate}});
 
   const std::vector<PosedBone> posed = posed_bones(models, registration);
-  const Trial smoothed = smooth_trial(walking.trial, smoothing_hz);
   std::vector<ZipOutputMember> simulations;
-  for (const auto& [trial, suffix] : {std::pair<const Trial*, const char*>{&walking.trial, ""}, {&smoothed, "_sm"}}) {
-    const std::string stem = "HANIMsimulation/" + walking_name;
-    simulations.push_back({stem + "_seg" + suffix + ".wrl",
-                           hanim_vrml_text(segment_animation(*trial, walking_name), AnimationStyle::segments),
-                           ZipMethod::deflate});
-    simulations.push_back({stem + "_bon" + suffix + ".wrl",
-                           hanim_vrml_text(bone_animation(*trial, walking_name, posed), AnimationStyle::bones),
-                           ZipMethod::deflate});
+  for (const bool smoothed : {false, true}) {
+    for (const bool bones : {false, true}) {
+      const TrialAnimation made = trial_animation(walking.trial, walking_name, bones ? posed : std::vector<PosedBone>{},
+                                                  smoothed ? smoothing_hz : 0.0);
+      simulations.push_back({"HANIMsimulation/" + simulation_file_name(walking_name, made.style, smoothed, "wrl"),
+                             hanim_vrml_text(made.animation, made.style), ZipMethod::deflate});
+    }
   }
   tree.archive(fs::path("DATA/vakhum_simulation") / (subj + "_simulation.zip"), simulations);
 
