@@ -102,6 +102,7 @@ add_library(vakhum
   src/kinematics/segment_anatomical_frame.cpp
   src/kinematics/joint_angles.cpp
   src/kinematics/joint_angles_csv.cpp
+  src/kinematics/joint_angles_json.cpp
   src/kinematics/joint_angle_plot.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
@@ -167,11 +168,16 @@ add_library(vakhum
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
   src/skeleton/trial_animation.cpp
+  src/skeleton/full_skeleton.cpp
   src/skeleton/bake.cpp
   src/database/name_facts.cpp
   src/database/entry_content.cpp
   src/database/catalog.cpp
   src/database/index_repository.cpp
+  src/database/subject_inputs.cpp
+  src/database/trial_preview.cpp
+  src/database/landmarks_preview.cpp
+  src/database/skeleton_preview.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
   src/fe/bone_density.cpp

@@ -63,6 +63,7 @@ add_executable(vakhum_tests
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
   database/entry_content.tests.cpp
+  database/previews.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp

@@ -1,0 +1,95 @@
+// The preview of a landmarks entry (database/landmarks_preview.h): guide chapter VII.
+#include "vakhum/database/landmarks_preview.h"
+
+#include <nlohmann/json.hpp>
+
+#include "vakhum/database/subject_inputs.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/landmarks/anatomical_frame.h"
+#include "vakhum/landmarks/landmark_table_io.h"
+#include "vakhum/skeleton/full_skeleton.h"
+
+namespace vakhum {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+template <class T>
+json optional_json(const std::optional<T>& value) {
+  return value ? json(*value) : json(nullptr);
+}
+
+// The subject's bone models in the table's CT frame: its side's, its dataset's.
+json meshes_json(const Catalog& catalog, const CatalogEntry& entry) {
+  json meshes = json::array();
+  if (!entry.facts.subject) return meshes;
+  for (const CatalogEntry& mesh : subject_bone_meshes(catalog, *entry.facts.subject, {"medium", "small", "full"})) {
+    const BoneIdentity bone = *entry_bone(mesh);
+    if (entry.facts.side && mesh.facts.side && *mesh.facts.side != *entry.facts.side) continue;
+    if (entry.facts.dataset && in_upper_dataset(bone) != (*entry.facts.dataset == 1)) continue;
+    meshes.push_back({{"id", mesh.id},
+                      {"path", mesh.path},
+                      {"bone", bone.bone},
+                      {"side", optional_json(mesh.facts.side)},
+                      {"resolution", optional_json(mesh.facts.resolution)}});
+  }
+  return meshes;
+}
+
+}  // namespace
+
+std::string landmarks_preview_json(const Catalog& catalog, const std::filesystem::path& root, const CatalogEntry& entry) {
+  if (entry.kind != "landmarks") {
+    throw InputError(entry.path + ": not a landmark table (its kind is " + entry.kind + ")");
+  }
+  const LandmarkTable table = read_landmark_table(entry_input(root, entry));
+  const Protocol protocol = [&] {
+    try {
+      return infer_protocol(table);
+    } catch (const InputError& error) {
+      throw InputError(entry.path + ": " + error.what());
+    }
+  }();
+  json points = json::array();
+  for (const LandmarkRow& row : table.rows) {
+    points.push_back({{"number", row.number},
+                      {"name", row.name},
+                      {"body", row.body},
+                      {"status", row.status == no_status ? json(nullptr) : json(row.status)},
+                      {"position", vector_json(row.position)}});
+  }
+  json frames = json::array();
+  json not_computed = json::array();
+  for (const FrameRecipe& recipe : frame_recipes(protocol)) {
+    try {
+      const AnatomicalFrame frame = anatomical_frame(table, recipe);
+      const Eigen::Matrix3d& r = frame.anatomical_to_table.rotation;
+      frames.push_back({{"segment", frame.segment},
+                        {"description", frame.description},
+                        {"body", frame.body},
+                        {"origin", vector_json(frame.anatomical_to_table.translation)},
+                        {"x", vector_json(r.col(0))},
+                        {"y", vector_json(r.col(1))},
+                        {"z", vector_json(r.col(2))}});
+    } catch (const InputError& error) {
+      not_computed.push_back({{"segment", recipe.segment}, {"description", recipe.description}, {"why", error.what()}});
+    }
+  }
+  const bool virtual_palpation = protocol == Protocol::virtual_palpation;
+  return json{{"file", entry.path},
+              {"subject", optional_json(entry.facts.subject)},
+              {"side", optional_json(entry.facts.side)},
+              {"dataset", optional_json(entry.facts.dataset)},
+              {"protocol", protocol_name(protocol)},
+              {"frame", virtual_palpation ? "ct" : "technical"},
+              {"units", "mm"},
+              {"points", points},
+              {"frames", frames},
+              {"not_computed", not_computed},
+              {"meshes", virtual_palpation ? meshes_json(catalog, entry) : json::array()}}
+      .dump();
+}
+
+}  // namespace vakhum
