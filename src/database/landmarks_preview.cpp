@@ -21,29 +21,25 @@ json optional_json(const std::optional<T>& value) {
   return value ? json(*value) : json(nullptr);
 }
 
-// The subject's bone models in the table's CT frame: its side's, its dataset's.
-json meshes_json(const Catalog& catalog, const CatalogEntry& entry) {
-  json meshes = json::array();
-  if (!entry.facts.subject) return meshes;
-  for (const CatalogEntry& mesh : subject_bone_meshes(catalog, *entry.facts.subject, {"medium", "small", "full"})) {
-    const BoneIdentity bone = *entry_bone(mesh);
-    if (entry.facts.side && mesh.facts.side && *mesh.facts.side != *entry.facts.side) continue;
-    if (entry.facts.dataset && in_upper_dataset(bone) != (*entry.facts.dataset == 1)) continue;
-    meshes.push_back({{"id", mesh.id},
-                      {"path", mesh.path},
-                      {"bone", bone.bone},
-                      {"side", optional_json(mesh.facts.side)},
-                      {"resolution", optional_json(mesh.facts.resolution)}});
-  }
-  return meshes;
-}
-
 }  // namespace
 
-std::string landmarks_preview_json(const Catalog& catalog, const std::filesystem::path& root, const CatalogEntry& entry) {
+LandmarksPreviewInputs landmarks_preview_inputs(const Catalog& catalog, const CatalogEntry& entry) {
   if (entry.kind != "landmarks") {
     throw InputError(entry.path + ": not a landmark table (its kind is " + entry.kind + ")");
   }
+  LandmarksPreviewInputs inputs{entry, {}};
+  if (!entry.facts.subject) return inputs;
+  // The subject's bone models in the table's CT frame: its side's, its dataset's.
+  for (CatalogEntry& mesh : subject_bone_meshes(catalog, *entry.facts.subject, {"medium", "small", "full"})) {
+    if (entry.facts.side && mesh.facts.side && *mesh.facts.side != *entry.facts.side) continue;
+    if (entry.facts.dataset && in_upper_dataset(*entry_bone(mesh)) != (*entry.facts.dataset == 1)) continue;
+    inputs.meshes.push_back(std::move(mesh));
+  }
+  return inputs;
+}
+
+std::string landmarks_preview_json(const std::filesystem::path& root, const LandmarksPreviewInputs& inputs) {
+  const CatalogEntry& entry = inputs.landmarks;
   const LandmarkTable table = read_landmark_table(entry_input(root, entry));
   const Protocol protocol = [&] {
     try {
@@ -78,6 +74,14 @@ std::string landmarks_preview_json(const Catalog& catalog, const std::filesystem
     }
   }
   const bool virtual_palpation = protocol == Protocol::virtual_palpation;
+  json meshes = json::array();
+  for (const CatalogEntry& mesh : virtual_palpation ? inputs.meshes : std::vector<CatalogEntry>{}) {
+    meshes.push_back({{"id", mesh.id},
+                      {"path", mesh.path},
+                      {"bone", optional_json(mesh.facts.bone)},
+                      {"side", optional_json(mesh.facts.side)},
+                      {"resolution", optional_json(mesh.facts.resolution)}});
+  }
   return json{{"file", entry.path},
               {"subject", optional_json(entry.facts.subject)},
               {"side", optional_json(entry.facts.side)},
@@ -88,7 +92,7 @@ std::string landmarks_preview_json(const Catalog& catalog, const std::filesystem
               {"points", points},
               {"frames", frames},
               {"not_computed", not_computed},
-              {"meshes", virtual_palpation ? meshes_json(catalog, entry) : json::array()}}
+              {"meshes", meshes}}
       .dump();
 }
 

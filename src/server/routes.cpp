@@ -20,6 +20,10 @@ const Route routes[] = {
     {"/api/entries/{}", api_entry},
     {"/api/entries/{}/file", api_entry_file},
     {"/api/download.zip", api_download_zip},
+    {"/api/pgd/{}/animation.glb", api_pgd_animation},
+    {"/api/pgd/{}/angles.json", api_pgd_angles},
+    {"/api/entries/{}/landmarks.json", api_entry_landmarks},
+    {"/api/subjects/{}/skeleton.glb", api_subject_skeleton},
 };
 
 bool match(std::string_view pattern, std::string_view path, Captures& captures) {

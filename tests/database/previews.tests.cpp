@@ -322,7 +322,7 @@ TEST(LandmarksPreview, points_frames_by_eq_10_to_12_and_the_bones_of_that_datase
   const Tree& t = tree();
   const CatalogEntry entry =
       t.entry("DATA/vakhum_landmarks/subj901_landmarks.zip/subj901_dataset1_landmarks_right.txt");
-  const json doc = json::parse(landmarks_preview_json(*t.catalog, t.root, entry));
+  const json doc = json::parse(landmarks_preview_json(t.root, landmarks_preview_inputs(*t.catalog, entry)));
   EXPECT_EQ(doc["protocol"], "virtual");
   EXPECT_EQ(doc["frame"], "ct");
   EXPECT_EQ(doc["subject"], "subject901");

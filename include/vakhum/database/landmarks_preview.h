@@ -26,15 +26,27 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "vakhum/database/catalog.h"
 #include "vakhum/database/catalog_entry.h"
 
 namespace vakhum {
 
-/// The JSON text above. Throws InputError when `entry` is no landmarks
-/// entry or its table's protocol cannot be told (infer_protocol), ParseError
-/// when the table does not read.
-std::string landmarks_preview_json(const Catalog& catalog, const std::filesystem::path& root, const CatalogEntry& entry);
+/// Every entry the preview reads or lists.
+struct LandmarksPreviewInputs {
+  CatalogEntry landmarks;
+  /// The subject's bone models of the file's side and CT dataset (listed
+  /// for virtual palpation only).
+  std::vector<CatalogEntry> meshes;
+};
+
+/// The inputs of the preview of `entry`. Throws InputError when it is no
+/// landmarks entry.
+LandmarksPreviewInputs landmarks_preview_inputs(const Catalog& catalog, const CatalogEntry& entry);
+
+/// The JSON text above. Throws InputError when the table's protocol cannot
+/// be told (infer_protocol), ParseError when the table does not read.
+std::string landmarks_preview_json(const std::filesystem::path& root, const LandmarksPreviewInputs& inputs);
 
 }  // namespace vakhum

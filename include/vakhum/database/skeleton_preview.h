@@ -26,10 +26,11 @@ struct SkeletonPreviewInputs {
 };
 
 /// The inputs of `subject`'s skeleton (any spelling: "subj901", "901"),
-/// its bones at the first of `resolutions` each has. InputError naming the
+/// its bones at the first of `resolutions` each has (small first by
+/// default: the synthetic subject's skeleton is 0.6 MB small, 9.8 MB medium). InputError naming the
 /// subject when the catalog has no bone model of it.
 SkeletonPreviewInputs skeleton_preview_inputs(const Catalog& catalog, std::string_view subject,
-                                              const std::vector<std::string>& resolutions = {"medium", "small", "full"});
+                                              const std::vector<std::string>& resolutions = {"small", "medium", "full"});
 
 /// The .glb (gltf_binary of full_skeleton), named "<subject> skeleton".
 /// Throws InputError for a non-rigid alignment (rigid_alignment) and as the

@@ -30,5 +30,9 @@ Response api_entry(Site&, const Request&, const Captures&);
 Response api_entry_file(Site&, const Request&, const Captures&);
 Response api_download_zip(Site&, const Request&, const Captures&);
 Response static_file(Site&, const Request&, const Captures&);         // static_routes.cpp
+Response api_pgd_animation(Site&, const Request&, const Captures&);   // trial_routes.cpp
+Response api_pgd_angles(Site&, const Request&, const Captures&);
+Response api_entry_landmarks(Site&, const Request&, const Captures&);
+Response api_subject_skeleton(Site&, const Request&, const Captures&);
 
 }  // namespace vakhum::server
