@@ -109,6 +109,7 @@ add_library(vakhum
   src/kinematics/segment_anatomical_frame.cpp
   src/kinematics/joint_angles.cpp
   src/kinematics/joint_angles_csv.cpp
+  src/kinematics/joint_angles_json.cpp
   src/kinematics/joint_angle_plot.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
@@ -173,11 +174,17 @@ add_library(vakhum
   src/skeleton/hanim_vrml.cpp
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
+  src/skeleton/trial_animation.cpp
+  src/skeleton/full_skeleton.cpp
   src/skeleton/bake.cpp
   src/database/name_facts.cpp
   src/database/entry_content.cpp
   src/database/catalog.cpp
   src/database/index_repository.cpp
+  src/database/subject_inputs.cpp
+  src/database/trial_preview.cpp
+  src/database/landmarks_preview.cpp
+  src/database/skeleton_preview.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
   src/fe/bone_density.cpp
@@ -219,6 +226,7 @@ add_library(vakhum
   src/server/routes.cpp
   src/server/api_routes.cpp
   src/server/static_routes.cpp
+  src/server/trial_routes.cpp
   src/server/markdown_html.cpp
   src/server/site_pages.cpp
   src/server/page_routes.cpp

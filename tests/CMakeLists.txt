@@ -66,6 +66,7 @@ add_executable(vakhum_tests
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
   database/entry_content.tests.cpp
+  database/previews.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
@@ -128,6 +129,8 @@ add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
 add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
+add_test(NAME cli_serve_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_previews_cli_tests.sh)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)
