@@ -32,13 +32,28 @@ function showTime() {
 // The camera follows the subject across the laboratory: it moves with the
 // centre of the humanoid's bounding box.
 const box = new THREE.Box3();
+const part = new THREE.Box3();
 const centre = new THREE.Vector3();
 let followed = null;
-function follow() {
+/// The centre of what is drawn: the visible meshes only (the humanoid's other nodes do not count).
+function drawnCentre() {
+  box.makeEmpty();
+  state.scene.updateMatrixWorld(true);
+  state.scene.traverseVisible((node) => {
+    if (!node.isMesh) return;
+    if (!node.geometry.boundingBox) node.geometry.computeBoundingBox();
+    box.union(part.copy(node.geometry.boundingBox).applyMatrix4(node.matrixWorld));
+  });
+  return box.getCenter(centre);
+}
+/// Moves the camera and its target by the centre's motion since the last call;
+/// `recentre`: onto the centre (a newly loaded scene).
+function follow(recentre = false) {
   if (!state.scene) return;
-  box.setFromObject(state.scene).getCenter(centre);
-  if (followed) {
-    const delta = centre.clone().sub(followed);
+  drawnCentre();
+  const from = recentre ? viewer.controls.target : followed;
+  if (from) {
+    const delta = centre.clone().sub(from);
     viewer.camera.position.add(delta);
     viewer.controls.target.add(delta);
   }
@@ -78,8 +93,7 @@ async function load() {
     state.action.play();
     seek(keep);
     if (first) viewer.frame(gltf.scene, new THREE.Vector3(0, 1, 0));
-    followed = null;
-    follow();
+    follow(true);
     preview.dataset.duration = state.duration.toFixed(4);
     setState(preview, 'ready');
   } catch (error) {
@@ -135,12 +149,13 @@ async function plotAngles() {
       const figure = document.createElement('figure');
       figure.className = 'chart';
       const caption = document.createElement('figcaption');
-      caption.textContent = `${joint[0].toUpperCase()}${joint.slice(1)} (degrees)`;
+      caption.textContent = `${joint[0].toUpperCase()}${joint.slice(1)}`;
       figure.append(caption);
       box.append(figure);
       const width = Math.max(300, Math.min(box.clientWidth || 900, 900));
-      state.charts.push(new uPlot({ width, height: 200, series, plugins: [timeLine],
-                                    axes: [{ label: 's' }, { label: '°' }], legend: { live: false } }, data, figure));
+      state.charts.push(new uPlot({ width, height: 200, series, plugins: [timeLine], scales: { x: { time: false } },
+                                    axes: [{ label: 'time (s)' }, { label: 'degrees' }], legend: { live: false } },
+                                  data, figure));
     }
     box.dataset.state = 'ready';
   } catch (error) {
