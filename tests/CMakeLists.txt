@@ -161,7 +161,7 @@ set(VAKHUM_BROWSER_TREE ${CMAKE_CURRENT_BINARY_DIR}/browser/subject901)
 add_test(NAME browser_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_tree.sh
          $<TARGET_FILE:vakhum_cli> ${VAKHUM_BROWSER_TREE})
 set_tests_properties(browser_tree PROPERTIES FIXTURES_SETUP browser_tree LABELS browser TIMEOUT 900)
-foreach(page home search download mesh fe ct trial landmarks)
+foreach(page home search download mesh fe ct trial landmarks skeleton)
   add_test(NAME browser_${page} COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
            VAKHUM_TREE=${VAKHUM_BROWSER_TREE} VAKHUM_BROWSER_OUT=${CMAKE_CURRENT_BINARY_DIR}/browser
            VAKHUM_WEB_MODULES=${CMAKE_SOURCE_DIR}/web/node_modules

@@ -1,5 +1,4 @@
-// A landmark file's page draws its points and frames on the bones, and the
-// subject page's skeleton (chapter V) is drawn when asked for.
+// A landmark file's page draws its points and anatomical frames on the bones.
 import { check, coverage, entryId, pixels, ready, run } from './support.mjs';
 
 run('landmarks', async ({ page, url, shot }) => {
@@ -10,11 +9,4 @@ run('landmarks', async ({ page, url, shot }) => {
   await page.waitForTimeout(500);
   check('the landmarks and bones are drawn', coverage(await pixels(page, '#preview canvas')) > 0.02);
   await shot('landmarks', page.locator('#preview .stage'));
-
-  await page.goto(`${url}/subjects/subject901`);
-  await page.locator('#show-skeleton').click();
-  await ready(page, '#skeleton');
-  await page.waitForTimeout(500);
-  check('the skeleton is drawn', coverage(await pixels(page, '#skeleton canvas')) > 0.02);
-  await shot('skeleton', page.locator('#skeleton .stage'));
 });
