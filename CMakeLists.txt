@@ -41,6 +41,10 @@ find_package(PNG REQUIRED)   # CT slice images
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip>=1.7)
 find_package(SQLite3 3.35 REQUIRED)  # the repository catalog (FTS5 search, UPSERT ... RETURNING)
+# The catalog's second backend, PostgreSQL, shared by several `vakhum serve`
+# processes (docs/deployment.md). Through pkg-config: Debian's libpqxx 6.4
+# ships no CMake config.
+pkg_check_modules(LIBPQXX REQUIRED IMPORTED_TARGET libpqxx>=6.4)
 find_package(OpenSSL REQUIRED)       # SHA-256 of every catalog entry (EVP)
 find_package(TIFF REQUIRED)          # the TIFF image of each FE mesh (guide chapter IV)
 find_package(Freetype REQUIRED)      # the titles and colour-bar labels of rendered pictures
@@ -170,6 +174,9 @@ add_library(vakhum
   src/database/name_facts.cpp
   src/database/entry_content.cpp
   src/database/catalog.cpp
+  src/database/sqlite_catalog.cpp
+  src/database/postgres_catalog.cpp
+  src/database/text_search.cpp
   src/database/index_repository.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
@@ -212,10 +219,13 @@ target_include_directories(vakhum PUBLIC
   $<INSTALL_INTERFACE:include>)
 # nlohmann_json is public: the catalog entries carry their figures as JSON.
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB nlohmann_json::nlohmann_json)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 OpenSSL::Crypto TIFF::TIFF
+target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 ${LIBPQXX_LINK_LIBRARIES} OpenSSL::Crypto TIFF::TIFF
                                      ${FREETYPE_LIBRARIES})
-# FreeType's headers only where they are used, so that its include folder
-# does not change the command line (and the ccache key) of every source.
+# FreeType's and libpqxx's headers only where they are used, so that their
+# include folders do not change the command line (and the ccache key) of
+# every source.
+set_source_files_properties(src/database/postgres_catalog.cpp PROPERTIES
+                            INCLUDE_DIRECTORIES "${LIBPQXX_INCLUDE_DIRS}")
 set_source_files_properties(src/imaging/raster_text.cpp PROPERTIES
                             INCLUDE_DIRECTORIES "${FREETYPE_INCLUDE_DIRS}"
                             COMPILE_DEFINITIONS VAKHUM_FONT_FILE="${VAKHUM_FONT_FILE}")

@@ -23,18 +23,22 @@ struct Options {
   EntryFilter filter;
 };
 
-std::filesystem::path catalog_path(const Options& o) {
-  return o.catalog.empty() ? default_catalog_path(o.root) : std::filesystem::path(o.catalog);
+// The catalog's location: --catalog (a file, or a PostgreSQL URL or
+// connection string), else ROOT/.vakhum/catalog.sqlite.
+std::string catalog_location(const Options& o) {
+  return o.catalog.empty() ? default_catalog_path(o.root).string() : o.catalog;
 }
 
 IndexOptions index_options(const Options& o, const Globals& globals, const char* label) {
-  return {catalog_path(o), o.threads, progress_reporter(globals, label)};
+  return {catalog_location(o), o.threads, progress_reporter(globals, label)};
 }
 
-// The catalog that ls, show, get and check read: a missing one is a
-// command-line mistake (a mistyped --catalog, or a tree never indexed).
+// The catalog file that ls, show, get and check read: a missing one is a
+// command-line mistake (a mistyped --catalog, or a tree never indexed). A
+// PostgreSQL catalog says itself when it is not one (exit 4).
 void check_catalog_exists(const Options& o) {
-  const std::filesystem::path path = catalog_path(o);
+  if (is_postgres_location(o.catalog)) return;
+  const std::filesystem::path path = catalog_location(o);
   std::error_code error;
   if (std::filesystem::is_regular_file(path, error)) return;
   throw CLI::ValidationError("--catalog",
@@ -42,9 +46,10 @@ void check_catalog_exists(const Options& o) {
                                  (o.catalog.empty() ? "" : " --catalog " + o.catalog) + "` first)");
 }
 
-// The catalog that index writes: an explicit --catalog in an existing
+// The catalog file that index writes: an explicit --catalog in an existing
 // folder; the default one in ROOT/.vakhum/, made if needed.
 void check_catalog_output(const Options& o) {
+  if (is_postgres_location(o.catalog)) return;
   if (o.catalog.empty()) {
     check_output(default_catalog_path(o.root), {.create_parents = true});
   } else {
@@ -61,7 +66,7 @@ void print_index(const Options& o, const Globals& globals) {
       sections[name.empty() ? "(none)" : name] = {
           {"entries", section.entries}, {"kinds", section.kinds}, {"problems", section.problems}};
     }
-    std::cout << nlohmann::json{{"root", o.root},       {"catalog", catalog_path(o).string()},
+    std::cout << nlohmann::json{{"root", o.root},       {"catalog", s.catalog},
                                 {"entries", s.entries}, {"read", s.read},
                                 {"unchanged", s.unchanged}, {"removed", s.removed},
                                 {"sections", sections}, {"problems", s.problems}}
@@ -77,7 +82,7 @@ void print_index(const Options& o, const Globals& globals) {
     std::cout << std::left << std::setw(22) << (name.empty() ? "(none)" : name) << std::right << std::setw(8)
               << section.entries << std::setw(10) << section.problems << "  " << kinds << '\n';
   }
-  std::cout << s.entries << " entries in " << catalog_path(o).string() << ": " << s.read << " read, " << s.unchanged
+  std::cout << s.entries << " entries in " << s.catalog << ": " << s.read << " read, " << s.unchanged
             << " unchanged, " << s.removed << " removed, " << s.problems.size() << " with problems\n";
   for (const std::string& problem : s.problems) std::cout << "  " << problem << '\n';
 }
@@ -96,8 +101,8 @@ std::string facts_text(const nlohmann::json& e) {
 void print_list(const Options& o) {
   const EntryFilter filter = option_value("", [&] { return normalised_filter(o.filter); });
   check_catalog_exists(o);
-  const Catalog catalog(catalog_path(o), true);
-  const std::vector<CatalogEntry> entries = catalog.entries(filter);
+  const std::unique_ptr<const Catalog> catalog = open_catalog(catalog_location(o), true);
+  const std::vector<CatalogEntry> entries = catalog->entries(filter);
   if (o.json) {
     nlohmann::json out = nlohmann::json::array();
     for (const CatalogEntry& e : entries) out.push_back(entry_json(e));
@@ -117,8 +122,8 @@ void print_list(const Options& o) {
 
 CatalogEntry find_entry(const Options& o) {
   check_catalog_exists(o);
-  const Catalog catalog(catalog_path(o), true);
-  std::optional<CatalogEntry> entry = catalog.entry(std::filesystem::path(o.path).generic_string());
+  const std::unique_ptr<const Catalog> catalog = open_catalog(catalog_location(o), true);
+  std::optional<CatalogEntry> entry = catalog->entry(std::filesystem::path(o.path).generic_string());
   if (!entry) throw InputError(o.root + ": no catalog entry '" + o.path + "' (see `vakhum db ls " + o.root + "`)");
   return *entry;
 }
@@ -176,7 +181,9 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
     command->add_option("root", o->root, "The repository tree (the folder holding DOC/ and DATA/)")
         ->required()
         ->check(CLI::ExistingDirectory);
-    command->add_option("--catalog", o->catalog, "The catalog file (default ROOT/.vakhum/catalog.sqlite)");
+    command->add_option("--catalog", o->catalog,
+                        "The catalog: an SQLite file (default ROOT/.vakhum/catalog.sqlite), or a PostgreSQL URL\n"
+                        "(postgresql://user@host/db) or libpq connection string (docs/deployment.md)");
   };
 
   CLI::App* index = db->add_subcommand(
@@ -210,7 +217,7 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
   ls->add_option("--dataset", o->filter.dataset, "CT dataset: 1 (up) or 2 (low)")->check(CLI::Range(1, 2));
   ls->add_option("--task", o->filter.task, "walking, jump, cycling, stair_climbing, sit_to_stand, ...");
   ls->add_option("--section", o->filter.section, "doc, vakhum_stl, vakhum_pgd_register, ...");
-  ls->add_option("--query", o->filter.text, "Full-text search over paths and facts (SQLite FTS5): jump");
+  ls->add_option("--query", o->filter.text, "Full-text search over paths and facts, SQLite FTS5's syntax: jump, femu*, 'femur right'");
   ls->add_flag("--json", o->json, "Print a JSON array of entry objects");
   ls->callback([o, &run] { run = [o] { print_list(*o); }; });
 

@@ -46,6 +46,7 @@ add_executable(vakhum_tests
   skeleton/gltf.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
+  database/text_search.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp
   imaging/dicom_series_writer.tests.cpp
@@ -83,6 +84,8 @@ target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gt
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
 target_link_libraries(vakhum_tests PRIVATE PkgConfig::LIBZIP)  # the zip tests build their archives with libzip
 target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests check the SQLite file itself
+# The PostgreSQL catalog's tests make a database of their own (test_support/postgres.h).
+target_link_libraries(vakhum_tests PRIVATE ${LIBPQXX_LINK_LIBRARIES})
 # VAKHUM_TEST_DATA_DIR: the guide's tables and worked examples, typed into
 # tests/data (see its README.md); VAKHUM_SEED_DIR: the guide's text, read only
 # by the conformance checks of the printed-layout readers.

@@ -24,10 +24,12 @@ struct TreeFile {
   bool archive = false;
 };
 
-// Every regular file under `root`, but hidden ones and the catalog's folder.
-std::vector<TreeFile> walk_tree(const fs::path& root, const fs::path& catalog) {
+// Every regular file under `root`, but hidden ones and the folder of the
+// catalog's file (none for a catalog on a server).
+std::vector<TreeFile> walk_tree(const fs::path& root, const fs::path& catalog_file) {
   std::error_code error;
-  const fs::path catalog_folder = fs::weakly_canonical(catalog.parent_path(), error);
+  const fs::path catalog_folder =
+      catalog_file.empty() ? fs::path() : fs::weakly_canonical(catalog_file.parent_path(), error);
   std::vector<TreeFile> files;
   fs::recursive_directory_iterator it(root, fs::directory_options::skip_permission_denied, error), end;
   if (error) throw InputError(root.string() + ": cannot read the folder: " + error.message());
@@ -38,7 +40,7 @@ std::vector<TreeFile> walk_tree(const fs::path& root, const fs::path& catalog) {
       if (it->is_directory(error)) it.disable_recursion_pending();
       continue;
     }
-    if (it->is_directory(error) && fs::weakly_canonical(path, error) == catalog_folder) {
+    if (!catalog_folder.empty() && it->is_directory(error) && fs::weakly_canonical(path, error) == catalog_folder) {
       it.disable_recursion_pending();
       continue;
     }
@@ -120,8 +122,8 @@ CatalogEntry read_pending(const fs::path& root, Pending pending) {
   return entry;
 }
 
-fs::path catalog_of(const fs::path& root, const IndexOptions& options) {
-  return options.catalog.empty() ? default_catalog_path(root) : options.catalog;
+std::string catalog_of(const fs::path& root, const IndexOptions& options) {
+  return options.catalog.empty() ? default_catalog_path(root).string() : options.catalog;
 }
 
 bool same(const CatalogEntry& a, const CatalogEntry& b) {
@@ -145,8 +147,8 @@ std::string name_problem(const CatalogEntry& entry) {
 IndexSummary index_repository(const fs::path& root, const IndexOptions& options) {
   std::error_code error;
   if (!fs::is_directory(root, error)) throw InputError(root.string() + ": not a folder");
-  Catalog catalog(catalog_of(root, options), false);
-  const std::map<std::string, FileStamp> previous_files = catalog.file_stamps();
+  const std::unique_ptr<Catalog> catalog = open_catalog(catalog_of(root, options), false);
+  const std::map<std::string, FileStamp> previous_files = catalog->file_stamps();
 
   // 1. What changed since the last run. A file (archive or loose) with the
   // stamp of the last run keeps its entries unread; in a changed archive,
@@ -154,7 +156,7 @@ IndexSummary index_repository(const fs::path& root, const IndexOptions& options)
   Catalog::Update update;
   update.root = fs::absolute(root).lexically_normal().string();
   std::vector<Pending> pending;
-  for (const TreeFile& file : walk_tree(root, catalog.path())) {
+  for (const TreeFile& file : walk_tree(root, catalog->file())) {
     update.files[file.path] = file.stamp;
     const auto before = previous_files.find(file.path);
     const bool unchanged = before != previous_files.end() && before->second.bytes == file.stamp.bytes &&
@@ -172,7 +174,7 @@ IndexSummary index_repository(const fs::path& root, const IndexOptions& options)
       pending.push_back(std::move(loose));
       continue;
     }
-    const std::map<std::string, CatalogEntry> members_before = catalog.member_stamps(file.path);
+    const std::map<std::string, CatalogEntry> members_before = catalog->member_stamps(file.path);
     for (Pending& member : archive_members(root, file)) {
       const auto it = members_before.find(member.entry.path);
       if (member.problem.empty() && it != members_before.end() && same(it->second, member.entry)) {
@@ -192,23 +194,24 @@ IndexSummary index_repository(const fs::path& root, const IndexOptions& options)
 
   // 3. One transaction.
   IndexSummary summary;
-  summary.removed = catalog.apply(update);
-  for (const Catalog::KindCount& count : catalog.kind_counts()) {
+  summary.catalog = catalog->location();
+  summary.removed = catalog->apply(update);
+  for (const Catalog::KindCount& count : catalog->kind_counts()) {
     SectionSummary& section = summary.sections[count.section];
     section.entries += count.entries;
     section.kinds[count.kind] += count.entries;
     section.problems += count.problems;
     summary.entries += count.entries;
   }
-  summary.problems = catalog.problems();
+  summary.problems = catalog->problems();
   summary.read = update.changed.size();
   summary.unchanged = summary.entries - update.changed.size();
   return summary;
 }
 
 std::vector<CheckProblem> check_repository(const fs::path& root, const IndexOptions& options) {
-  const Catalog catalog(catalog_of(root, options), true);
-  const std::vector<CatalogEntry> entries = catalog.entries();
+  const std::unique_ptr<const Catalog> catalog = open_catalog(catalog_of(root, options), true);
+  const std::vector<CatalogEntry> entries = catalog->entries();
   std::vector<std::vector<CheckProblem>> found(entries.size());
   parallel_for(
       entries.size(), options.threads,
@@ -235,7 +238,7 @@ std::vector<CheckProblem> check_repository(const fs::path& root, const IndexOpti
   // Files and members that the index has not seen.
   std::unordered_set<std::string> known;
   for (const CatalogEntry& e : entries) known.insert(e.path);
-  for (const TreeFile& file : walk_tree(root, catalog.path())) {
+  for (const TreeFile& file : walk_tree(root, catalog->file())) {
     if (!file.archive) {
       if (known.count(file.path) == 0) problems.push_back({file.path, "not in the catalog: run `vakhum db index`"});
       continue;

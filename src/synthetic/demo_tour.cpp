@@ -110,10 +110,10 @@ struct Context {
 void catalog_chapter(Context& c) {
   const IndexSummary index = index_repository(c.root, {});
   const std::vector<CheckProblem> problems = check_repository(c.root, {});
-  const Catalog catalog(default_catalog_path(c.root), true);
+  const std::unique_ptr<const Catalog> catalog = open_catalog(default_catalog_path(c.root).string(), true);
   std::size_t complete = 0, entries = 0;
   std::string first_missing;
-  for (const CatalogEntry& e : catalog.entries()) {
+  for (const CatalogEntry& e : catalog->entries()) {
     ++entries;
     const NameFacts& f = e.facts;
     const std::string section = f.section.value_or("");

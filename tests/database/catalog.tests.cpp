@@ -1,7 +1,10 @@
 // The catalog of a repository tree (guide chapter I): index, incremental
-// re-index, problems, check, filters, an interrupted index. Trees are built
-// here from the library's own writers and zipped with Python's zipfile (an
-// independent zip writer); hashes are checked against Python's hashlib.
+// re-index, problems, check, filters, an interrupted index, readers beside
+// a writer. Each test runs on both backends (CatalogOn/sqlite, /postgres:
+// a database of its own in the VAKHUM_TEST_POSTGRES cluster). Trees are
+// built here from the library's own writers and zipped with Python's
+// zipfile (an independent zip writer); hashes are checked against Python's
+// hashlib, PostgreSQL's full-text answers against SQLite FTS5's.
 #include "vakhum/database/index_repository.h"
 
 #include <gtest/gtest.h>
@@ -10,11 +13,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <pqxx/pqxx>
 #include <thread>
 
 #include "../imaging/python_check.h"
 #include "../surface/scratch_directory.h"
+#include "../test_support/postgres.h"
+#include "../test_support/skip.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
@@ -105,16 +112,50 @@ const CatalogEntry& find(const std::vector<CatalogEntry>& entries, const std::st
   return none;
 }
 
-TEST(Catalog, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_kind_facts_and_figures) {
+// The backend of a test: its catalog's location for a tree, and the index
+// and open calls on it.
+class CatalogOn : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (!postgres()) return;
+    if (!test::postgres_available()) {
+      if (test::skips_fail()) GTEST_FAIL() << "CI=true, so this skip is a failure: " << test::postgres_missing;
+      GTEST_SKIP() << test::postgres_missing;
+    }
+    database_.emplace();
+  }
+  bool postgres() const { return GetParam() == "postgres"; }
+  std::string location(const Tree& tree) const {
+    return postgres() ? database_->location() : default_catalog_path(tree.root).string();
+  }
+  IndexOptions options(const Tree& tree) const {
+    IndexOptions options;
+    options.catalog = location(tree);
+    return options;
+  }
+  IndexSummary index(const Tree& tree) const { return index_repository(tree.root, options(tree)); }
+  std::unique_ptr<Catalog> open(const Tree& tree, bool read_only = true) const {
+    return open_catalog(location(tree), read_only);
+  }
+
+  std::optional<test::PostgresDatabase> database_;
+};
+
+INSTANTIATE_TEST_SUITE_P(Backends, CatalogOn, ::testing::Values("sqlite", "postgres"),
+                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
+
+TEST_P(CatalogOn, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_kind_facts_and_figures) {
   Tree tree;
-  const IndexSummary summary = index_repository(tree.root);
+  const IndexSummary summary = index(tree);
   EXPECT_EQ(summary.entries, 5u);
   EXPECT_EQ(summary.read, 5u);
   EXPECT_TRUE(summary.problems.empty()) << summary.problems.front();
-  EXPECT_TRUE(fs::exists(tree.root / ".vakhum" / "catalog.sqlite"));
+  // The SQLite file in the tree; nothing in the tree for a catalog on a server.
+  EXPECT_EQ(fs::exists(tree.root / ".vakhum" / "catalog.sqlite"), !postgres());
+  EXPECT_EQ(fs::exists(tree.root / ".vakhum"), !postgres());
 
-  const Catalog catalog(default_catalog_path(tree.root), true);
-  const std::vector<CatalogEntry> entries = catalog.entries();
+  const auto catalog = open(tree);
+  const std::vector<CatalogEntry> entries = catalog->entries();
   ASSERT_EQ(entries.size(), 5u);
 
   const CatalogEntry& doc = find(entries, "DOC/VAKHUM-0-How-To-Use.pdf");
@@ -167,22 +208,28 @@ TEST(Catalog, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_kind_
   }
   EXPECT_TRUE(j["level"].is_null());
   EXPECT_EQ(j["subject"], "subject006");
+
+  // By id, and the subjects with their counts.
+  const auto by_id = catalog->entry(mesh.id);
+  ASSERT_TRUE(by_id);
+  EXPECT_EQ(by_id->path, mesh.path);
+  EXPECT_FALSE(catalog->entry(std::int64_t{987654}));
+  EXPECT_EQ(catalog->subjects(), (std::map<std::string, std::size_t>{{"subject006", 4}}));
 }
 
-TEST(Catalog, the_kind_comes_from_the_content_wherever_the_file_sits) {
+TEST_P(CatalogOn, the_kind_comes_from_the_content_wherever_the_file_sits) {
   Tree tree;
   fs::create_directories(tree.root / "DATA" / "vakhum_pgd_invivo");
   write_stl(tetrahedron(), tree.root / "DATA" / "vakhum_pgd_invivo" / "subj006_notes.txt", StlEncoding::ascii);
-  index_repository(tree.root);
-  const Catalog catalog(default_catalog_path(tree.root), true);
-  const auto entry = catalog.entry("DATA/vakhum_pgd_invivo/subj006_notes.txt");
+  index(tree);
+  const auto entry = open(tree)->entry("DATA/vakhum_pgd_invivo/subj006_notes.txt");
   ASSERT_TRUE(entry);
   EXPECT_EQ(entry->kind, "mesh");
   EXPECT_EQ(entry->format, "stl");
   EXPECT_EQ(entry->figures["facets"], 4);
 }
 
-TEST(Catalog, a_catalog_given_elsewhere_leaves_the_tree_untouched) {
+TEST(Catalog, a_catalog_file_given_elsewhere_leaves_the_tree_untouched) {
   Tree tree;
   const fs::path elsewhere = tree.scratch / "catalogs" / "vakhum.sqlite";
   IndexOptions options;
@@ -193,15 +240,15 @@ TEST(Catalog, a_catalog_given_elsewhere_leaves_the_tree_untouched) {
   EXPECT_TRUE(check_repository(tree.root, options).empty());
 }
 
-TEST(Catalog, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
+TEST_P(CatalogOn, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
   Tree tree;
-  index_repository(tree.root);
-  const auto before = Catalog(default_catalog_path(tree.root), true).entries();
-  const IndexSummary again = index_repository(tree.root);
+  index(tree);
+  const auto before = open(tree)->entries();
+  const IndexSummary again = index(tree);
   EXPECT_EQ(again.read, 0u);
   EXPECT_EQ(again.unchanged, 5u);
   EXPECT_EQ(again.removed, 0u);
-  const auto after = Catalog(default_catalog_path(tree.root), true).entries();
+  const auto after = open(tree)->entries();
   ASSERT_EQ(after.size(), before.size());
   for (std::size_t i = 0; i < after.size(); ++i) {
     EXPECT_EQ(after[i].id, before[i].id);
@@ -209,66 +256,73 @@ TEST(Catalog, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
   }
 }
 
-TEST(Catalog, a_re_index_after_one_member_changes_reads_only_that_member) {
+TEST_P(CatalogOn, a_re_index_after_one_member_changes_reads_only_that_member_and_keeps_its_id) {
   Tree tree;
-  index_repository(tree.root);
+  index(tree);
+  const std::string path = "DATA/vakhum_landmarks/subj006.zip/vakhum_subj006_landmarks_right.txt";
+  const auto before = open(tree)->entry(path);
+  ASSERT_TRUE(before);
   write_file_atomically(tree.staging / "landmarks" / "vakhum_subj006_landmarks_right.txt",
                         landmark_table_text() + "4\t2\tRLE\t7.0\t8.0\t9.0\n");
   tree.rezip_landmarks();  // the archive changes; its alignment member does not
-  const IndexSummary summary = index_repository(tree.root);
+  const IndexSummary summary = index(tree);
   EXPECT_EQ(summary.read, 1u);
   EXPECT_EQ(summary.unchanged, 4u);
-  const auto entry =
-      Catalog(default_catalog_path(tree.root), true).entry("DATA/vakhum_landmarks/subj006.zip/vakhum_subj006_landmarks_right.txt");
+  const auto entry = open(tree)->entry(path);
   ASSERT_TRUE(entry);
   EXPECT_EQ(entry->figures["landmarks"], 4);
+  EXPECT_EQ(entry->id, before->id);
 }
 
-TEST(Catalog, a_removed_file_leaves_the_catalog) {
+TEST_P(CatalogOn, a_removed_file_leaves_the_catalog) {
   Tree tree;
-  index_repository(tree.root);
+  index(tree);
   fs::remove(tree.root / "DATA/vakhum_stl/subj006_femur_r_full.zip");
-  const IndexSummary summary = index_repository(tree.root);
+  const IndexSummary summary = index(tree);
   EXPECT_EQ(summary.removed, 1u);
   EXPECT_EQ(summary.entries, 4u);
-  EXPECT_FALSE(Catalog(default_catalog_path(tree.root), true).entry("DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl"));
+  EXPECT_FALSE(open(tree)->entry("DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl"));
+  EntryFilter text;
+  text.text = "femur";
+  EXPECT_TRUE(open(tree)->entries(text).empty());  // nor its words in the full-text index
 }
 
-TEST(Catalog, an_unreadable_file_is_recorded_as_a_problem_and_the_index_goes_on) {
+TEST_P(CatalogOn, an_unreadable_file_is_recorded_as_a_problem_and_the_index_goes_on) {
   Tree tree;
   write_file_atomically(tree.root / "DATA/vakhum_stl/subj006_tibia_r_full.zip", "PK\x03\x04 this archive is cut short");
   write_file_atomically(tree.root / "DATA/vakhum_stl/subj006_patella_r_full.stl", "solid broken\n facet normal 0 0\n");
-  const IndexSummary summary = index_repository(tree.root);
+  const IndexSummary summary = index(tree);
   EXPECT_EQ(summary.entries, 7u);
   ASSERT_EQ(summary.problems.size(), 2u);
-  const Catalog catalog(default_catalog_path(tree.root), true);
-  const auto archive = catalog.entry("DATA/vakhum_stl/subj006_tibia_r_full.zip");
+  EXPECT_EQ(summary.sections.at("vakhum_stl").problems, 2u);
+  const auto catalog = open(tree);
+  const auto archive = catalog->entry("DATA/vakhum_stl/subj006_tibia_r_full.zip");
   ASSERT_TRUE(archive);
   EXPECT_NE(archive->problem.find("not a zip archive, or truncated"), std::string::npos) << archive->problem;
-  const auto stl = catalog.entry("DATA/vakhum_stl/subj006_patella_r_full.stl");
+  const auto stl = catalog->entry("DATA/vakhum_stl/subj006_patella_r_full.stl");
   ASSERT_TRUE(stl);
   EXPECT_EQ(stl->kind, "mesh");
   EXPECT_EQ(stl->problem.rfind("unreadable: ", 0), 0u) << stl->problem;
 }
 
-TEST(Catalog, a_data_file_without_a_subject_is_a_name_not_understood) {
+TEST_P(CatalogOn, a_data_file_without_a_subject_is_a_name_not_understood) {
   Tree tree;
   write_stl(tetrahedron(), tree.root / "DATA/vakhum_stl/femur_r.stl");
-  const IndexSummary summary = index_repository(tree.root);
+  const IndexSummary summary = index(tree);
   ASSERT_EQ(summary.problems.size(), 1u);
   EXPECT_NE(summary.problems[0].find("DATA/vakhum_stl/femur_r.stl: name not understood: no subject"), std::string::npos)
       << summary.problems[0];
 }
 
-TEST(Catalog, check_finds_changed_vanished_and_unindexed_files) {
+TEST_P(CatalogOn, check_finds_changed_vanished_and_unindexed_files) {
   Tree tree;
-  index_repository(tree.root);
-  EXPECT_TRUE(check_repository(tree.root).empty());
+  index(tree);
+  EXPECT_TRUE(check_repository(tree.root, options(tree)).empty());
   // Same size, other bytes: only the hash can tell.
   write_file_atomically(tree.root / "DOC" / "VAKHUM-0-How-To-Use.pdf", "%PDF-1.4\n%fake but a PDF by its magiC\n");
   write_file_atomically(tree.root / "DOC" / "VAKHUM-1-Data_Collection_Procedure.pdf", "%PDF-1.4\n");
   fs::remove(tree.root / "DATA/vakhum_stl/subj006_femur_r_full.zip");
-  const std::vector<CheckProblem> problems = check_repository(tree.root);
+  const std::vector<CheckProblem> problems = check_repository(tree.root, options(tree));
   ASSERT_EQ(problems.size(), 3u);
   EXPECT_EQ(problems[0].path, "DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl");
   EXPECT_EQ(problems[0].what.rfind("unreadable: ", 0), 0u) << problems[0].what;
@@ -278,76 +332,185 @@ TEST(Catalog, check_finds_changed_vanished_and_unindexed_files) {
   EXPECT_EQ(problems[2].what, "not in the catalog: run `vakhum db index`");
 }
 
-TEST(Catalog, filters_take_the_spellings_of_names_and_the_full_text_search_finds_a_task) {
+// The paths of the entries a full-text query finds.
+std::vector<std::string> found(const Catalog& catalog, const std::string& query) {
+  EntryFilter filter;
+  filter.text = query;
+  std::vector<std::string> paths;
+  for (const CatalogEntry& e : catalog.entries(filter)) paths.push_back(e.path);
+  return paths;
+}
+
+TEST_P(CatalogOn, filters_take_the_spellings_of_names_and_the_full_text_search_finds_a_task) {
   Tree tree;
-  index_repository(tree.root);
-  const Catalog catalog(default_catalog_path(tree.root), true);
+  index(tree);
+  const auto catalog = open(tree);
   EntryFilter filter;
   filter.subject = "subj006";
   filter.kind = "mesh";
   filter.side = "r";
-  const auto meshes = catalog.entries(normalised_filter(filter));
+  const auto meshes = catalog->entries(normalised_filter(filter));
   ASSERT_EQ(meshes.size(), 1u);
   EXPECT_EQ(meshes[0].path, "DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl");
   EntryFilter bone;
   bone.bone = "RightFemur";
-  EXPECT_EQ(catalog.entries(normalised_filter(bone)).size(), 1u);
+  EXPECT_EQ(catalog->entries(normalised_filter(bone)).size(), 1u);
+  EntryFilter smoothed;
+  smoothed.smoothed = true;
+  smoothed.registered_to = "subj025";
+  EXPECT_EQ(catalog->entries(normalised_filter(smoothed)).size(), 1u);
   EntryFilter text;
   text.text = "jump";
-  const auto jumps = catalog.entries(text);
+  const auto jumps = catalog->entries(text);
   ASSERT_EQ(jumps.size(), 1u);
   EXPECT_EQ(jumps[0].facts.task, "jump");
+  EXPECT_EQ(jumps[0].path, "DATA/vakhum_pgd_register/subj006-025.zip/smoothed/vakhum_subj006-025jump.pgd");
+  // The common cases, the same on both backends: a prefix, words (AND), OR,
+  // a phrase, a filter and a query together.
+  const std::string femur = "DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl";
+  EXPECT_EQ(found(*catalog, "femu*"), std::vector<std::string>{femur});
+  EXPECT_EQ(found(*catalog, "femur right"), std::vector<std::string>{femur});
+  EXPECT_EQ(found(*catalog, "Femur AND full"), std::vector<std::string>{femur});
+  EXPECT_TRUE(found(*catalog, "femur left").empty());
+  EXPECT_EQ(found(*catalog, "femur OR jump"), (std::vector<std::string>{jumps[0].path, femur}));  // by path
+  EXPECT_EQ(found(*catalog, "\"femur r\""), std::vector<std::string>{femur});
+  EXPECT_EQ(found(*catalog, "subject006 NOT mesh").size(), 3u);
+  text.kind = "pgd";
+  text.text = "subject006";
+  EXPECT_EQ(catalog->entries(text).size(), 1u);
+  EXPECT_THROW(found(*catalog, "femur AND"), InputError);
   EntryFilter left;
   left.side = "left";
-  EXPECT_TRUE(catalog.entries(normalised_filter(left)).empty());
+  EXPECT_TRUE(catalog->entries(normalised_filter(left)).empty());
   EntryFilter bad;
   bad.side = "up";
   EXPECT_THROW(normalised_filter(bad), InputError);
 }
 
-TEST(Catalog, a_catalog_of_a_newer_schema_or_not_a_catalog_is_refused) {
+TEST(CatalogPostgres, the_full_text_search_finds_what_sqlite_fts5_finds) {
+  if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
+  Tree tree;
+  write_stl(tetrahedron(), tree.root / "DATA/vakhum_stl/subj006_tibia_l_medium.stl");
+  const test::PostgresDatabase database;
+  IndexOptions postgres;
+  postgres.catalog = database.location();
+  index_repository(tree.root);
+  index_repository(tree.root, postgres);
+  const auto sqlite = open_catalog(default_catalog_path(tree.root).string(), true);
+  const auto server = open_catalog(database.location(), true);
+  for (const char* query : {"jump", "femu*", "femur right", "femur AND right", "femur OR tibia", "tibia NOT left",
+                            "\"femur r\"", "femur_r", "subj006", "subject006 mesh NOT medium", "025*", "vakhum_stl",
+                            "(femur OR tibia) AND medium", "mesh OR pgd NOT smoothed", "STL", "\"subj006-025\"",
+                            "smoothed + vakhum", "pdf OR alignment OR landmarks", "\"\" OR jump", "doc \"\""}) {
+    EXPECT_EQ(found(*server, query), found(*sqlite, query)) << query;
+  }
+}
+
+TEST_P(CatalogOn, a_catalog_of_a_newer_schema_or_not_a_catalog_is_refused) {
   ScratchDirectory scratch;
-  const fs::path file = scratch / "newer.sqlite";
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-  sqlite3_exec(db, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
-  sqlite3_close(db);
+  std::string newer, empty;
+  if (postgres()) {
+    newer = database_->location();
+    pqxx::connection c(newer);
+    pqxx::work tx(c);
+    tx.exec("CREATE TABLE meta(key text PRIMARY KEY, value text NOT NULL)");
+    tx.exec("INSERT INTO meta VALUES ('schema_version', '99')");
+    tx.commit();
+    const test::PostgresDatabase blank;
+    try {
+      open_catalog(blank.location(), true);
+      FAIL() << "an empty database was opened as a catalog";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not a vakhum catalog"), std::string::npos) << e.what();
+    }
+  } else {
+    newer = (scratch / "newer.sqlite").string();
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(newer.c_str(), &db), SQLITE_OK);
+    sqlite3_exec(db, "PRAGMA user_version = 99", nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+    empty = (scratch / "empty.sqlite").string();
+    ASSERT_EQ(sqlite3_open(empty.c_str(), &db), SQLITE_OK);
+    sqlite3_close(db);
+    EXPECT_THROW(open_catalog(empty, true), InputError);
+  }
   try {
-    Catalog catalog(file, false);
+    open_catalog(newer, false);
     FAIL() << "a newer catalog was opened";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("schema version 99 is newer"), std::string::npos) << e.what();
   }
-  const fs::path empty = scratch / "empty.sqlite";
-  ASSERT_EQ(sqlite3_open(empty.c_str(), &db), SQLITE_OK);
-  sqlite3_close(db);
-  EXPECT_THROW(Catalog(empty, true), InputError);
 }
 
-// SIGKILL while the index writes its transaction: the next open rolls the
-// journal back, and the catalog is the previous one, whole.
-TEST(Catalog, an_index_killed_midway_leaves_the_previous_catalog_intact) {
+// Readers on the threads of one process beside a writer: every read sees
+// the catalog before the index run or after it, never between.
+TEST_P(CatalogOn, readers_on_many_threads_see_the_catalog_before_or_after_a_write) {
   Tree tree;
-  index_repository(tree.root);
-  const std::size_t before = Catalog(default_catalog_path(tree.root), true).entries().size();
+  index(tree);
+  for (int i = 0; i < 300; ++i) {
+    write_file_atomically(tree.root / "DOC" / ("note" + std::to_string(i) + ".txt"), "a note\n");
+  }
+  const auto catalog = open(tree);
+  std::atomic<bool> writing = true;
+  std::atomic<int> reads = 0, torn = 0;
+  std::vector<std::thread> readers;
+  for (int t = 0; t < 6; ++t) {
+    readers.emplace_back([&] {
+      do {
+        const std::size_t n = catalog->entries().size();
+        const auto counts = catalog->kind_counts();
+        if (n != 5 && n != 305) ++torn;
+        if (counts.empty()) ++torn;
+        ++reads;
+      } while (writing);
+    });
+  }
+  const IndexSummary summary = index(tree);
+  writing = false;
+  for (std::thread& reader : readers) reader.join();
+  EXPECT_EQ(summary.entries, 305u);
+  EXPECT_EQ(torn, 0);
+  EXPECT_GE(reads, 6);
+  EXPECT_EQ(catalog->entries().size(), 305u);
+}
+
+// Has the index child process opened its writing transaction? SQLite: its
+// hot journal exists. PostgreSQL: its connection is inserting the entries.
+bool writing_now(const std::string& location, bool postgres) {
+  if (!postgres) return fs::exists(location + "-journal");
+  pqxx::connection c(location);
+  pqxx::nontransaction tx(c);
+  return tx.exec("SELECT 1 FROM pg_stat_activity WHERE datname = current_database() AND state = 'active' "
+                 "AND query LIKE 'INSERT INTO entries%'")
+             .size() > 0;
+}
+
+// SIGKILL while the index writes its transaction: the transaction is rolled
+// back (SQLite: the hot journal, at the next open; PostgreSQL: the server,
+// when the connection drops), and the catalog is the previous one, whole.
+TEST_P(CatalogOn, an_index_killed_midway_leaves_the_previous_catalog_intact) {
+  Tree tree;
+  index(tree);
+  const std::size_t before = open(tree)->entries().size();
   // Enough new files that writing them takes a while.
   for (int i = 0; i < 15000; ++i) {
     const fs::path folder = tree.root / "DATA" / "vakhum_landmarks" / ("subject" + std::to_string(100 + i / 1000));
     if (i % 1000 == 0) fs::create_directories(folder);
     write_file_atomically(folder / ("note" + std::to_string(i) + ".txt"), "a note " + std::to_string(i) + "\n");
   }
-  const fs::path journal = tree.root / ".vakhum" / "catalog.sqlite-journal";
+  const std::string location = this->location(tree);
   bool killed_in_transaction = false;
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    execl(VAKHUM_CLI, VAKHUM_CLI, "db", "index", tree.root.c_str(), "--quiet", static_cast<char*>(nullptr));
+    execl(VAKHUM_CLI, VAKHUM_CLI, "db", "index", tree.root.c_str(), "--catalog", location.c_str(), "--quiet",
+          static_cast<char*>(nullptr));
     _exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   int status = 0;
   while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(journal)) {
+    if (writing_now(location, postgres())) {
       kill(child, SIGKILL);
       killed_in_transaction = true;
       break;
@@ -358,20 +521,83 @@ TEST(Catalog, an_index_killed_midway_leaves_the_previous_catalog_intact) {
   if (killed_in_transaction) waitpid(child, &status, 0);
   ASSERT_TRUE(killed_in_transaction) << "the index ended before its transaction could be interrupted";
   ASSERT_TRUE(WIFSIGNALED(status));
-  {
-    const Catalog reopened(default_catalog_path(tree.root), false);  // rolls the hot journal back
-    EXPECT_EQ(reopened.entries().size(), before);
+  EXPECT_EQ(open(tree, false)->entries().size(), before);  // SQLite: opening for writing rolls the journal back
+  if (!postgres()) {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(location.c_str(), &db), SQLITE_OK);
+    sqlite3_stmt* check = nullptr;
+    sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &check, nullptr);
+    ASSERT_EQ(sqlite3_step(check), SQLITE_ROW);
+    EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(check, 0)), "ok");
+    sqlite3_finalize(check);
+    sqlite3_close(db);
   }
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(default_catalog_path(tree.root).c_str(), &db), SQLITE_OK);
-  sqlite3_stmt* check = nullptr;
-  sqlite3_prepare_v2(db, "PRAGMA integrity_check", -1, &check, nullptr);
-  ASSERT_EQ(sqlite3_step(check), SQLITE_ROW);
-  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(check, 0)), "ok");
-  sqlite3_finalize(check);
-  sqlite3_close(db);
   // And the next index completes.
-  EXPECT_EQ(index_repository(tree.root).entries, before + 15000);
+  EXPECT_EQ(index(tree).entries, before + 15000);
+}
+
+TEST(Catalog, a_location_is_a_postgresql_url_or_connection_string_or_else_a_file) {
+  EXPECT_TRUE(is_postgres_location("postgresql://vakhum@db.example.org/vakhum"));
+  EXPECT_TRUE(is_postgres_location("postgres://localhost"));
+  EXPECT_TRUE(is_postgres_location("host=/tmp dbname=vakhum"));
+  EXPECT_TRUE(is_postgres_location("  dbname = vakhum"));
+  EXPECT_TRUE(is_postgres_location("service=vakhum"));
+  EXPECT_FALSE(is_postgres_location("vakhum/.vakhum/catalog.sqlite"));
+  EXPECT_FALSE(is_postgres_location("hosts=1.sqlite"));
+  EXPECT_FALSE(is_postgres_location("/data/host=1/catalog.sqlite"));
+  EXPECT_FALSE(is_postgres_location("postgresql.sqlite"));
+  EXPECT_FALSE(is_postgres_location(""));
+}
+
+TEST(CatalogPostgres, messages_hide_the_password_and_a_read_only_catalog_refuses_to_write) {
+  if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
+  Tree tree;
+  const test::PostgresDatabase database;
+  IndexOptions options;
+  options.catalog = database.location();
+  index_repository(tree.root, options);
+  // The test cluster trusts its socket's users: any password is accepted.
+  const std::string url = database.location();
+  ASSERT_TRUE(url.starts_with("postgresql://postgres@")) << url << " (scripts/postgres_cluster.sh's form)";
+  const std::string with_password = "postgresql://postgres:s3cret@" + url.substr(url.find('@') + 1);
+  const auto catalog = open_catalog(with_password, true);
+  EXPECT_EQ(catalog->location().find("s3cret"), std::string::npos) << catalog->location();
+  EXPECT_NE(catalog->location().find("postgres:***@"), std::string::npos) << catalog->location();
+  EXPECT_EQ(catalog->entries().size(), 5u);
+  try {
+    catalog->apply({});
+    FAIL() << "a read-only catalog was written";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("opened read-only"), std::string::npos) << e.what();
+  }
+  try {
+    open_catalog("host=/nonexistent-folder password='a b' dbname=none", true);
+    FAIL() << "a catalog on no server was opened";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find("a b"), std::string::npos) << message;
+    EXPECT_NE(message.find("password=***"), std::string::npos) << message;
+    EXPECT_NE(message.find("cannot reach the PostgreSQL catalog"), std::string::npos) << message;
+  }
+}
+
+// A pooled connection that the server ended (a restart, an administrator)
+// is replaced: the next call succeeds on a new connection.
+TEST(CatalogPostgres, a_connection_the_server_ended_is_replaced) {
+  if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
+  Tree tree;
+  const test::PostgresDatabase database;
+  IndexOptions options;
+  options.catalog = database.location();
+  index_repository(tree.root, options);
+  const auto catalog = open_catalog(database.location(), true);
+  ASSERT_EQ(catalog->entries().size(), 5u);
+  pqxx::connection admin(test::postgres_cluster());
+  const pqxx::result ended = pqxx::nontransaction(admin).exec(
+      "SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE datname = '" + database.name() + "'");
+  ASSERT_GE(ended.size(), 1u);  // the catalog's pooled connection (and the index's, if not gone yet)
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  EXPECT_EQ(catalog->entries().size(), 5u);
 }
 
 }  // namespace

@@ -1,13 +1,24 @@
 #pragma once
-// The catalog of a VAKHUM repository tree (guide chapter I): an SQLite file,
-// by default ROOT/.vakhum/catalog.sqlite, holding one CatalogEntry per data
-// file (archive members included), the files seen by the last index run
-// (what makes re-indexing incremental), and a full-text index (FTS5) over the
-// entries' paths and facts for the website's search.
+// The catalog of a VAKHUM repository tree (guide chapter I): one
+// CatalogEntry per data file (archive members included), the files seen by
+// the last index run (what makes re-indexing incremental), and a full-text
+// index over the entries' paths and facts for the website's search.
 //
-// The schema is versioned by `PRAGMA user_version` (catalog_schema_version)
-// and migrated forward when an older catalog is opened for writing; a newer
-// catalog is refused. Tables and columns are in docs/database-layout.md.
+// One interface, two backends, chosen by the catalog's location
+// (open_catalog):
+// - a file path: SQLite, the embedded default, by default
+//   ROOT/.vakhum/catalog.sqlite, with FTS5 (database/sqlite_catalog.h);
+// - a PostgreSQL connection URL (postgresql://...) or libpq key=value string
+//   ("host=... dbname=..."): the catalog that several `vakhum serve`
+//   processes share (database/postgres_catalog.h, docs/deployment.md).
+// Both hold the same tables and columns (docs/database-layout.md), versioned
+// by catalog_schema_version: an older catalog is migrated forward when it is
+// opened for writing; a newer one is refused.
+//
+// Concurrency: the const members of an open catalog may be called from
+// several threads at once (each call takes a connection of its own from a
+// small pool). apply() writes one transaction: readers, in this process or
+// another, see the catalog before it or after it, never between.
 
 #include <cstdint>
 #include <filesystem>
@@ -18,8 +29,6 @@
 #include <vector>
 
 #include "vakhum/database/catalog_entry.h"
-
-struct sqlite3;
 
 namespace vakhum {
 
@@ -35,7 +44,11 @@ struct EntryFilter {
   std::optional<std::string> section, subject, registered_to, kind, format, bone, side, resolution, task, simulation;
   std::optional<int> level, dataset, sequence;
   std::optional<bool> smoothed;
-  std::string text;  ///< full-text query (SQLite FTS5 syntax) over paths and facts: "jump"
+  /// Full-text query over paths and facts, in SQLite FTS5's syntax: "jump",
+  /// "femu*", "femur right" (AND), "femur OR tibia", "\"femur r\"" (a
+  /// phrase). The PostgreSQL catalog takes the same words, prefixes, AND, OR,
+  /// NOT, phrases and parentheses (text_search.h, docs/deployment.md).
+  std::string text;
 };
 
 /// The filter with its values in the catalog's spellings; throws
@@ -49,29 +62,33 @@ struct FileStamp {
   std::int64_t mtime_ns = 0;
 };
 
-/// An open catalog. Errors are InputError naming the catalog file.
+/// An open catalog, of either backend. Errors are InputError naming the
+/// catalog (location()).
 class Catalog {
  public:
-  /// Opens (read_only) or opens and creates/migrates (read-write) `path`.
-  Catalog(const std::filesystem::path& path, bool read_only);
-  ~Catalog();
+  virtual ~Catalog() = default;
   Catalog(const Catalog&) = delete;
   Catalog& operator=(const Catalog&) = delete;
 
-  const std::filesystem::path& path() const { return path_; }
+  /// The catalog as messages name it: the file, or the PostgreSQL URL or
+  /// connection string with its password hidden.
+  virtual const std::string& location() const = 0;
+  /// The catalog's file (SQLite), which the index does not read as part of
+  /// the tree; empty for a catalog on a server (PostgreSQL).
+  virtual std::filesystem::path file() const = 0;
 
   /// The entries that pass `filter`, by path.
-  std::vector<CatalogEntry> entries(const EntryFilter& filter = {}) const;
-  std::optional<CatalogEntry> entry(const std::string& path) const;
-  std::optional<CatalogEntry> entry(std::int64_t id) const;
+  virtual std::vector<CatalogEntry> entries(const EntryFilter& filter = {}) const = 0;
+  virtual std::optional<CatalogEntry> entry(const std::string& path) const = 0;
+  virtual std::optional<CatalogEntry> entry(std::int64_t id) const = 0;
   /// The subjects with their entry counts.
-  std::map<std::string, std::size_t> subjects() const;
+  virtual std::map<std::string, std::size_t> subjects() const = 0;
 
   /// The files table of the last run, keyed by relative path.
-  std::map<std::string, FileStamp> file_stamps() const;
+  virtual std::map<std::string, FileStamp> file_stamps() const = 0;
   /// The members of one archive with their path, size, time and CRC only
   /// (what the index compares with), keyed by path.
-  std::map<std::string, CatalogEntry> member_stamps(const std::string& archive) const;
+  virtual std::map<std::string, CatalogEntry> member_stamps(const std::string& archive) const = 0;
 
   /// Entry counts per section and kind, with how many have a problem.
   struct KindCount {
@@ -80,15 +97,16 @@ class Catalog {
     std::size_t entries = 0;
     std::size_t problems = 0;
   };
-  std::vector<KindCount> kind_counts() const;
+  virtual std::vector<KindCount> kind_counts() const = 0;
   /// "PATH: problem" of every entry that has one, by path.
-  std::vector<std::string> problems() const;
+  virtual std::vector<std::string> problems() const = 0;
 
   /// One index run's changes, in one transaction: either all of them are in
   /// the catalog afterwards, or none (an interrupted run leaves the previous
   /// catalog intact). `keep_archives`' entries and `keep_paths` stay; every
   /// other entry not in `changed` is removed; `changed` entries are inserted
-  /// or replaced (an existing path keeps its id).
+  /// or replaced (an existing path keeps its id). Two runs writing one
+  /// catalog at once are serialised: the later one's changes win whole.
   struct Update {
     std::vector<CatalogEntry> changed;
     std::vector<std::string> keep_paths;
@@ -96,12 +114,23 @@ class Catalog {
     std::map<std::string, FileStamp> files;
     std::string root;  ///< recorded in the meta table
   };
-  /// Returns how many entries were removed.
-  std::size_t apply(const Update& update);
+  /// Returns how many entries were removed. Throws InputError on a catalog
+  /// opened read-only.
+  virtual std::size_t apply(const Update& update) = 0;
 
- private:
-  std::filesystem::path path_;
-  sqlite3* db_ = nullptr;
+ protected:
+  Catalog() = default;
 };
+
+/// True if `location` names a PostgreSQL catalog: a URL postgresql://... or
+/// postgres://..., or a libpq key=value connection string whose first key
+/// is one of libpq's (host=, hostaddr=, port=, dbname=, user=, service=...).
+/// Anything else is a file path.
+bool is_postgres_location(const std::string& location);
+
+/// Opens the catalog at `location` (a file path, or a PostgreSQL location as
+/// is_postgres_location says): read_only, or read-write, creating or
+/// migrating its schema (and, for a file, its folder).
+std::unique_ptr<Catalog> open_catalog(const std::string& location, bool read_only);
 
 }  // namespace vakhum

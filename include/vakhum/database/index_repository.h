@@ -10,7 +10,8 @@
 // Files are read on all cores; the catalog is written in one transaction at
 // the end, so an interrupted run leaves the previous catalog as it was. A
 // file that cannot be read does not stop the run: its entry records why.
-// The catalog folder (ROOT/.vakhum) and hidden files are not indexed.
+// The catalog's folder (ROOT/.vakhum, or that of a catalog file given
+// inside the tree) and hidden files are not indexed.
 
 #include <cstddef>
 #include <filesystem>
@@ -26,7 +27,9 @@ namespace vakhum {
 using Progress = std::function<void(std::size_t done, std::size_t total)>;
 
 struct IndexOptions {
-  std::filesystem::path catalog;  ///< empty: default_catalog_path(root)
+  /// The catalog's location (open_catalog: a file, or a PostgreSQL URL or
+  /// connection string); empty: default_catalog_path(root).
+  std::string catalog;
   std::size_t threads = 0;        ///< 0: all cores
   Progress progress;              ///< called while files are read
 };
@@ -38,6 +41,7 @@ struct SectionSummary {
 };
 
 struct IndexSummary {
+  std::string catalog;  ///< the catalog as messages name it (Catalog::location(), no password)
   std::map<std::string, SectionSummary> sections;  ///< by section ("" for entries outside any section)
   std::size_t entries = 0;    ///< in the catalog afterwards
   std::size_t read = 0;       ///< entries read in this run (new or changed)
