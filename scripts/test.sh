@@ -13,6 +13,19 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh
+# The PostgreSQL catalog's tests run against a throwaway PostgreSQL cluster
+# (scripts/postgres_cluster.sh: a socket in a temporary folder), stopped and
+# removed on exit, unless VAKHUM_TEST_POSTGRES already names a server. Without
+# one those tests skip, and fail when CI=true.
+if [[ -z "${VAKHUM_TEST_POSTGRES:-}" ]]; then
+  postgres_folder=$(mktemp -d)
+  trap 'scripts/postgres_cluster.sh stop "$postgres_folder"; rm -rf "$postgres_folder"' EXIT
+  if url=$(scripts/postgres_cluster.sh start "$postgres_folder"); then
+    export VAKHUM_TEST_POSTGRES=$url
+  else
+    echo "test.sh: no PostgreSQL cluster; the PostgreSQL catalog's tests skip (and fail with CI=true)" >&2
+  fi
+fi
 ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
 if [[ "${VAKHUM_SANITIZE:-}" == "1" ]]; then
   step() {  # step NAME COMMAND...: runs it, then prints its wall time

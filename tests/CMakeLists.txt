@@ -47,6 +47,8 @@ add_executable(vakhum_tests
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
   database/text_search.tests.cpp
+  server/http_semantics.tests.cpp
+  io/zip_stream_writer.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp
   imaging/dicom_series_writer.tests.cpp
@@ -125,6 +127,13 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+# The PostgreSQL catalog: VAKHUM_TEST_POSTGRES names the cluster
+# (scripts/test.sh starts one); exit 77 is a skip without it (not with CI=true).
+add_test(NAME cli_catalog_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/catalog_postgres_cli_tests.sh)
+set_tests_properties(cli_catalog_postgres PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)

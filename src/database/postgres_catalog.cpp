@@ -306,7 +306,7 @@ class PostgresCatalog final : public Catalog {
           if (!lease.reused() || attempt > 0) throw;
         }
       } catch (const pqxx::broken_connection& e) {
-        throw InputError(name_ + ": cannot reach the PostgreSQL catalog: " + trimmed(e.what()));
+        throw CatalogUnavailable(name_ + ": cannot reach the PostgreSQL catalog: " + trimmed(e.what()));
       } catch (const pqxx::pqxx_exception& e) {
         throw InputError(name_ + ": PostgreSQL: " + trimmed(e.base().what()));
       }

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "vakhum/database/catalog_entry.h"
+#include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 
@@ -60,6 +61,15 @@ EntryFilter normalised_filter(EntryFilter filter);
 struct FileStamp {
   std::uint64_t bytes = 0;
   std::int64_t mtime_ns = 0;
+};
+
+/// The catalog's server cannot be reached: PostgreSQL down or refusing the
+/// connection, or a lost connection not re-established. An InputError (the
+/// CLI exits 4); the website answers 503, so that a load balancer asks
+/// another replica.
+class CatalogUnavailable : public InputError {
+ public:
+  using InputError::InputError;
 };
 
 /// An open catalog, of either backend. Errors are InputError naming the
