@@ -184,25 +184,8 @@ class SqliteCatalog final : public Catalog {
     return out;
   }
 
-  std::optional<CatalogEntry> entry(const std::string& path) const override {
-    const auto lease = pool_.acquire();
-    Statement query(lease->db,
-                    (std::string("SELECT ") + catalog_rows::entry_columns + " FROM entries WHERE path = ?").c_str(),
-                    name_);
-    query.bind(1, path);
-    if (!query.step()) return std::nullopt;
-    return catalog_rows::entry_from_row(query);
-  }
-
-  std::optional<CatalogEntry> entry(std::int64_t id) const override {
-    const auto lease = pool_.acquire();
-    Statement query(lease->db,
-                    (std::string("SELECT ") + catalog_rows::entry_columns + " FROM entries WHERE id = ?").c_str(),
-                    name_);
-    query.bind(1, id);
-    if (!query.step()) return std::nullopt;
-    return catalog_rows::entry_from_row(query);
-  }
+  std::optional<CatalogEntry> entry(const std::string& path) const override { return one_entry("path = ?", path); }
+  std::optional<CatalogEntry> entry(std::int64_t id) const override { return one_entry("id = ?", id); }
 
   std::map<std::string, std::size_t> subjects() const override {
     const auto lease = pool_.acquire();
@@ -316,6 +299,16 @@ class SqliteCatalog final : public Catalog {
   }
 
  private:
+  template <typename T>
+  std::optional<CatalogEntry> one_entry(const char* condition, const T& value) const {
+    const auto lease = pool_.acquire();
+    const std::string sql = std::string("SELECT ") + catalog_rows::entry_columns + " FROM entries WHERE " + condition;
+    Statement query(lease->db, sql.c_str(), name_);
+    query.bind(1, value);
+    if (!query.step()) return std::nullopt;
+    return catalog_rows::entry_from_row(query);
+  }
+
   std::filesystem::path file_;
   std::string name_;
   bool read_only_;

@@ -549,13 +549,21 @@ TEST(Catalog, a_location_is_a_postgresql_url_or_connection_string_or_else_a_file
   EXPECT_FALSE(is_postgres_location(""));
 }
 
+// A Tree indexed into a database of its own.
+struct IndexedOnPostgres {
+  Tree tree;
+  test::PostgresDatabase database;
+  IndexedOnPostgres() {
+    IndexOptions options;
+    options.catalog = database.location();
+    index_repository(tree.root, options);
+  }
+};
+
 TEST(CatalogPostgres, messages_hide_the_password_and_a_read_only_catalog_refuses_to_write) {
   if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
-  Tree tree;
-  const test::PostgresDatabase database;
-  IndexOptions options;
-  options.catalog = database.location();
-  index_repository(tree.root, options);
+  const IndexedOnPostgres indexed;
+  const test::PostgresDatabase& database = indexed.database;
   // The test cluster trusts its socket's users: any password is accepted.
   const std::string url = database.location();
   ASSERT_TRUE(url.starts_with("postgresql://postgres@")) << url << " (scripts/postgres_cluster.sh's form)";
@@ -585,11 +593,8 @@ TEST(CatalogPostgres, messages_hide_the_password_and_a_read_only_catalog_refuses
 // is replaced: the next call succeeds on a new connection.
 TEST(CatalogPostgres, a_connection_the_server_ended_is_replaced) {
   if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
-  Tree tree;
-  const test::PostgresDatabase database;
-  IndexOptions options;
-  options.catalog = database.location();
-  index_repository(tree.root, options);
+  const IndexedOnPostgres indexed;
+  const test::PostgresDatabase& database = indexed.database;
   const auto catalog = open_catalog(database.location(), true);
   ASSERT_EQ(catalog->entries().size(), 5u);
   pqxx::connection admin(test::postgres_cluster());
