@@ -134,6 +134,9 @@ add_test(NAME cli_catalog_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARG
 set_tests_properties(cli_catalog_postgres PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
+add_test(NAME cli_serve_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_TEST_CATALOG=postgres bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
+set_tests_properties(cli_serve_postgres PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)

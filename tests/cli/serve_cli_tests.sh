@@ -18,12 +18,23 @@ echo "secret outside the tree" >"$work/outside.txt"
 mkdir -p "$root/DATA/linked"
 ln -s "$work/outside.txt" "$root/DATA/linked/vakhum_subj006_notes.txt"
 
-"$VAKHUM" serve "$root" --port 0 --quiet --request-timeout 2 --max-connections 40 >"$work/serve.out" 2>"$work/serve.err" &
+# VAKHUM_TEST_CATALOG=postgres: the same checks on a PostgreSQL catalog
+# (CTest cli_serve_postgres; docs/deployment.md).
+catalog_option=()
+if [[ ${VAKHUM_TEST_CATALOG:-sqlite} == postgres ]]; then
+  require_postgres
+  catalog_option=(--catalog "$(postgres_database serve)")
+fi
+
+"$VAKHUM" serve "$root" "${catalog_option[@]}" --port 0 --quiet --request-timeout 2 --max-connections 40 >"$work/serve.out" 2>"$work/serve.err" &
 server=$!
-trap 'kill $server 2>/dev/null; rm -rf "$work"' EXIT
+trap 'kill $server 2>/dev/null; cleanup_work' EXIT
 for _ in $(seq 100); do grep -q "http://" "$work/serve.out" && break; sleep 0.1; done
 url=$(grep -o 'http://[^ ]*' "$work/serve.out" | sed 's,/$,,')
 check "serve prints its URL on loopback" contains "$url" "http://127.0.0.1:"
+if [[ ${#catalog_option[@]} -gt 0 ]]; then
+  check "serve --catalog postgresql://: indexed there, nothing written into the tree" test ! -e "$root/.vakhum"
+fi
 port=${url##*:}
 
 # The API, checked by Python's http.client and json (an independent client).
