@@ -7,10 +7,10 @@
 // One interface, two backends, chosen by the catalog's location
 // (open_catalog):
 // - a file path: SQLite, the embedded default, by default
-//   ROOT/.vakhum/catalog.sqlite, with FTS5 (database/sqlite_catalog.h);
+//   ROOT/.vakhum/catalog.sqlite, with FTS5 (src/database/sqlite_catalog.cpp);
 // - a PostgreSQL connection URL (postgresql://...) or libpq key=value string
 //   ("host=... dbname=..."): the catalog that several `vakhum serve`
-//   processes share (database/postgres_catalog.h, docs/deployment.md).
+//   processes share (src/database/postgres_catalog.cpp, docs/deployment.md).
 // Both hold the same tables and columns (docs/database-layout.md), versioned
 // by catalog_schema_version: an older catalog is migrated forward when it is
 // opened for writing; a newer one is refused.
