@@ -16,6 +16,8 @@ packages=(
   libpng-dev             # CT slice images (vakhum ct slice)
   libzip-dev             # the DATA section's .zip archives, read in place (guide chapter I)
   libsqlite3-dev         # the repository catalog (SQLite with FTS5 full-text search)
+  libpqxx-dev            # the catalog's second backend, PostgreSQL, shared by several `vakhum serve` (docs/deployment.md)
+  postgresql             # the throwaway PostgreSQL 15 cluster scripts/test.sh starts for that backend's tests
   libssl-dev             # SHA-256 of every catalog entry (OpenSSL EVP)
   libtiff-dev            # the TIFF image of each FE mesh (guide chapter IV: vakhum fe render)
   libfreetype-dev        # text on rendered pictures (titles, colour-bar labels)

@@ -66,8 +66,8 @@ Site::Site(SiteOptions options)
   std::error_code error;
   canonical_root_ = fs::canonical(options_.root, error);
   if (error) throw InputError(options_.root.string() + ": cannot open the tree: " + error.message());
-  const fs::path catalog = options_.catalog.empty() ? default_catalog_path(options_.root) : options_.catalog;
-  catalog_ = std::make_unique<Catalog>(catalog, true);
+  catalog_ = open_catalog(options_.catalog.empty() ? default_catalog_path(options_.root).string() : options_.catalog,
+                          true);
   if (options_.web.empty()) options_.web = web_directory();
   if (options_.docs.empty()) options_.docs = docs_directory();
   // The front end: web/'s own files, and the parts of the npm packages that

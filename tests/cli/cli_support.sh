@@ -1,8 +1,17 @@
 # Sourced by the CLI test scripts of this folder: a scratch folder $work,
 # removed at exit, and the checks each script counts. A script ends with
 #   echo "$passed passed, $failed failed"; [[ $failed -eq 0 ]]
+# A script that sets its own EXIT trap calls cleanup_work in it.
 work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+cleanup_work() {  # drops the databases of postgres_database, removes $work
+  if [[ -s $work/.postgres_databases ]]; then
+    while read -r database; do
+      psql -q "$VAKHUM_TEST_POSTGRES" -c "DROP DATABASE IF EXISTS $database WITH (FORCE)" >/dev/null 2>&1
+    done <"$work/.postgres_databases"
+  fi
+  rm -rf "$work"
+}
+trap cleanup_work EXIT
 passed=0
 failed=0
 check() {  # check NAME CONDITION...
@@ -20,4 +29,34 @@ exits() {  # exits CODE COMMAND...: the command exits with CODE
 }
 magic() {  # magic FILE N: the first N bytes of FILE in hex ("89504e47..." for a PNG)
   head -c "$2" "$1" | od -An -tx1 | tr -d ' \n'
+}
+
+# PostgreSQL, for the PostgreSQL catalog (docs/deployment.md): the cluster is
+# $VAKHUM_TEST_POSTGRES (scripts/test.sh starts a throwaway one).
+# require_postgres: exits 77 (CTest's skip, SKIP_RETURN_CODE) without it,
+# or fails the script when CI=true.
+require_postgres() {
+  [[ -n ${VAKHUM_TEST_POSTGRES:-} ]] && return 0
+  if [[ ${CI:-} == true ]]; then
+    echo "FAILED: CI=true and VAKHUM_TEST_POSTGRES is not set (scripts/test.sh starts a PostgreSQL cluster)" >&2
+    exit 1
+  fi
+  echo "skipped: VAKHUM_TEST_POSTGRES is not set (scripts/test.sh starts a PostgreSQL cluster)"
+  exit 77
+}
+# postgres_database NAME: creates a database of its own in the cluster,
+# dropped at exit, and prints its URL, as --catalog takes it:
+#   catalog=$(postgres_database serve)
+postgres_database() {
+  local database="vakhum_cli_$1_$$_$RANDOM"
+  psql -q "$VAKHUM_TEST_POSTGRES" -c "CREATE DATABASE $database" >/dev/null || return 1
+  echo "$database" >>"$work/.postgres_databases"
+  local cluster=$VAKHUM_TEST_POSTGRES
+  if [[ $cluster != *://* ]]; then
+    echo "$cluster dbname=$database"
+    return
+  fi
+  local scheme=${cluster%%://*} rest=${cluster#*://} query=""
+  if [[ $rest == *\?* ]]; then query="?${rest#*\?}"; rest=${rest%%\?*}; fi
+  echo "$scheme://${rest%%/*}/$database$query"
 }
