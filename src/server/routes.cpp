@@ -81,6 +81,8 @@ Response handle_request(Site& site, const Request& request) {
     return busy;
   } catch (const ParseError& e) {
     return error_response(422, e.what());
+  } catch (const CatalogUnavailable& e) {
+    return error_response(503, e.what());  // the catalog's server is down: a load balancer asks another replica
   } catch (const InputError& e) {
     return error_response(400, e.what());
   }

@@ -22,7 +22,9 @@ namespace vakhum::server {
 
 struct SiteOptions {
   std::filesystem::path root;     ///< the VAKHUM tree (DOC/ and DATA/)
-  std::filesystem::path catalog;  ///< empty: default_catalog_path(root)
+  /// The catalog's location (open_catalog: an SQLite file, or a PostgreSQL
+  /// URL or connection string); empty: default_catalog_path(root).
+  std::string catalog;
   /// The front end: web/ of the source tree or of the installation
   /// (web_directory()).
   std::filesystem::path web;
