@@ -111,7 +111,7 @@ struct Tree {
     IndexOptions one_thread;
     one_thread.threads = 1;
     index_repository(root, one_thread);
-    catalog = std::make_unique<Catalog>(default_catalog_path(root), true);
+    catalog = open_catalog(default_catalog_path(root).string(), true);
   }
 
   CatalogEntry entry(const std::string& path) const {
