@@ -1,5 +1,5 @@
 // An FE mesh's page: coloured by E with a colour bar (min below max), by
-// material with its swatches, and the level switcher leads to the other levels.
+// material with its swatches (or, for many materials, their E ramp), and the level switcher leads to the other levels.
 import { check, coverage, entryId, pixels, ready, run } from './support.mjs';
 
 run('fe', async ({ page, url, shot }) => {
@@ -18,7 +18,9 @@ run('fe', async ({ page, url, shot }) => {
   await page.locator('#colour').selectOption('material');
   await ready(page, '#preview');
   await page.waitForTimeout(300);
-  check('by material the bar lists materials', (await bar.locator('.swatch').count()) > 1);
+  check('by material the bar says so, with swatches or the E ramp of the materials',
+        /Material/.test(await bar.locator('.title').textContent()) &&
+        ((await bar.locator('.swatch').count()) > 1 || (await bar.locator('.ramp').count()) === 1));
   await shot('material', page.locator('#preview .stage'));
 
   const levels = page.locator('#levels a.level');

@@ -6,7 +6,8 @@
 //
 // Environment (tests/CMakeLists.txt sets it): VAKHUM (the binary), VAKHUM_TREE
 // (the subject's tree, catalogued), VAKHUM_BROWSER_OUT (screenshots),
-// CHROMIUM (default /usr/bin/chromium), VAKHUM_WEB_MODULES (web/node_modules).
+// CHROMIUM (default /usr/bin/chromium), VAKHUM_WEB_MODULES (web/node_modules);
+// VAKHUM_URL tests a server already running instead of starting one.
 // Without chromium or node_modules a test is skipped (exit 77), except with
 // CI=true, where that is a failure.
 import { spawn } from 'node:child_process';
@@ -77,7 +78,9 @@ export async function run(name, body) {
   }
   const { chromium } = createRequire(path.resolve(modules, 'x.js'))('playwright-core');
   mkdirSync(out, { recursive: true });
-  const { server, url } = await startServer();
+  // VAKHUM_URL: a server already running (debugging); else one of our own.
+  const { server, url } = process.env.VAKHUM_URL ? { server: null, url: process.env.VAKHUM_URL }
+                                                 : await startServer();
   const browser = await chromium.launch({
     executablePath: chromiumPath,
     args: ['--enable-unsafe-swiftshader', '--use-gl=angle', '--use-angle=swiftshader', '--no-sandbox'],
@@ -103,7 +106,7 @@ export async function run(name, body) {
     check('the test ran to its end', false, error.stack || String(error));
   } finally {
     await browser.close();
-    server.kill('SIGTERM');
+    if (server) server.kill('SIGTERM');
   }
   process.exit(failures ? 1 : 0);
 }

@@ -13,7 +13,7 @@ try {
   setState(preview, 'loading');
   const data = await fetchJson(preview.dataset.json);
   const group = new THREE.Group();
-  const sphere = new THREE.SphereGeometry(3 * mm, 12, 8);
+  const sphere = new THREE.SphereGeometry(4 * mm, 12, 8);
   const material = new THREE.MeshStandardMaterial({ color: 0xd35400 });
   for (const point of data.points) {
     if (!point.position) continue;

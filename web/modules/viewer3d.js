@@ -95,15 +95,22 @@ export function createViewer(stage) {
   function reframe() { if (framed) frame(framed.object, framed.up); }
 
   const loader = new GLTFLoader();
+  const wireColour = new THREE.Color(0x2b4a6f);
   function load(url) {
     return new Promise((resolve, reject) => loader.load(url, resolve, undefined, (error) => {
       reject(new Error(`${url}: ${error.message || error}`));
     }));
   }
+  /// Wireframe on or off; a mesh without vertex colours is drawn in dark
+  /// lines, so that a dense mesh does not look the same as its surface.
   function setWireframe(object, on) {
     object.traverse((node) => {
       if (!node.isMesh) return;
-      for (const material of [].concat(node.material)) material.wireframe = on;
+      for (const material of [].concat(node.material)) {
+        if (!material.userData.colour) material.userData.colour = material.color.clone();
+        material.wireframe = on;
+        if (!material.vertexColors) material.color.copy(on ? wireColour : material.userData.colour);
+      }
     });
   }
   return { THREE, scene, camera, controls, renderer, frame, reframe, load, setWireframe,
