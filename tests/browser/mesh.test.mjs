@@ -26,10 +26,14 @@ run('mesh', async ({ page, url, shot }) => {
   check('and still shows the bone', coverage(turned) > 0.02);
   await shot('turned', page.locator('#preview .stage'));
 
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  for (let i = 0; i < 6; i += 1) await page.mouse.wheel(0, -300);  // zoom in: the triangles show
+  await page.waitForTimeout(300);
+  const zoomed = await pixels(page, canvas);
   await page.locator('#wireframe').check();
   await page.waitForTimeout(300);
   const wire = await pixels(page, canvas);
-  check('the wireframe switch changes the picture', difference(turned, wire) > 0.005, `${difference(turned, wire)}`);
+  check('the wireframe switch changes the picture', difference(zoomed, wire) > 0.01, `${difference(zoomed, wire)}`);
   await shot('wireframe', page.locator('#preview .stage'));
   const figures = await page.locator('table.figures th').allTextContents();
   check('the mesh info figures are on the page', figures.includes('facets') && figures.includes('vertices'));
