@@ -86,6 +86,7 @@ add_library(vakhum
   src/io/zip_writer.cpp
   src/io/input_file.cpp
   src/io/sha256.cpp
+  src/io/glb_writer.cpp
   src/io/progress_text.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp

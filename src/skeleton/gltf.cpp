@@ -4,117 +4,24 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
-#include <limits>
 
 #include "scene_text.h"
 #include "vakhum/geometry/quaternion.h"
 #include "vakhum/io/atomic_output.h"
+#include "vakhum/io/glb_writer.h"
 #include "vakhum/io/number_format.h"
 
 namespace vakhum {
 namespace {
-
-constexpr int float_type = 5126;         // FLOAT
-constexpr int unsigned_int_type = 5125;  // UNSIGNED_INT
-constexpr int array_buffer = 34962;
-constexpr int element_array_buffer = 34963;
-
-// A JSON string literal.
-std::string json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + '"';
-}
-
-// A float's exact value as JSON (shortest text that reads back as it).
-std::string json_float(float value) { return format_shortest(static_cast<double>(value)); }
 
 class Builder {
  public:
   Builder(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
       : a_(animation), style_(style), scene_(scene) {}
 
-  std::string glb() {
-    const std::string json = document();
-    std::string chunk_json = json;
-    while (chunk_json.size() % 4 != 0) chunk_json += ' ';
-    while (bin_.size() % 4 != 0) bin_ += '\0';
-    std::string out;
-    const auto u32 = [&out](std::size_t value) {
-      const auto v = static_cast<std::uint32_t>(value);
-      for (int k = 0; k < 4; ++k) out += static_cast<char>((v >> (8 * k)) & 0xff);  // little-endian
-    };
-    out += "glTF";
-    u32(2);
-    u32(12 + 8 + chunk_json.size() + 8 + bin_.size());
-    u32(chunk_json.size());
-    out += "JSON";
-    out += chunk_json;
-    u32(bin_.size());
-    out += "BIN";
-    out += '\0';
-    out += bin_;
-    return out;
-  }
+  std::string glb() { return buffer_.glb(document()); }
 
  private:
-  // Appends raw floats or uint32s as a buffer view; returns its index.
-  template <class T>
-  std::size_t add_view(const std::vector<T>& values, int target) {
-    const std::size_t offset = bin_.size();
-    bin_.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
-    std::string view = "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
-                       ",\"byteLength\":" + std::to_string(values.size() * sizeof(T));
-    if (target != 0) view += ",\"target\":" + std::to_string(target);
-    views_.push_back(view + "}");
-    return views_.size() - 1;
-  }
-
-  // An accessor over a whole view; min/max when `bounds` (per component).
-  std::size_t add_accessor(std::size_t view, int component_type, std::size_t count, const char* type,
-                           const std::vector<float>* values = nullptr, std::size_t components = 1) {
-    std::string accessor = "{\"bufferView\":" + std::to_string(view) + ",\"componentType\":" +
-                           std::to_string(component_type) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" +
-                           type + "\"";
-    if (values != nullptr) {
-      std::vector<float> low(components, std::numeric_limits<float>::max());
-      std::vector<float> high(components, std::numeric_limits<float>::lowest());
-      for (std::size_t i = 0; i < values->size(); ++i) {
-        low[i % components] = std::min(low[i % components], (*values)[i]);
-        high[i % components] = std::max(high[i % components], (*values)[i]);
-      }
-      const auto list = [](const std::vector<float>& v) {
-        std::string text = "[";
-        for (std::size_t k = 0; k < v.size(); ++k) {
-          if (k > 0) text += ',';
-          text += json_float(v[k]);
-        }
-        return text + "]";
-      };
-      accessor += ",\"min\":" + list(low) + ",\"max\":" + list(high);
-    }
-    accessors_.push_back(accessor + "}");
-    return accessors_.size() - 1;
-  }
-
-  std::size_t add_floats(const std::vector<float>& values, const char* type, std::size_t components, bool bounds,
-                         int target) {
-    const std::size_t view = add_view(values, target);
-    return add_accessor(view, float_type, values.size() / components, type, bounds ? &values : nullptr, components);
-  }
-
   std::string mesh(const AnimationJoint& joint) {
     std::string primitives;
     const std::size_t material = material_of(joint);
@@ -127,14 +34,13 @@ class Builder {
       std::vector<std::uint32_t> indices;
       indices.reserve(3 * shape.mesh.triangles.size());
       for (const auto& t : shape.mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
-      const std::size_t position = add_floats(positions, "VEC3", 3, true, array_buffer);
-      const std::size_t index = add_accessor(add_view(indices, element_array_buffer), unsigned_int_type,
-                                             indices.size(), "SCALAR");
+      const std::size_t position = buffer_.add_floats(positions, 3, true, GltfTarget::array_buffer);
+      const std::size_t index = buffer_.add_indices(indices);
       primitives += std::string(primitives.empty() ? "" : ",") + "{\"attributes\":{\"POSITION\":" +
                     std::to_string(position) + "},\"indices\":" + std::to_string(index) +
                     ",\"material\":" + std::to_string(material) + ",\"mode\":4}";
     }
-    return "{\"name\":" + json_string(joint.segment_name) + ",\"primitives\":[" + primitives + "]}";
+    return "{\"name\":" + gltf_json_string(joint.segment_name) + ",\"primitives\":[" + primitives + "]}";
   }
 
   // The ground plane (ground_corners): one quad, its material double-sided.
@@ -144,8 +50,8 @@ class Builder {
       for (int k = 0; k < 3; ++k) positions.push_back(static_cast<float>(corner[k] * metres_per_mm));
     }
     const std::vector<std::uint32_t> indices = {0, 1, 2, 0, 2, 3};
-    const std::size_t position = add_floats(positions, "VEC3", 3, true, array_buffer);
-    const std::size_t index = add_accessor(add_view(indices, element_array_buffer), unsigned_int_type, indices.size(), "SCALAR");
+    const std::size_t position = buffer_.add_floats(positions, 3, true, GltfTarget::array_buffer);
+    const std::size_t index = buffer_.add_indices(indices);
     const Eigen::Vector3d colour = scene_text::ground_colour();
     // Emissive too: a side view sees the ground at a grazing angle to the light.
     materials_.push_back("{\"name\":\"ground\",\"doubleSided\":true,\"emissiveFactor\":[" +
@@ -177,7 +83,7 @@ class Builder {
     std::vector<std::string> meshes;
     for (std::size_t j = 0; j < a_.joints.size(); ++j) {
       const AnimationJoint& joint = a_.joints[j];
-      std::string node = "{\"name\":" + json_string(joint.name);
+      std::string node = "{\"name\":" + gltf_json_string(joint.name);
       std::string children;
       for (std::size_t c = j + 1; c < a_.joints.size(); ++c) {
         if (a_.joints[c].parent != j) continue;
@@ -193,10 +99,10 @@ class Builder {
         const RigidTransform first = joint_local_motion(a_, j, 0);
         const Eigen::Vector4d q = quaternion_from_matrix(first.rotation);
         const Eigen::Vector3d t = first.translation * metres_per_mm;
-        node += ",\"rotation\":[" + json_float(static_cast<float>(q[1])) + "," + json_float(static_cast<float>(q[2])) +
-                "," + json_float(static_cast<float>(q[3])) + "," + json_float(static_cast<float>(q[0])) + "]";
-        node += ",\"translation\":[" + json_float(static_cast<float>(t.x())) + "," +
-                json_float(static_cast<float>(t.y())) + "," + json_float(static_cast<float>(t.z())) + "]";
+        node += ",\"rotation\":[" + gltf_json_float(static_cast<float>(q[1])) + "," + gltf_json_float(static_cast<float>(q[2])) +
+                "," + gltf_json_float(static_cast<float>(q[3])) + "," + gltf_json_float(static_cast<float>(q[0])) + "]";
+        node += ",\"translation\":[" + gltf_json_float(static_cast<float>(t.x())) + "," +
+                gltf_json_float(static_cast<float>(t.y())) + "," + gltf_json_float(static_cast<float>(t.z())) + "]";
       }
       nodes.push_back(node + "}");
     }
@@ -204,7 +110,7 @@ class Builder {
     // The animation: one time accessor, two samplers per moving joint.
     std::vector<float> times;
     for (std::size_t n = 0; n < a_.frames; ++n) times.push_back(static_cast<float>(a_.time(n)));
-    const std::size_t time = add_floats(times, "SCALAR", 1, true, 0);
+    const std::size_t time = buffer_.add_floats(times, 1, true, GltfTarget::none);
     std::string samplers;
     std::string channels;
     std::size_t sampler = 0;
@@ -221,9 +127,9 @@ class Builder {
         for (const int k : {1, 2, 3, 0}) rotations.push_back(static_cast<float>(q[k]));
         for (int k = 0; k < 3; ++k) translations.push_back(static_cast<float>(local.translation[k] * metres_per_mm));
       }
-      for (const auto& [values, type, path] :
-           {std::tuple{&rotations, "VEC4", "rotation"}, std::tuple{&translations, "VEC3", "translation"}}) {
-        const std::size_t output = add_floats(*values, type, std::string_view(type) == "VEC4" ? 4 : 3, false, 0);
+      for (const auto& [values, components, path] :
+           {std::tuple{&rotations, std::size_t{4}, "rotation"}, std::tuple{&translations, std::size_t{3}, "translation"}}) {
+        const std::size_t output = buffer_.add_floats(*values, components, false, GltfTarget::none);
         samplers += std::string(samplers.empty() ? "" : ",") + "{\"input\":" + std::to_string(time) +
                     ",\"output\":" + std::to_string(output) + ",\"interpolation\":\"LINEAR\"}";
         channels += std::string(channels.empty() ? "" : ",") + "{\"sampler\":" + std::to_string(sampler++) +
@@ -243,12 +149,12 @@ class Builder {
     const Eigen::Vector3d eye = view.position * metres_per_mm;
     const Eigen::AlignedBox3d box = animation_bounds(a_);
     const double reach = (eye - box.center() * metres_per_mm).norm() + box.sizes().norm() * metres_per_mm;  // m
-    nodes.push_back("{\"name\":\"right_side_view\",\"camera\":0,\"translation\":[" + json_float(static_cast<float>(eye.x())) +
-                    "," + json_float(static_cast<float>(eye.y())) + "," + json_float(static_cast<float>(eye.z())) + "]}");
+    nodes.push_back("{\"name\":\"right_side_view\",\"camera\":0,\"translation\":[" + gltf_json_float(static_cast<float>(eye.x())) +
+                    "," + gltf_json_float(static_cast<float>(eye.y())) + "," + gltf_json_float(static_cast<float>(eye.z())) + "]}");
     roots += "," + std::to_string(nodes.size() - 1);
     const std::string camera = "{\"name\":\"right side, the whole motion\",\"type\":\"perspective\",\"perspective\":{\"yfov\":" +
-                               json_float(static_cast<float>(view.field_of_view)) + ",\"znear\":0.01,\"zfar\":" +
-                               json_float(static_cast<float>(std::max(10.0, 4.0 * reach))) + "}}";
+                               gltf_json_float(static_cast<float>(view.field_of_view)) + ",\"znear\":0.01,\"zfar\":" +
+                               gltf_json_float(static_cast<float>(std::max(10.0, 4.0 * reach))) + "}}";
 
     const auto list = [](const std::vector<std::string>& items) {
       std::string text = "[";
@@ -259,24 +165,21 @@ class Builder {
       return text + "]";
     };
     std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"vakhum animate\"},";
-    json += "\"scene\":0,\"scenes\":[{\"name\":" + json_string(a_.name) + ",\"nodes\":[" + roots + "]}],";
+    json += "\"scene\":0,\"scenes\":[{\"name\":" + gltf_json_string(a_.name) + ",\"nodes\":[" + roots + "]}],";
     json += "\"nodes\":" + list(nodes) + ",\"cameras\":[" + camera + "],";
     if (!meshes.empty()) json += "\"meshes\":" + list(meshes) + ",\"materials\":" + list(materials_) + ",";
     if (!channels.empty()) {
-      json += "\"animations\":[{\"name\":" + json_string(a_.name) + ",\"samplers\":[" + samplers +
+      json += "\"animations\":[{\"name\":" + gltf_json_string(a_.name) + ",\"samplers\":[" + samplers +
               "],\"channels\":[" + channels + "]}],";
     }
-    json += "\"accessors\":" + list(accessors_) + ",\"bufferViews\":" + list(views_) + ",";
-    json += "\"buffers\":[{\"byteLength\":" + std::to_string((bin_.size() + 3) / 4 * 4) + "}]}";
+    json += buffer_.json_members() + "}";
     return json;
   }
 
   const Animation& a_;
   AnimationStyle style_;
   SceneOptions scene_;
-  std::string bin_;
-  std::vector<std::string> views_;
-  std::vector<std::string> accessors_;
+  GlbBuffer buffer_;
   std::vector<std::string> materials_;
 };
 
