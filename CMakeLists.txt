@@ -112,6 +112,7 @@ add_library(vakhum
   src/landmarks/reorder.cpp
   src/landmarks/table_frame.cpp
   src/surface/decimate.cpp
+  src/surface/mesh_glb.cpp
   src/surface/decimate_shells.cpp
   src/surface/model_resolution.cpp
   src/surface/tri_mesh.cpp

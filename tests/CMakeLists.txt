@@ -26,6 +26,7 @@ add_executable(vakhum_tests
   surface/obj_ply.tests.cpp
   surface/mesh_io.tests.cpp
   surface/decimate.tests.cpp
+  surface/mesh_glb.tests.cpp
   surface/model_resolution.tests.cpp
   surface/plane_section.tests.cpp
   imaging/ct_dataset.tests.cpp
