@@ -182,7 +182,9 @@ add_library(vakhum
   src/fe/align_fe_mesh.cpp
   src/fe/fe_render.cpp
   src/fe/fe_text.cpp
+  src/fe/fe_colours.cpp
   src/fe/fe_mesh_io.cpp
+  src/fe/fe_preview.cpp
   src/fe/patran_neutral.cpp
   src/fe/nastran.cpp
   src/fe/ansys_deck.cpp

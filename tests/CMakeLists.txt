@@ -64,6 +64,7 @@ add_executable(vakhum_tests
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
   database/entry_content.tests.cpp
+  fe/fe_preview.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp

@@ -14,7 +14,6 @@
 #include <limits>
 #include <map>
 
-#include "vakhum/fe/element_quality.h"
 #include "vakhum/fe/fe_boundary_faces.h"
 #include "vakhum/imaging/raster_text.h"
 #include "vakhum/io/parse_error.h"
@@ -24,42 +23,7 @@ namespace {
 
 constexpr int supersampling = 2;
 constexpr Rgb background = {255, 255, 255};
-constexpr Rgb bone_colour = {226, 214, 190};  // ivory: no materials
 constexpr Rgb text_colour = {30, 30, 30};
-
-// matplotlib's viridis at 0, 1/8, ..., 1 (perceptually uniform, readable in grey).
-constexpr std::array<std::array<double, 3>, 9> viridis = {{{68, 1, 84},
-                                                           {71, 44, 122},
-                                                           {59, 81, 139},
-                                                           {44, 113, 142},
-                                                           {33, 144, 141},
-                                                           {39, 173, 129},
-                                                           {92, 200, 99},
-                                                           {170, 220, 50},
-                                                           {253, 231, 37}}};
-
-// Tableau 10, for up to ten materials.
-constexpr std::array<Rgb, 10> categorical = {{{31, 119, 180},
-                                              {255, 127, 14},
-                                              {44, 160, 44},
-                                              {214, 39, 40},
-                                              {148, 103, 189},
-                                              {140, 86, 75},
-                                              {227, 119, 194},
-                                              {127, 127, 127},
-                                              {188, 189, 34},
-                                              {23, 190, 207}}};
-
-Rgb colour_map(double t) {
-  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 8.0;
-  const auto i = std::min<std::size_t>(7, static_cast<std::size_t>(t));
-  const double f = t - static_cast<double>(i);
-  Rgb c{};
-  for (int k = 0; k < 3; ++k) {
-    c[k] = static_cast<std::uint8_t>(std::lround(viridis[i][k] + f * (viridis[i + 1][k] - viridis[i][k])));
-  }
-  return c;
-}
 
 Rgb scaled(Rgb c, double factor) {
   for (auto& v : c) v = static_cast<std::uint8_t>(std::clamp(std::lround(v * factor), 0L, 255L));
@@ -92,65 +56,6 @@ Camera camera(FeView view) {
     }
   }
   return {look, up, look.cross(up)};
-}
-
-// The colour key of a picture: a title, a range and how values map to colours.
-struct ColourKey {
-  std::string label;
-  double low = 0, high = 1;
-  bool discrete = false;               ///< one swatch per material instead of a bar
-  std::vector<std::pair<std::string, Rgb>> swatches;
-};
-
-// The colour of each element, and the key to draw beside the picture.
-std::vector<Rgb> element_colours(const FeMesh& mesh, FeColouring colouring, std::optional<ColourKey>& key) {
-  std::vector<Rgb> colours(mesh.elements.size(), bone_colour);
-  if (colouring == FeColouring::quality) {
-    key = ColourKey{"scaled Jacobian", 0, 1, false, {}};
-    for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-      const FeElement& element = mesh.elements[e];
-      if (element.type != ElementType::hexa8) continue;  // Verdict's hexahedron measure only
-      Hexa8Corners corners;
-      for (std::size_t k = 0; k < 8; ++k) corners[k] = mesh.nodes[element.nodes[k]];
-      colours[e] = colour_map(hexa8_scaled_jacobian(corners));
-    }
-    return colours;
-  }
-  if (mesh.materials.empty()) {
-    if (colouring == FeColouring::modulus) {
-      throw InputError("the mesh has no materials to colour by E (map them first: vakhum fe map)");
-    }
-    return colours;
-  }
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (const FeMaterial& m : mesh.materials) {
-    low = std::min(low, m.youngs_modulus);
-    high = std::max(high, m.youngs_modulus);
-  }
-  const double span = high > low ? high - low : 1.0;
-  std::map<std::int64_t, Rgb> by_material;
-  if (colouring == FeColouring::material && mesh.materials.size() <= categorical.size()) {
-    // Few materials: a swatch each, in order of E.
-    std::vector<const FeMaterial*> ranked;
-    for (const FeMaterial& m : mesh.materials) ranked.push_back(&m);
-    std::stable_sort(ranked.begin(), ranked.end(),
-                     [](const FeMaterial* a, const FeMaterial* b) { return a->youngs_modulus < b->youngs_modulus; });
-    key = ColourKey{"material: E (MPa)", low, high, true, {}};
-    for (std::size_t i = 0; i < ranked.size(); ++i) {
-      by_material[ranked[i]->id] = categorical[i];
-      char text[96];
-      std::snprintf(text, sizeof text, "%lld: %.6g", static_cast<long long>(ranked[i]->id), ranked[i]->youngs_modulus);
-      key->swatches.emplace_back(text, categorical[i]);
-    }
-  } else {
-    key = ColourKey{colouring == FeColouring::material ? "material E (MPa)" : "E (MPa)", low, high, false, {}};
-    for (const FeMaterial& m : mesh.materials) by_material[m.id] = colour_map((m.youngs_modulus - low) / span);
-  }
-  for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-    const auto found = by_material.find(mesh.elements[e].material);
-    if (found != by_material.end()) colours[e] = found->second;
-  }
-  return colours;
 }
 
 struct Raster {
@@ -200,13 +105,15 @@ void fill_triangle(Raster& raster, const std::array<Eigen::Vector3d, 3>& v, std:
 }
 
 // The colour key beside the picture, right of column `left`.
-void draw_key(RgbImage& image, const ColourKey& key, long left, long top, long bottom) {
+void draw_key(RgbImage& image, const FeColourKey& key, long left, long top, long bottom) {
   const TextStyle label{15, text_colour};
   draw_text(image, left, top - 18, key.label, label);
   if (key.discrete) {
     long y = top;
-    for (const auto& [text, colour] : key.swatches) {
-      fill_rectangle(image, left, y, left + 22, y + 18, colour);
+    for (const FeSwatch& swatch : key.swatches) {
+      char text[96];
+      std::snprintf(text, sizeof text, "%lld: %.6g", static_cast<long long>(swatch.material), swatch.youngs_modulus);
+      fill_rectangle(image, left, y, left + 22, y + 18, swatch.colour);
       draw_text(image, left + 30, y + 14, text, label);
       y += 26;
     }
@@ -216,7 +123,7 @@ void draw_key(RgbImage& image, const ColourKey& key, long left, long top, long b
   const long height = bottom - top;
   for (long y = top; y < bottom; ++y) {
     const double t = 1.0 - static_cast<double>(y - top) / static_cast<double>(std::max(1L, height - 1));
-    fill_rectangle(image, left, y, left + bar_width, y + 1, colour_map(t));
+    fill_rectangle(image, left, y, left + bar_width, y + 1, fe_colour_map(t));
   }
   for (int tick = 0; tick <= 4; ++tick) {
     const double t = tick / 4.0;
@@ -245,19 +152,13 @@ std::optional<FeView> fe_view_from_name(std::string_view name) {
   return found == views.end() ? std::nullopt : std::optional(found->second);
 }
 
-std::optional<FeColouring> fe_colouring_from_name(std::string_view name) {
-  if (name == "material") return FeColouring::material;
-  if (name == "E") return FeColouring::modulus;
-  if (name == "quality") return FeColouring::quality;
-  return std::nullopt;
-}
-
 RgbImage render_fe_mesh(const FeMesh& mesh, const FeRenderOptions& options) {
   // 1. The outer faces and their elements' colours.
   const std::vector<FeFace> faces = fe_boundary_faces(mesh);
   if (faces.empty()) throw InputError("the mesh has no solid element to draw");
-  std::optional<ColourKey> key;
-  const std::vector<Rgb> colours = element_colours(mesh, options.colouring, key);
+  const FeColours colouring = fe_element_colours(mesh, options.colouring);
+  const std::vector<Rgb>& colours = colouring.elements;
+  const std::optional<FeColourKey>& key = colouring.key;
 
   // 2. The layout: title band on top, key on the right, the picture in between.
   const long width = static_cast<long>(std::max<std::size_t>(options.width, 200));

@@ -2,23 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include "fe_test_meshes.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
 
-// An axis-aligned hexahedron [lo, hi] with the given id and material.
-void add_box(FeMesh& mesh, std::int64_t id, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, std::int64_t material) {
-  const auto first = static_cast<std::uint32_t>(mesh.nodes.size());
-  for (int k = 0; k < 8; ++k) {
-    const bool x = k == 1 || k == 2 || k == 5 || k == 6, y = k == 2 || k == 3 || k == 6 || k == 7, z = k >= 4;
-    mesh.nodes.emplace_back(x ? hi.x() : lo.x(), y ? hi.y() : lo.y(), z ? hi.z() : lo.z());
-    mesh.node_ids.push_back(static_cast<std::int64_t>(mesh.nodes.size()));
-  }
-  FeElement element{id, ElementType::hexa8, {}, material, 0};
-  for (std::uint32_t k = 0; k < 8; ++k) element.nodes.push_back(first + k);
-  mesh.elements.push_back(element);
-}
+using test::add_box;
 
 // Two materials: E 1000 (first swatch, Tableau blue) and E 5000 (second, orange).
 FeMesh two_materials() {

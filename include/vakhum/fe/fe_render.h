@@ -23,23 +23,16 @@
 #include <string_view>
 #include <vector>
 
+#include "vakhum/fe/fe_colours.h"
 #include "vakhum/fe/fe_mesh.h"
 #include "vakhum/imaging/rgb_image.h"
 
 namespace vakhum {
 
 enum class FeView { front, back, right, left, top, bottom, iso };
-enum class FeColouring {
-  material,  ///< each material its own colour, ranked by E; one bone colour without materials
-  modulus,   ///< Young's modulus of the element's material, continuous colour bar (MPa)
-  quality,   ///< the element's scaled Jacobian (fe/element_quality.h), 0 to 1
-};
-
 /// The view of a name: "front", "back", "right", "side", "left", "top",
 /// "bottom", "iso"; nullopt for any other.
 std::optional<FeView> fe_view_from_name(std::string_view name);
-/// The colouring of a name: "material", "E", "quality"; nullopt otherwise.
-std::optional<FeColouring> fe_colouring_from_name(std::string_view name);
 
 struct FeRenderOptions {
   FeView view = FeView::front;
