@@ -144,6 +144,7 @@ add_library(vakhum
   src/imaging/reslice.cpp
   src/imaging/window_level.cpp
   src/imaging/png_writer.cpp
+  src/imaging/slice_preview.cpp
   src/imaging/nrrd_reader.cpp
   src/imaging/nrrd_writer.cpp
   src/imaging/nifti_reader.cpp
@@ -173,6 +174,7 @@ add_library(vakhum
   src/database/entry_content.cpp
   src/database/catalog.cpp
   src/database/index_repository.cpp
+  src/database/entry_dataset.cpp
   src/fe/fe_mesh.cpp
   src/fe/element_geometry.cpp
   src/fe/bone_density.cpp
@@ -180,11 +182,11 @@ add_library(vakhum
   src/fe/bonemat.cpp
   src/fe/bonemat_parameters.cpp
   src/fe/align_fe_mesh.cpp
-  src/fe/fe_render.cpp
-  src/fe/fe_text.cpp
   src/fe/fe_colours.cpp
-  src/fe/fe_mesh_io.cpp
+  src/fe/fe_render.cpp
   src/fe/fe_preview.cpp
+  src/fe/fe_text.cpp
+  src/fe/fe_mesh_io.cpp
   src/fe/patran_neutral.cpp
   src/fe/nastran.cpp
   src/fe/ansys_deck.cpp

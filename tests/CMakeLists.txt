@@ -47,6 +47,7 @@ add_executable(vakhum_tests
   skeleton/gltf.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
+  database/entry_dataset.tests.cpp
   io/zip_archive.tests.cpp
   io/zip_writer.tests.cpp
   imaging/dicom_series_writer.tests.cpp
@@ -63,8 +64,8 @@ add_executable(vakhum_tests
   fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
-  database/entry_content.tests.cpp
   fe/fe_preview.tests.cpp
+  database/entry_content.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp

@@ -1,4 +1,4 @@
-// PNG (ISO/IEC 15948) through libpng, into memory, then written atomically.
+// PNG (ISO/IEC 15948) through libpng, into memory; the files are then written atomically.
 #include "vakhum/imaging/png_writer.h"
 #include "vakhum/io/parse_error.h"
 
@@ -49,50 +49,67 @@ bool encode(std::string& out, const unsigned char* pixels, std::size_t width, st
   return true;
 }
 
-void write(const std::filesystem::path& path, const unsigned char* pixels, std::size_t width, std::size_t height,
-           int colour_type, int bit_depth, std::size_t bytes_per_pixel, const char* comment = nullptr) {
+// The PNG of the pixels; errors name `context` (the file, or "PNG").
+std::string png_bytes(const std::string& context, const unsigned char* pixels, std::size_t width, std::size_t height,
+                      int colour_type, int bit_depth, std::size_t bytes_per_pixel, const char* comment = nullptr) {
   if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff) {
-    throw InputError(path.string() + ": cannot write a " + std::to_string(width) + " x " + std::to_string(height) +
-                     " PNG");
+    throw InputError(context + ": cannot write a " + std::to_string(width) + " x " + std::to_string(height) + " PNG");
   }
   std::string out;
   if (!encode(out, pixels, width, height, colour_type, bit_depth, width * bytes_per_pixel, comment)) {
-    throw std::runtime_error(path.string() + ": libpng failed to encode the image");
+    throw std::runtime_error(context + ": libpng failed to encode the image");
   }
-  write_file_atomically(path, out);
+  return out;
 }
 
-void check_size(const std::filesystem::path& path, std::size_t actual, std::size_t expected) {
+void check_size(const std::string& context, std::size_t actual, std::size_t expected) {
   if (actual != expected) {
-    throw std::invalid_argument(path.string() + ": " + std::to_string(expected) + " pixel values expected, " +
+    throw std::invalid_argument(context + ": " + std::to_string(expected) + " pixel values expected, " +
                                 std::to_string(actual) + " given");
   }
 }
 
+std::string grey8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey) {
+  check_size(context, grey.size(), width * height);
+  return png_bytes(context, grey.data(), width, height, PNG_COLOR_TYPE_GRAY, 8, 1);
+}
+
+std::string rgb8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
+  check_size(context, rgb.size(), width * height * 3);
+  return png_bytes(context, rgb.data(), width, height, PNG_COLOR_TYPE_RGB, 8, 3);
+}
+
 }  // namespace
+
+std::string png_grey8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey) {
+  return grey8("PNG", width, height, grey);
+}
+
+std::string png_rgb8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
+  return rgb8("PNG", width, height, rgb);
+}
 
 void write_png_grey8(const std::filesystem::path& path, std::size_t width, std::size_t height,
                      const std::vector<std::uint8_t>& grey) {
-  check_size(path, grey.size(), width * height);
-  write(path, grey.data(), width, height, PNG_COLOR_TYPE_GRAY, 8, 1);
+  write_file_atomically(path, grey8(path.string(), width, height, grey));
 }
 
 void write_png_rgb8(const std::filesystem::path& path, std::size_t width, std::size_t height,
                     const std::vector<std::uint8_t>& rgb) {
-  check_size(path, rgb.size(), width * height * 3);
-  write(path, rgb.data(), width, height, PNG_COLOR_TYPE_RGB, 8, 3);
+  write_file_atomically(path, rgb8(path.string(), width, height, rgb));
 }
 
 void write_png_hu16(const std::filesystem::path& path, std::size_t width, std::size_t height,
                     const std::vector<float>& hu) {
-  check_size(path, hu.size(), width * height);
+  check_size(path.string(), hu.size(), width * height);
   std::vector<unsigned char> big_endian(hu.size() * 2);  // PNG samples are big-endian
   for (std::size_t i = 0; i < hu.size(); ++i) {
     const long value = std::clamp(std::lround(hu[i]), -32768L, 32767L) + hu_png_offset;
     big_endian[2 * i] = static_cast<unsigned char>(value >> 8);
     big_endian[2 * i + 1] = static_cast<unsigned char>(value & 0xff);
   }
-  write(path, big_endian.data(), width, height, PNG_COLOR_TYPE_GRAY, 16, 2, "vakhum: value = HU + 32768");
+  write_file_atomically(path, png_bytes(path.string(), big_endian.data(), width, height, PNG_COLOR_TYPE_GRAY, 16, 2,
+                                        "vakhum: value = HU + 32768"));
 }
 
 }  // namespace vakhum

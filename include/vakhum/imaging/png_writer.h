@@ -1,17 +1,27 @@
 #pragma once
 // PNG output with libpng: 8-bit grey (a windowed slice), 8-bit RGB (a slice
 // with contours drawn on it) and 16-bit grey (the HU values, losslessly).
-// Every file is written atomically (io/atomic_output.h).
+// Every file is written atomically (io/atomic_output.h); the in-memory
+// variants give the same bytes (the website's slice previews).
 
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace vakhum {
 
 /// The 16-bit PNG stores HU + hu_png_offset, so that every int16 HU fits.
 inline constexpr int hu_png_offset = 32768;
+
+/// The PNG bytes of an 8-bit grey image: `grey` is width * height bytes,
+/// row-major. Throws InputError for an empty or oversized image,
+/// std::invalid_argument when `grey` has another size.
+std::string png_grey8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey);
+
+/// The PNG bytes of an 8-bit RGB image: `rgb` is width * height * 3 bytes, row-major.
+std::string png_rgb8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb);
 
 /// `grey`: width * height bytes, row-major.
 void write_png_grey8(const std::filesystem::path& path, std::size_t width, std::size_t height,
