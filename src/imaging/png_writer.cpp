@@ -20,10 +20,15 @@ void append_bytes(png_structp png, png_bytep data, png_size_t length) {
 }
 void no_flush(png_structp) {}
 
+// How hard to compress: the files at zlib level 3 with libpng's adaptive
+// filter choice per row; the website's previews at level 1 with the Sub
+// filter on every row (a third less CPU for a slice, a quarter more bytes).
+enum class Effort { compact, fast };
+
 // Encodes rows of `row_bytes` bytes each; false if libpng fails. Every C++
 // object it needs is made before setjmp, as libpng's error path longjmps.
 bool encode(std::string& out, const unsigned char* pixels, std::size_t width, std::size_t height, int colour_type,
-            int bit_depth, std::size_t row_bytes, const char* comment) {
+            int bit_depth, std::size_t row_bytes, const char* comment, Effort effort) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -32,7 +37,12 @@ bool encode(std::string& out, const unsigned char* pixels, std::size_t width, st
     return false;
   }
   png_set_write_fn(png, &out, append_bytes, no_flush);
-  png_set_compression_level(png, 3);
+  if (effort == Effort::fast) {
+    png_set_compression_level(png, 1);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  } else {
+    png_set_compression_level(png, 3);
+  }
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), bit_depth, colour_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_text text{};
@@ -51,12 +61,13 @@ bool encode(std::string& out, const unsigned char* pixels, std::size_t width, st
 
 // The PNG of the pixels; errors name `context` (the file, or "PNG").
 std::string png_bytes(const std::string& context, const unsigned char* pixels, std::size_t width, std::size_t height,
-                      int colour_type, int bit_depth, std::size_t bytes_per_pixel, const char* comment = nullptr) {
+                      int colour_type, int bit_depth, std::size_t bytes_per_pixel, Effort effort,
+                      const char* comment = nullptr) {
   if (width == 0 || height == 0 || width > 0x7fffffff || height > 0x7fffffff) {
     throw InputError(context + ": cannot write a " + std::to_string(width) + " x " + std::to_string(height) + " PNG");
   }
   std::string out;
-  if (!encode(out, pixels, width, height, colour_type, bit_depth, width * bytes_per_pixel, comment)) {
+  if (!encode(out, pixels, width, height, colour_type, bit_depth, width * bytes_per_pixel, comment, effort)) {
     throw std::runtime_error(context + ": libpng failed to encode the image");
   }
   return out;
@@ -69,34 +80,36 @@ void check_size(const std::string& context, std::size_t actual, std::size_t expe
   }
 }
 
-std::string grey8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey) {
+std::string grey8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey,
+                  Effort effort) {
   check_size(context, grey.size(), width * height);
-  return png_bytes(context, grey.data(), width, height, PNG_COLOR_TYPE_GRAY, 8, 1);
+  return png_bytes(context, grey.data(), width, height, PNG_COLOR_TYPE_GRAY, 8, 1, effort);
 }
 
-std::string rgb8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
+std::string rgb8(const std::string& context, std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb,
+                 Effort effort) {
   check_size(context, rgb.size(), width * height * 3);
-  return png_bytes(context, rgb.data(), width, height, PNG_COLOR_TYPE_RGB, 8, 3);
+  return png_bytes(context, rgb.data(), width, height, PNG_COLOR_TYPE_RGB, 8, 3, effort);
 }
 
 }  // namespace
 
 std::string png_grey8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& grey) {
-  return grey8("PNG", width, height, grey);
+  return grey8("PNG", width, height, grey, Effort::fast);
 }
 
 std::string png_rgb8(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
-  return rgb8("PNG", width, height, rgb);
+  return rgb8("PNG", width, height, rgb, Effort::fast);
 }
 
 void write_png_grey8(const std::filesystem::path& path, std::size_t width, std::size_t height,
                      const std::vector<std::uint8_t>& grey) {
-  write_file_atomically(path, grey8(path.string(), width, height, grey));
+  write_file_atomically(path, grey8(path.string(), width, height, grey, Effort::compact));
 }
 
 void write_png_rgb8(const std::filesystem::path& path, std::size_t width, std::size_t height,
                     const std::vector<std::uint8_t>& rgb) {
-  write_file_atomically(path, rgb8(path.string(), width, height, rgb));
+  write_file_atomically(path, rgb8(path.string(), width, height, rgb, Effort::compact));
 }
 
 void write_png_hu16(const std::filesystem::path& path, std::size_t width, std::size_t height,
@@ -109,7 +122,7 @@ void write_png_hu16(const std::filesystem::path& path, std::size_t width, std::s
     big_endian[2 * i + 1] = static_cast<unsigned char>(value & 0xff);
   }
   write_file_atomically(path, png_bytes(path.string(), big_endian.data(), width, height, PNG_COLOR_TYPE_GRAY, 16, 2,
-                                        "vakhum: value = HU + 32768"));
+                                        Effort::compact, "vakhum: value = HU + 32768"));
 }
 
 }  // namespace vakhum

@@ -1,8 +1,12 @@
 #pragma once
 // PNG output with libpng: 8-bit grey (a windowed slice), 8-bit RGB (a slice
 // with contours drawn on it) and 16-bit grey (the HU values, losslessly).
-// Every file is written atomically (io/atomic_output.h); the in-memory
-// variants give the same bytes (the website's slice previews).
+// Every file is written atomically (io/atomic_output.h). The in-memory
+// variants, for the website's slice previews, encode the same pixels with
+// the same libpng code for speed rather than size: zlib level 1 and the Sub
+// filter on every row, against the files' level 3 with libpng's adaptive
+// filters (a CT slice with contours: 5.6 instead of 8.6 ms of CPU, 29 instead
+// of 23 KiB; docs/previews.md).
 
 #include <cstddef>
 #include <cstdint>
