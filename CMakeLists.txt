@@ -222,6 +222,7 @@ add_library(vakhum
   src/server/routes.cpp
   src/server/api_routes.cpp
   src/server/static_routes.cpp
+  src/server/preview_routes.cpp
   ${VAKHUM_EXAMPLE_CPP}
 )
 add_library(vakhum::vakhum ALIAS vakhum)

@@ -20,6 +20,9 @@ const Route routes[] = {
     {"/api/entries/{}", api_entry},
     {"/api/entries/{}/file", api_entry_file},
     {"/api/download.zip", api_download_zip},
+    {"/api/entries/{}/preview.glb", api_entry_preview_glb},
+    {"/api/ct/{}/slice.png", api_ct_slice_png},
+    {"/api/ct/{}/dataset.json", api_ct_dataset_json},
 };
 
 bool match(std::string_view pattern, std::string_view path, Captures& captures) {

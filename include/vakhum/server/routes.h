@@ -30,5 +30,8 @@ Response api_entry(Site&, const Request&, const Captures&);
 Response api_entry_file(Site&, const Request&, const Captures&);
 Response api_download_zip(Site&, const Request&, const Captures&);
 Response static_file(Site&, const Request&, const Captures&);         // static_routes.cpp
+Response api_entry_preview_glb(Site&, const Request&, const Captures&);  // preview_routes.cpp
+Response api_ct_slice_png(Site&, const Request&, const Captures&);
+Response api_ct_dataset_json(Site&, const Request&, const Captures&);
 
 }  // namespace vakhum::server
