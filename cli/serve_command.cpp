@@ -32,7 +32,7 @@ void serve(Options o, const Globals& globals) {
   if (!o.no_index) {
     if (o.catalog.empty()) check_output(default_catalog_path(root), {.create_parents = true});
     const IndexSummary summary =
-        index_repository(root, {fs::path(o.catalog), o.server.threads, progress_reporter(globals, "serve: indexing")});
+        index_repository(root, {o.catalog, o.server.threads, progress_reporter(globals, "serve: indexing")});
     note(globals, "catalog of " + root.string() + ": " + std::to_string(summary.entries) + " entries (" +
                       std::to_string(summary.read) + " read now)");
   }
@@ -66,7 +66,10 @@ void add_serve_command(CLI::App& app, const Globals& globals, Action& run) {
       ->check(CLI::ExistingDirectory);
   serve_app->add_option("--host", o->server.host, "Address to listen on (default 127.0.0.1; 0.0.0.0 for all)");
   serve_app->add_option("--port", o->server.port, "TCP port (default 8080; 0 picks a free one)");
-  serve_app->add_option("--catalog", o->catalog, "The catalog (default ROOT/.vakhum/catalog.sqlite)");
+  serve_app->add_option("--catalog", o->catalog,
+                        "The catalog: an SQLite file (default ROOT/.vakhum/catalog.sqlite), or a PostgreSQL URL\n"
+                        "(postgresql://user@host/db) or libpq connection string, which several `vakhum serve`\n"
+                        "processes may share (docs/deployment.md)");
   serve_app->add_option("--threads", o->server.threads, "Threads serving requests (default: all cores)");
   serve_app->add_option("--request-timeout", o->request_timeout_s,
                         "Seconds a client has to send a whole request head, and a keep-alive connection may idle "

@@ -48,6 +48,7 @@ add_executable(vakhum_tests
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
   database/entry_dataset.tests.cpp
+  database/text_search.tests.cpp
   server/http_semantics.tests.cpp
   server/preview_cache.tests.cpp
   io/zip_stream_writer.tests.cpp
@@ -69,6 +70,7 @@ add_executable(vakhum_tests
   fe/fe_render.tests.cpp
   fe/fe_preview.tests.cpp
   database/entry_content.tests.cpp
+  database/previews.tests.cpp
   imaging/picture_output.tests.cpp
   fe/fe_formats_round_trip.tests.cpp
   fe/fe_formats_decks.tests.cpp
@@ -89,6 +91,8 @@ target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gt
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
 target_link_libraries(vakhum_tests PRIVATE PkgConfig::LIBZIP)  # the zip tests build their archives with libzip
 target_link_libraries(vakhum_tests PRIVATE SQLite::SQLite3)  # the catalog tests check the SQLite file itself
+# The PostgreSQL catalog's tests make a database of their own (test_support/postgres.h).
+target_link_libraries(vakhum_tests PRIVATE ${LIBPQXX_LINK_LIBRARIES})
 # VAKHUM_TEST_DATA_DIR: the guide's tables and worked examples, typed into
 # tests/data (see its README.md); VAKHUM_SEED_DIR: the guide's text, read only
 # by the conformance checks of the printed-layout readers.
@@ -128,10 +132,20 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cl
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_tests.sh)
 add_test(NAME cli_db COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/db_cli_tests.sh)
+# The PostgreSQL catalog: VAKHUM_TEST_POSTGRES names the cluster
+# (scripts/test.sh starts one); exit 77 is a skip without it (not with CI=true).
+add_test(NAME cli_catalog_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/catalog_postgres_cli_tests.sh)
+set_tests_properties(cli_catalog_postgres PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
 add_test(NAME cli_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/preview_cli_tests.sh)
+add_test(NAME cli_serve_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_previews_cli_tests.sh)
+add_test(NAME cli_serve_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_TEST_CATALOG=postgres bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
+set_tests_properties(cli_serve_postgres PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)

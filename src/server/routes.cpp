@@ -23,6 +23,10 @@ const Route routes[] = {
     {"/api/entries/{}/preview.glb", api_entry_preview_glb},
     {"/api/ct/{}/slice.png", api_ct_slice_png},
     {"/api/ct/{}/dataset.json", api_ct_dataset_json},
+    {"/api/pgd/{}/animation.glb", api_pgd_animation},
+    {"/api/pgd/{}/angles.json", api_pgd_angles},
+    {"/api/entries/{}/landmarks.json", api_entry_landmarks},
+    {"/api/subjects/{}/skeleton.glb", api_subject_skeleton},
 };
 
 bool match(std::string_view pattern, std::string_view path, Captures& captures) {
@@ -75,6 +79,8 @@ Response handle_request(Site& site, const Request& request) {
     return busy;
   } catch (const ParseError& e) {
     return error_response(422, e.what());
+  } catch (const CatalogUnavailable& e) {
+    return error_response(503, e.what());  // the catalog's server is down: a load balancer asks another replica
   } catch (const InputError& e) {
     return error_response(400, e.what());
   }

@@ -63,7 +63,7 @@ struct CtTree {
     write_stl(test::box({-5, -5, 0}, {5, 5, 8}), staging / "tibia" / "tibia_r.stl");
     zip_folder(staging / "tibia", root / "DATA/vakhum_stl/subj006_tibia_r_full.zip");
     index_repository(root);
-    catalog = std::make_unique<Catalog>(default_catalog_path(root), true);
+    catalog = open_catalog(default_catalog_path(root).string(), true);
   }
 
   CatalogEntry first(const std::string& archive) const {
