@@ -82,3 +82,26 @@ sleep 10; r10=$(rss); wait $!; r60=$(rss)
 errors=$(awk '/Socket errors|Non-2xx/ {print}' "$work/long.txt")
 echo "  $(awk '/Requests\/sec/ {print $2}' "$work/long.txt") req/s; errors: ${errors:-none}"
 echo "  RSS $r10 kB at 10 s, $r60 kB at ${long} s: growth $(python3 -c "import sys; a,b=map(float,sys.argv[1:]); g=(b-a)/a*100; print(f'{g:.1f} % (goal <= 10 %: {\"met\" if g<=10 else \"MISSED\"})')" "$r10" "$r60")"
+
+# CT slice previews, uncached: every request a new `at` (and window), on the
+# synthetic subject (written into the demo's cache first if missing), its
+# dataset loaded once before timing; 16 connections, p99 from wrk --latency.
+"$vakhum" serve --port 0 --threads 1 --quiet >"$work/serve-ct.out" 2>&1 &
+for _ in $(seq 600); do grep -q http:// "$work/serve-ct.out" && break; sleep 0.1; done
+ct_url=$(grep -o 'http://[^ ]*' "$work/serve-ct.out" | sed 's,/$,,')
+ct_id=$(curl -s "$ct_url/api/entries?kind=ct&dataset=1&limit=1" | python3 -c "import json,sys; print(json.load(sys.stdin)[0]['id'])")
+read -r zmin zmax < <(curl -s "$ct_url/api/ct/$ct_id/dataset.json" |
+  python3 -c "import json,sys; p=json.load(sys.stdin)['planes']['axial']; print(p['min'], p['max'])")
+curl -s -o /dev/null "$ct_url/api/ct/$ct_id/slice.png"  # loads the dataset
+cat >"$work/slices.lua" <<LUA
+counter = 0
+request = function()
+  counter = counter + 1
+  local at = $zmin + (counter * 0.618034) % ($zmax - $zmin)
+  return wrk.format("GET", string.format("/api/ct/$ct_id/slice.png?plane=axial&at=%.4f&window=400,%d", at, 1000 + counter))
+end
+LUA
+wrk -t1 -c16 -d"${seconds}s" --latency -s "$work/slices.lua" "$ct_url" >"$work/slices.txt"
+p99=$(awk '$1=="99%" {print $2}' "$work/slices.txt")
+echo "CT slice previews, uncached, 16 connections: $(awk '/Requests\/sec/ {print $2}' "$work/slices.txt") slices/s, p99 $p99 (goal <= 100ms)"
+awk '/Non-2xx|Socket errors/' "$work/slices.txt"
