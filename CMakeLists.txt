@@ -97,6 +97,7 @@ add_library(vakhum
   src/io/zip_writer.cpp
   src/io/input_file.cpp
   src/io/sha256.cpp
+  src/io/glb_writer.cpp
   src/io/progress_text.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
@@ -123,6 +124,7 @@ add_library(vakhum
   src/landmarks/reorder.cpp
   src/landmarks/table_frame.cpp
   src/surface/decimate.cpp
+  src/surface/mesh_glb.cpp
   src/surface/decimate_shells.cpp
   src/surface/model_resolution.cpp
   src/surface/tri_mesh.cpp
@@ -154,6 +156,7 @@ add_library(vakhum
   src/imaging/reslice.cpp
   src/imaging/window_level.cpp
   src/imaging/png_writer.cpp
+  src/imaging/slice_preview.cpp
   src/imaging/nrrd_reader.cpp
   src/imaging/nrrd_writer.cpp
   src/imaging/nifti_reader.cpp
@@ -188,6 +191,7 @@ add_library(vakhum
   src/database/postgres_catalog.cpp
   src/database/text_search.cpp
   src/database/index_repository.cpp
+  src/database/entry_dataset.cpp
   src/database/subject_inputs.cpp
   src/database/trial_preview.cpp
   src/database/landmarks_preview.cpp
@@ -199,7 +203,9 @@ add_library(vakhum
   src/fe/bonemat.cpp
   src/fe/bonemat_parameters.cpp
   src/fe/align_fe_mesh.cpp
+  src/fe/fe_colours.cpp
   src/fe/fe_render.cpp
+  src/fe/fe_preview.cpp
   src/fe/fe_text.cpp
   src/fe/fe_mesh_io.cpp
   src/fe/patran_neutral.cpp
@@ -233,6 +239,7 @@ add_library(vakhum
   src/server/routes.cpp
   src/server/api_routes.cpp
   src/server/static_routes.cpp
+  src/server/preview_routes.cpp
   src/server/trial_routes.cpp
   src/server/markdown_html.cpp
   src/server/site_pages.cpp

@@ -26,6 +26,7 @@ add_executable(vakhum_tests
   surface/obj_ply.tests.cpp
   surface/mesh_io.tests.cpp
   surface/decimate.tests.cpp
+  surface/mesh_glb.tests.cpp
   surface/model_resolution.tests.cpp
   surface/plane_section.tests.cpp
   imaging/ct_dataset.tests.cpp
@@ -46,6 +47,7 @@ add_executable(vakhum_tests
   skeleton/gltf.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
+  database/entry_dataset.tests.cpp
   database/text_search.tests.cpp
   server/http_semantics.tests.cpp
   server/preview_cache.tests.cpp
@@ -66,6 +68,7 @@ add_executable(vakhum_tests
   fe/fe_map_command.tests.cpp
   fe/align_fe_mesh.tests.cpp
   fe/fe_render.tests.cpp
+  fe/fe_preview.tests.cpp
   database/entry_content.tests.cpp
   database/previews.tests.cpp
   imaging/picture_output.tests.cpp
@@ -137,6 +140,8 @@ add_test(NAME cli_catalog_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARG
 set_tests_properties(cli_catalog_postgres PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 add_test(NAME cli_serve COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
+add_test(NAME cli_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/preview_cli_tests.sh)
 add_test(NAME cli_serve_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_previews_cli_tests.sh)
 add_test(NAME cli_serve_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
