@@ -120,6 +120,7 @@ add_library(vakhum
   src/landmarks/landmark_table_reader.cpp
   src/landmarks/landmark_table_writer.cpp
   src/landmarks/anatomical_frame.cpp
+  src/landmarks/anatomical_frame_json.cpp
   src/landmarks/reframe.cpp
   src/landmarks/reorder.cpp
   src/landmarks/table_frame.cpp

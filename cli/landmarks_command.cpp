@@ -7,6 +7,7 @@
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/landmarks/anatomical_frame.h"
+#include "vakhum/landmarks/anatomical_frame_json.h"
 #include "vakhum/landmarks/landmark_table_io.h"
 #include "vakhum/landmarks/reframe.h"
 #include "vakhum/landmarks/reorder.h"
@@ -31,8 +32,6 @@ Protocol choose_protocol(const LandmarkTable& table, const std::string& option) 
   return infer_protocol(table);
 }
 
-nlohmann::json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
 void print_frames(const std::string& file, const std::string& protocol_option, bool json) {
   const LandmarkTable table = read_landmark_table(file);
   const auto [protocol, frames] = naming_input(file, [&] {
@@ -40,18 +39,9 @@ void print_frames(const std::string& file, const std::string& protocol_option, b
     return std::pair{chosen, anatomical_frames(table, chosen)};
   });
   if (json) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const AnatomicalFrame& frame : frames) {
-      const Eigen::Matrix3d& r = frame.anatomical_to_table.rotation;
-      list.push_back({{"segment", frame.segment},
-                      {"description", frame.description},
-                      {"body", frame.body},
-                      {"origin", vector_json(frame.anatomical_to_table.translation)},
-                      {"x", vector_json(r.col(0))},
-                      {"y", vector_json(r.col(1))},
-                      {"z", vector_json(r.col(2))}});
-    }
-    std::cout << nlohmann::json{{"file", file}, {"protocol", std::string(protocol_name(protocol))}, {"frames", list}}.dump(2)
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const AnatomicalFrame& frame : frames) list.push_back(anatomical_frame_json(frame));
+    std::cout << nlohmann::ordered_json{{"file", file}, {"protocol", std::string(protocol_name(protocol))}, {"frames", list}}.dump(2)
               << '\n';
     return;
   }

@@ -6,6 +6,7 @@
 #include "vakhum/database/subject_inputs.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/landmarks/anatomical_frame.h"
+#include "vakhum/landmarks/anatomical_frame_json.h"
 #include "vakhum/landmarks/landmark_table_io.h"
 #include "vakhum/skeleton/full_skeleton.h"
 
@@ -60,15 +61,7 @@ std::string landmarks_preview_json(const std::filesystem::path& root, const Land
   json not_computed = json::array();
   for (const FrameRecipe& recipe : frame_recipes(protocol)) {
     try {
-      const AnatomicalFrame frame = anatomical_frame(table, recipe);
-      const Eigen::Matrix3d& r = frame.anatomical_to_table.rotation;
-      frames.push_back({{"segment", frame.segment},
-                        {"description", frame.description},
-                        {"body", frame.body},
-                        {"origin", vector_json(frame.anatomical_to_table.translation)},
-                        {"x", vector_json(r.col(0))},
-                        {"y", vector_json(r.col(1))},
-                        {"z", vector_json(r.col(2))}});
+      frames.push_back(anatomical_frame_json(anatomical_frame(table, recipe)));
     } catch (const InputError& error) {
       not_computed.push_back({{"segment", recipe.segment}, {"description", recipe.description}, {"why", error.what()}});
     }

@@ -8,6 +8,7 @@
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/sha256.h"
 #include "vakhum/io/zip_stream_writer.h"
+#include "vakhum/server/http_semantics.h"
 #include "vakhum/server/routes.h"
 
 namespace vakhum::server {
@@ -133,12 +134,15 @@ Response api_entry(Site& site, const Request&, const Captures& captures) {
   return response;
 }
 
-Response api_entry_file(Site& site, const Request&, const Captures& captures) {
+Response api_entry_file(Site& site, const Request& request, const Captures& captures) {
   const auto entry = site.entry(captures[0]);
   if (!entry) return not_found("entry " + captures[0]);
   std::optional<Site::FileBytes> file;
   try {
-    file = site.file_bytes(*entry);
+    // A revalidation that the catalog's sha256 answers needs no bytes (an
+    // archive member would be inflated for nothing): the 304 follows.
+    const std::string if_none_match = request.header("if-none-match");
+    file = site.file_bytes(*entry, if_none_match.empty() || !etag_matches(if_none_match, entry->sha256));
   } catch (const InputError& e) {
     return error_response(409, e.what());
   }

@@ -107,7 +107,7 @@ std::shared_ptr<const CatalogEntry> Site::entry(const std::string& id) {
   return std::shared_ptr<const CatalogEntry>(record, &record->entry);
 }
 
-std::optional<Site::FileBytes> Site::file_bytes(const CatalogEntry& entry) const {
+std::optional<Site::FileBytes> Site::file_bytes(const CatalogEntry& entry, bool read) const {
   const fs::path on_disk = options_.root / (entry.archive.empty() ? entry.path : entry.archive);
   // One stat per request; the path is resolved again (and checked to lie
   // inside ROOT) only when the file it names is not the one seen before, so
@@ -145,6 +145,7 @@ std::optional<Site::FileBytes> Site::file_bytes(const CatalogEntry& entry) const
     return FileBytes{file.mapping, file.bytes};
   }
   lock.unlock();
+  if (!read) return FileBytes{};
   auto bytes = std::make_shared<const std::string>(read_file(on_disk / entry.path.substr(entry.archive.size() + 1)));
   if (bytes->size() != entry.bytes) {
     throw InputError(entry.path + ": changed since the catalog was made; run `vakhum db index` again");

@@ -89,6 +89,8 @@ code=$(curl -s -o /dev/null -w '%{http_code}' -H "If-None-Match: \"$femur_sha\""
 check "If-None-Match with the sha256: 304" test "$code" = 304
 code=$(curl -s -o /dev/null -w '%{http_code}' -H 'If-None-Match: "other"' "$file")
 check "If-None-Match with another tag: 200" test "$code" = 200
+got=$(curl -s -H 'If-None-Match: "other"' "$file" | sha256sum | cut -d' ' -f1)
+check "If-None-Match with another tag: the member's bytes" test "$got" = "$femur_sha"
 curl -s -D "$work/h" -o "$work/part" -H 'Range: bytes=6-10' "$file"
 check "Range bytes=6-10: 206" grep -q "^HTTP/1.1 206" "$work/h"
 check "Range: Content-Range bytes 6-10/N" grep -qiE "^content-range: bytes 6-10/[0-9]+" "$work/h"

@@ -78,7 +78,9 @@ class Site {
     std::shared_ptr<const void> owner;
     std::string_view bytes;
   };
-  std::optional<FileBytes> file_bytes(const CatalogEntry& entry) const;
+  /// With `read` false, only that the file is there is checked: an archive
+  /// member is not inflated (a revalidation that the ETag answers).
+  std::optional<FileBytes> file_bytes(const CatalogEntry& entry, bool read = true) const;
 
   /// The front-end file served at `url_path` ("/static/site.js",
   /// "/vendor/three/build/three.module.js"), read once, with its sha256;
