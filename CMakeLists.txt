@@ -8,6 +8,9 @@ option(VAKHUM_BUILD_BENCH "Build the Google Benchmark kernels in bench/" OFF)
 # whole build (library, CLI, tests) is then instrumented with ASan + UBSan,
 # so that the same build folder also runs the CTest suite under sanitizers.
 option(VAKHUM_FUZZ "Build the libFuzzer harnesses, everything under ASan and UBSan (clang)" OFF)
+# The Python module `vakhum` (python/, docs/python.md) is built when pybind11
+# (Debian pybind11-dev) and the Python headers (python3-dev) are found; see
+# VAKHUM_PYTHON below.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -52,6 +55,21 @@ find_package(Freetype REQUIRED)      # the titles and colour-bar labels of rende
 # header-only (Debian libboost-dev).
 find_package(Boost 1.74 REQUIRED)
 include(GNUInstallDirs)
+# The Python module: pybind11 over the system's Python 3, the one whose
+# Debian packages (numpy, scipy, meshio, pydicom, pytest) the module's tests
+# and users import; another interpreter is chosen with -DPython_EXECUTABLE=.
+# Not under the fuzz build (a sanitized module cannot load in a plain python3).
+if(NOT VAKHUM_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+include(CMakeDependentOption)
+cmake_dependent_option(VAKHUM_PYTHON "Build the Python module vakhum (pybind11)" ON
+                       "Python_FOUND;pybind11_FOUND;NOT VAKHUM_FUZZ" OFF)
 # The font of those texts (Debian fonts-dejavu-core); VAKHUM_FONT overrides it at run time.
 find_file(VAKHUM_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu REQUIRED)
 
@@ -270,6 +288,13 @@ set_source_files_properties(src/server/site.cpp PROPERTIES COMPILE_DEFINITIONS
   "VAKHUM_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\";VAKHUM_INSTALL_DATA_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/vakhum\"")
 target_link_libraries(vakhum PRIVATE Boost::headers)
 vakhum_strict_warnings(vakhum)
+if(VAKHUM_PYTHON)
+  # The static library goes into the Python module, a shared object. Without
+  # semantic interposition the compiler still inlines and calls directly as
+  # it does for the executable.
+  set_target_properties(vakhum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(vakhum PRIVATE -fno-semantic-interposition)
+endif()
 
 add_executable(vakhum_cli
   cli/main.cpp
@@ -310,6 +335,10 @@ foreach(vendored three/build three/examples/jsm uplot/dist)
           OPTIONAL)
 endforeach()
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vakhum/docs FILES_MATCHING PATTERN "*.md")
+
+if(VAKHUM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VAKHUM_BUILD_TESTS)
   enable_testing()

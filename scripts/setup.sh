@@ -27,6 +27,8 @@ packages=(
   libcmark-gfm-dev libcmark-gfm-extensions-dev  # the website's DOC pages from markdown (GFM tables)
   libgtest-dev libgmock-dev  # unit tests
   python3                # CLI tests compare against small Python checks
+  python3-dev pybind11-dev  # the Python module vakhum (python/, docs/python.md)
+  python3-pytest python3-numpy  # its tests (tests/python), and the arrays it returns
   python3-meshio         # independent STL reader the conformance tests compare with
   python3-pydicom        # independent DICOM decoder the CT conformance tests compare with
   python3-nibabel        # independent NIfTI reader for the CT export test (skipped without it)

@@ -185,3 +185,23 @@ foreach(page home search download mesh fe ct trial landmarks skeleton)
   set_tests_properties(browser_${page} PROPERTIES FIXTURES_REQUIRED browser_tree LABELS browser
                        SKIP_RETURN_CODE 77 RESOURCE_LOCK vakhum_browser TIMEOUT 300)
 endforeach()
+
+# The Python module (issue 12, docs/python.md): pytest, one CTest test per
+# file, against build/python/vakhum. Without the module (no pybind11-dev or
+# python3-dev) one test says so: a skip, a failure when CI=true.
+if(VAKHUM_PYTHON)
+  foreach(name errors geometry pgd gil stubs docs)
+    add_test(NAME python_${name}
+             COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                     VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
+                     VAKHUM_TREE=${VAKHUM_BROWSER_TREE} PYTHONDONTWRITEBYTECODE=1
+                     ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 600)
+  endforeach()
+  set_tests_properties(python_docs PROPERTIES FIXTURES_REQUIRED browser_tree)
+else()
+  add_test(NAME python_module COMMAND sh -c
+           "echo 'the Python module is not built (VAKHUM_PYTHON is OFF: pybind11-dev, python3-dev)'; [ \"$CI\" = true ] && exit 1; exit 77")
+  set_tests_properties(python_module PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+endif()

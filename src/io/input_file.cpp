@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -14,8 +13,6 @@
 namespace vakhum {
 namespace fs = std::filesystem;
 namespace {
-
-std::string system_message() { return std::strerror(errno); }
 
 bool is_regular(const fs::path& path) {
   std::error_code error;
@@ -115,11 +112,15 @@ const std::string_view* InputBytesScope::bytes_for(const fs::path& path) {
   return live_scope != nullptr && live_scope->path_ == path ? &live_scope->bytes_ : nullptr;
 }
 
+std::system_error cannot_open_error(const fs::path& path) {
+  return std::system_error(errno, std::generic_category(), path.string() + ": cannot open file");
+}
+
 std::string read_file(const fs::path& path) {
   if (const std::string_view* bytes = scoped_bytes(path)) return std::string(*bytes);
   if (const auto location = archive_location(path)) return read_zip_member(location->archive, location->member);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
+  if (!in) throw cannot_open_error(path);
   in.seekg(0, std::ios::end);
   const auto size = in.tellg();
   if (size < 0) throw std::runtime_error(path.string() + ": cannot determine file size");
@@ -172,7 +173,7 @@ InputFile::InputFile(const fs::path& path) {
   } else {
     file_ = std::fopen(path.c_str(), "rb");
   }
-  if (file_ == nullptr) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
+  if (file_ == nullptr) throw cannot_open_error(path);
 }
 
 InputFile::~InputFile() { std::fclose(file_); }
@@ -183,7 +184,7 @@ std::unique_ptr<std::istream> open_input_stream(const fs::path& path) {
     return std::make_unique<std::istringstream>(read_zip_member(location->archive, location->member));
   }
   auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!*file) throw std::runtime_error(path.string() + ": cannot open file: " + system_message());
+  if (!*file) throw cannot_open_error(path);
   return file;
 }
 

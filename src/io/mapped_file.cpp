@@ -5,9 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstring>
 #include <stdexcept>
 
 #include "vakhum/io/input_file.h"
@@ -23,7 +21,7 @@ MappedFile::MappedFile(const std::filesystem::path& path) {
   }
   const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (descriptor < 0) {
-    throw std::runtime_error(path.string() + ": cannot open file: " + std::strerror(errno));
+    throw cannot_open_error(path);
   }
   struct stat status {};
   if (::fstat(descriptor, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {

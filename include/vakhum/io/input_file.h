@@ -24,6 +24,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace vakhum {
@@ -47,8 +48,15 @@ bool is_input_file(const std::filesystem::path& path);
 /// inside an archive (a member prefix ending in '/').
 bool is_input_folder(const std::filesystem::path& path);
 
-/// Reads a whole input file; throws std::runtime_error naming the file if it
-/// cannot be opened or read, ParseError for a bad archive or member.
+/// The error of an input that the operating system cannot open, from errno:
+/// a std::system_error whose message is "PATH: cannot open file: REASON" and
+/// whose code() says why (ENOENT, EACCES, ...), so that callers (the Python
+/// module: FileNotFoundError, PermissionError) can tell the reasons apart.
+std::system_error cannot_open_error(const std::filesystem::path& path);
+
+/// Reads a whole input file; throws cannot_open_error if it cannot be
+/// opened, std::runtime_error naming the file if it cannot be read,
+/// ParseError for a bad archive or member.
 std::string read_file(const std::filesystem::path& path);
 
 /// The first `bytes` bytes of an input file (fewer if it is shorter), or an

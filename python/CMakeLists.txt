@@ -1,0 +1,32 @@
+# The Python module `vakhum` (issue 12, docs/python.md): pybind11 bindings,
+# each a thin call into the library. The package is assembled in
+# build/python/vakhum/ (the compiled _vakhum module, __init__.py, the type
+# stubs), so that PYTHONPATH=build/python imports it from the build tree.
+# NO_EXTRAS: no link-time optimisation (the library is not built for it) and no stripping.
+pybind11_add_module(vakhum_python MODULE NO_EXTRAS
+  module.cpp
+  errors.cpp
+  geometry_bindings.cpp
+  kinematics_bindings.cpp
+)
+set(VAKHUM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/vakhum)
+set_target_properties(vakhum_python PROPERTIES
+  OUTPUT_NAME _vakhum
+  LIBRARY_OUTPUT_DIRECTORY ${VAKHUM_PYTHON_PACKAGE_DIR})
+target_link_libraries(vakhum_python PRIVATE vakhum::vakhum)
+target_include_directories(vakhum_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+vakhum_strict_warnings(vakhum_python)
+
+# The pure-Python files of the package, copied next to the module.
+set(VAKHUM_PYTHON_FILES __init__.py __init__.pyi py.typed)
+foreach(file ${VAKHUM_PYTHON_FILES})
+  configure_file(vakhum/${file} ${VAKHUM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
+endforeach()
+
+# cmake --install: into a folder on the system Python's path (Debian reads
+# $prefix/lib/python3/dist-packages for /usr/local and /usr).
+set(VAKHUM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+    "Where cmake --install puts the vakhum package, relative to the prefix")
+install(TARGETS vakhum_python LIBRARY DESTINATION ${VAKHUM_PYTHON_INSTALL_DIR}/vakhum)
+list(TRANSFORM VAKHUM_PYTHON_FILES PREPEND vakhum/)
+install(FILES ${VAKHUM_PYTHON_FILES} DESTINATION ${VAKHUM_PYTHON_INSTALL_DIR}/vakhum)

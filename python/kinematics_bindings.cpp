@@ -1,0 +1,245 @@
+// Chapter VI: PGD trials, poses (Eq. 4-8), landmark simulation (Eq. 1, 4),
+// joint angles and smoothing. Frames: the guide numbers them from 1; every
+// array here is indexed from 0, so that index n holds the guide's frame n + 1.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "vakhum/io/parse_error.h"
+#include "vakhum/kinematics/example_trial.h"
+#include "vakhum/kinematics/joint_angles.h"
+#include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/reference_posture.h"
+#include "vakhum/kinematics/segment_codes.h"
+#include "vakhum/kinematics/segment_motion.h"
+#include "vakhum/kinematics/smoothing.h"
+
+namespace vakhum::python {
+namespace {
+
+// (R, d) of a series of transforms, as views of one buffer moved into a
+// capsule: R of shape (frames, 3, 3), d of shape (frames, 3). A
+// RigidTransform is 12 doubles: R column-major, then d.
+py::tuple pose_arrays(std::vector<RigidTransform>&& transforms) {
+  static_assert(sizeof(RigidTransform) == 12 * sizeof(double));
+  auto* heap = new std::vector<RigidTransform>(std::move(transforms));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<RigidTransform>*>(p); });
+  const auto frames = static_cast<py::ssize_t>(heap->size());
+  double* base = heap->empty() ? nullptr : heap->front().rotation.data();
+  return py::make_tuple(view<double>(base, {frames, 3, 3}, {12, 1, 3}, owner),
+                        view<double>(base == nullptr ? nullptr : base + 9, {frames, 3}, {12, 1}, owner));
+}
+
+SegmentLandmarks landmark_option(bool subset) { return subset ? SegmentLandmarks::subset : SegmentLandmarks::all; }
+
+// A LandmarkSet as (names, points of shape (n, 3)).
+py::tuple landmark_arrays(LandmarkSet&& set) {
+  std::vector<std::string> names = std::move(set.names);
+  const auto n = static_cast<py::ssize_t>(names.size());
+  auto points = std::move(set.points);  // 3 x n, column-major: point k at 3k
+  return py::make_tuple(names, owning_array<double>(std::move(points), {n, 3}, {3, 1}));
+}
+
+// Eq. 1 then Eq. 4 for every landmark of every moving segment, at every frame.
+std::map<std::string, py::array_t<double>> simulate(const Trial& trial, bool subset, const LandmarkAssignment& assign) {
+  std::vector<std::pair<std::string, std::vector<Eigen::Vector3d>>> paths;
+  {
+    py::gil_scoped_release release;
+    for (const auto& segment : trial_segments(trial)) {
+      if (find_dof(trial, segment) == nullptr || find_urp(trial, segment) == nullptr) continue;
+      const LandmarkSet reference = reference_posture(trial, segment, landmark_option(subset), assign);  // Eq. 1
+      const std::vector<RigidTransform> motions = segment_motions(trial, segment);                     // Eq. 5
+      for (Eigen::Index k = 0; k < reference.points.cols(); ++k) {
+        std::vector<Eigen::Vector3d> path(motions.size());
+        for (std::size_t n = 0; n < motions.size(); ++n) path[n] = motions[n](reference.points.col(k));  // Eq. 4
+        paths.emplace_back(reference.names[static_cast<std::size_t>(k)], std::move(path));
+      }
+    }
+  }
+  std::map<std::string, py::array_t<double>> result;
+  for (auto& [name, path] : paths) {
+    const auto frames = static_cast<py::ssize_t>(path.size());
+    result.emplace(name, owning_array<double>(std::move(path), {frames, 3}, {3, 1}));
+  }
+  return result;
+}
+
+Side parse_side(const std::string& text) {
+  if (text == "right") return Side::right;
+  if (text == "left") return Side::left;
+  throw py::value_error("unknown side '" + text + "': expected 'right' or 'left'");
+}
+
+std::map<std::string, py::array_t<double>> angles(const Trial& trial, const std::vector<std::string>& side_names,
+                                                   const std::string& hip_centre, const LandmarkAssignment& assign) {
+  std::vector<Side> sides;
+  for (const auto& name : side_names) sides.push_back(parse_side(name));
+  if (hip_centre != "femoral_head" && hip_centre != "acetabulum") {
+    throw py::value_error("unknown hip_centre '" + hip_centre + "': expected 'femoral_head' or 'acetabulum'");
+  }
+  JointAngles result;
+  {
+    py::gil_scoped_release release;
+    result = joint_angles(trial, sides, assign, hip_centre == "acetabulum" ? HipCentre::acetabulum : HipCentre::femoral_head);
+  }
+  std::map<std::string, py::array_t<double>> out;
+  for (const JointAngleSeries& series : result.series) {
+    std::vector<double> values(3 * result.frames);
+    for (std::size_t n = 0; n < result.frames; ++n) {
+      values[3 * n] = series.flexion[n];
+      values[3 * n + 1] = series.adduction[n];
+      values[3 * n + 2] = series.rotation[n];
+    }
+    const std::string key = std::string(side_name(series.side)) + "_" + std::string(joint_name(series.joint));
+    out.emplace(key, owning_array<double>(std::move(values), {static_cast<py::ssize_t>(result.frames), 3}, {3, 1}));
+  }
+  return out;
+}
+
+}  // namespace
+
+void bind_kinematics(py::module_& m) {
+  py::class_<Trial> trial(m, "Trial",
+                          "A PGD trial (guide chapter VI): the CAL landmarks, URP reference postures and DOF poses of\n"
+                          "its segments (IPE, RTH, RSH, RFO, LTH, LSH, LFO), every record kept so that it writes back.\n"
+                          "Arrays are indexed from 0: index n is the guide's frame n + 1.");
+  trial
+      .def_property_readonly("segments", &trial_segments,
+                             "Segment codes with a URP or DOF record, in the order of Eq. 6, then others in file order.")
+      .def_property_readonly(
+          "landmarks",
+          [](const Trial& t) {
+            std::map<std::string, py::array_t<double>> out;
+            for (const CalRecord* cal : calibration_landmarks(t)) out.emplace(cal->landmark, to_numpy(cal->position));
+            return out;
+          },
+          "The CAL landmarks: code -> position (3,) in its segment's technical frame, mm.")
+      .def("frame_count", [](const Trial& t, std::string_view segment) { return segment_dof(t, segment).frame_count(); },
+           py::arg("segment"), "Frames of the segment's DOF record (InputError if it has none).")
+      .def("interval", [](const Trial& t, std::string_view segment) { return segment_dof(t, segment).interval; },
+           py::arg("segment"), "Seconds between frames of the segment's DOF record.")
+      .def(
+          "dof",
+          [](py::object self, std::string_view segment) {
+            auto& dof = const_cast<DofRecord&>(segment_dof(self.cast<const Trial&>(), segment));
+            const auto frames = static_cast<py::ssize_t>(dof.frame_count());
+            return view<double>(dof.rows.data(), {frames, 6}, {6, 1}, self);
+          },
+          py::arg("segment"),
+          "The DOF rows (guide §6.3) of a segment: shape (frames, 6), the rotation vector in degrees and\n"
+          "the position in mm of the technical frame in the global frame. A view of the trial's memory\n"
+          "(no copy): writing to it changes the trial, and write_pgd writes the change.")
+      .def(
+          "urp",
+          [](const Trial& t, std::string_view segment) {
+            const UrpRecord* urp = find_urp(t, segment);
+            if (urp == nullptr) throw InputError("segment " + std::string(segment) + " has no URP record");
+            py::array_t<double> out(6);
+            for (int i = 0; i < 3; ++i) {
+              out.mutable_at(i) = urp->rotation_vector[i];
+              out.mutable_at(i + 3) = urp->position[i];
+            }
+            return out;
+          },
+          py::arg("segment"),
+          "The URP record (guide §6.2) of a segment: shape (6,), rotation vector in degrees and position\n"
+          "in mm of the technical frame in the upright reference posture.")
+      .def(
+          "poses",
+          [](const Trial& t, std::string_view segment) {
+            std::vector<RigidTransform> motions;
+            {
+              py::gil_scoped_release release;
+              motions = segment_motions(t, segment);
+            }
+            return pose_arrays(std::move(motions));
+          },
+          py::arg("segment"),
+          "Eq. 5 (Eq. 7-8 for every segment, guide §6.3): (R, d), the motion from the reference posture\n"
+          "to each frame, R_n = R_DOF,n R_URP^T and d_n = -R_n d_URP + d_DOF,n, so that a landmark of the\n"
+          "reference posture moves to R[n] @ a + d[n] (Eq. 4). R: shape (frames, 3, 3); d: (frames, 3), mm.\n"
+          "Both are views of one buffer computed for the call (no further copy).")
+      .def(
+          "technical_poses",
+          [](const Trial& t, std::string_view segment) {
+            std::vector<RigidTransform> poses;
+            {
+              py::gil_scoped_release release;
+              const DofRecord& dof = segment_dof(t, segment);
+              poses.reserve(dof.frame_count());
+              for (std::size_t n = 0; n < dof.frame_count(); ++n) poses.push_back(technical_to_global(dof.rows.data() + 6 * n));
+            }
+            return pose_arrays(std::move(poses));
+          },
+          py::arg("segment"),
+          "The DOF rows as transforms (guide §6.3): (R, d) of the technical frame in the global frame at\n"
+          "each frame, R: (frames, 3, 3), d: (frames, 3) mm.")
+      .def("reference_pose", [](const Trial& t, std::string_view segment) { return to_matrix4(reference_pose(t, segment)); },
+           py::arg("segment"),
+           "The URP as the 4 x 4 technical_to_global transform of the upright reference posture (Eq. 1), mm.")
+      .def(
+          "anatomical_segment",
+          [](const Trial& t, std::string_view segment, bool subset, const LandmarkAssignment& assign) {
+            return landmark_arrays(anatomical_segment(t, segment, landmark_option(subset), assign));
+          },
+          py::arg("segment"), py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
+          "§6.1: the segment's landmarks A_segment in its technical frame: (names, points (n, 3) mm).\n"
+          "subset=True takes the four landmarks of the guide's second option (Figures 7 and 8);\n"
+          "assign overrides the landmark -> segment rule, e.g. {'RAC': 'RTH'}.")
+      .def(
+          "reference_posture",
+          [](const Trial& t, std::string_view segment, bool subset, const LandmarkAssignment& assign) {
+            return landmark_arrays(reference_posture(t, segment, landmark_option(subset), assign));
+          },
+          py::arg("segment"), py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
+          "Eq. 1 (guide §6.2): A_segment,ref = R_URP A_segment + d_URP: (names, points (n, 3) mm) of the\n"
+          "segment's landmarks in the upright reference posture.")
+      .def("simulate", &simulate, py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
+           "Eq. 1 then Eq. 4 (guide §6.2-6.3): every landmark of every segment that has URP and DOF records,\n"
+           "at every frame: a dict landmark code -> positions of shape (frames, 3), mm, in the global frame.\n"
+           "The same numbers as `vakhum pgd simulate`.")
+      .def("__repr__", [](const Trial& t) {
+        std::string text = "<vakhum.Trial segments=[";
+        for (const auto& s : trial_segments(t)) text += (text.back() == '[' ? "" : ", ") + s;
+        return text + "]>";
+      });
+
+  m.def(
+      "read_pgd",
+      [](const std::filesystem::path& path) {
+        py::gil_scoped_release release;
+        return read_pgd(path);
+      },
+      py::arg("path"),
+      "Reads a PGD trial (guide chapter VI; docs/pgd-format.md), plain or gzip-compressed, also from\n"
+      "inside a .zip archive (DATA/vakhum_pgd_invivo/x.zip/member.pgd). ParseError with file:line.");
+  m.def("parse_pgd", &parse_pgd, py::arg("text"), py::arg("source_name") = "<string>",
+        py::call_guard<py::gil_scoped_release>(), "Parses PGD text; source_name names it in error messages.");
+  m.def("format_pgd", &format_pgd, py::arg("trial"), py::call_guard<py::gil_scoped_release>(),
+        "The canonical PGD text of a trial (a canonical file reads and writes back byte for byte).");
+  m.def("write_pgd", &write_pgd, py::arg("trial"), py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Writes a trial as PGD, atomically (a failure leaves nothing).");
+  m.def("example_trial", &example_trial,
+        "The example walking trial bundled with vakhum: 7 segments, carrying the guide's §6.2-6.3\n"
+        "right-thigh example verbatim (URPRTH; DOFRTH frames 1, 2, 173 and 174).");
+  m.def("joint_angles", &angles, py::arg("trial"), py::arg("sides") = std::vector<std::string>{"right", "left"},
+        py::arg("hip_centre") = "femoral_head", py::arg("assign") = LandmarkAssignment{},
+        "Hip, knee and ankle angles at every frame (docs/joint-angles.md: Grood & Suntay's JCS, z-x-y, on\n"
+        "the §7.3 anatomical frames): a dict 'right_hip', 'right_knee', ..., 'left_ankle' -> shape\n"
+        "(frames, 3), degrees: flexion (ankle: dorsiflexion) +, adduction +, internal rotation +.\n"
+        "The same numbers as `vakhum pgd angles`.");
+  m.def("smooth_trial", &smooth_trial, py::arg("trial"), py::arg("cutoff_hz"), py::call_guard<py::gil_scoped_release>(),
+        "The trial with every DOF record low-pass filtered (the 'sm' simulations of vakhum_simulation):\n"
+        "order-2 Butterworth, forward and backward, as scipy.signal.filtfilt; rotations through\n"
+        "continuous quaternions (kinematics/smoothing.h).");
+  m.def("segment_of_landmark",
+        [](std::string_view landmark, const LandmarkAssignment& assign) { return segment_of_landmark(landmark, assign); },
+        py::arg("landmark"), py::arg("assign") = LandmarkAssignment{},
+        "The segment code of a CAL landmark (guide §6.1, Table 4), or '' if it has none.");
+  m.def("segment_name", [](std::string_view code) { return std::string(segment_name(code)); }, py::arg("code"),
+        "'IPE' -> 'pelvis', 'RTH' -> 'right thigh', ...");
+  m.attr("segment_codes") = py::tuple(py::cast(std::vector<std::string>(segment_codes.begin(), segment_codes.end())));
+}
+
+}  // namespace vakhum::python

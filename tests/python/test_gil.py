@@ -1,0 +1,100 @@
+"""Long calls release the GIL (issue 12): while one thread is inside the
+library, another thread keeps running Python code.
+
+The check does not time the library. The main thread loops while a worker
+thread makes the call, and records the longest stretch in which it could not
+run. A call that held the GIL would stop the main thread for the whole call;
+one that releases it lets it run, with gaps of a scheduler time slice. Each
+workload is grown until the call lasts at least 0.5 s, so that the two are
+far apart. The time of two such calls in two threads against one is printed
+(pytest -s), not asserted."""
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import vakhum
+from conftest import SOURCE_DIR
+
+
+def longest_stall(call):
+    """(seconds the call took in a worker thread, longest stall of this thread meanwhile)."""
+    done = threading.Event()
+    errors = []
+
+    def worker():
+        try:
+            call()
+        except BaseException as error:  # reported below, in the test's thread
+            errors.append(error)
+        done.set()
+
+    thread = threading.Thread(target=worker)
+    start = last = time.perf_counter()
+    stall = 0.0
+    thread.start()
+    while not done.is_set():
+        now = time.perf_counter()
+        stall, last = max(stall, now - last), now
+    thread.join()
+    if errors:
+        raise errors[0]
+    return time.perf_counter() - start, stall
+
+
+def grown(make_call, size):
+    """A call of make_call(size), with size doubled until it takes at least 0.5 s."""
+    while True:
+        call = make_call(size)
+        start = time.perf_counter()
+        call()
+        if time.perf_counter() - start >= 0.5:
+            return call
+        size *= 2
+
+
+def rotations(size):
+    theta = np.random.default_rng(1).uniform(-90, 90, size=(size, 3))
+    return lambda: vakhum.rotation_matrix(theta)
+
+
+@pytest.fixture(scope="module")
+def big_trial(tmp_path_factory):
+    path = tmp_path_factory.mktemp("gil") / "big.pgd"
+    subprocess.run([sys.executable, SOURCE_DIR / "bench" / "make_synthetic_pgd.py", "--frames", "20000", "-o", path],
+                   check=True, cwd=SOURCE_DIR / "bench")
+    return path
+
+
+WORKLOADS = {
+    "rotation_matrix": lambda fixtures: grown(rotations, 1 << 20),
+    "read_pgd": lambda fixtures: grown(lambda n: lambda: [vakhum.read_pgd(fixtures["big_trial"]) for _ in range(n)], 1),
+    "Trial.poses": lambda fixtures: grown(lambda n: (lambda t: lambda: [t.poses(s) for s in t.segments * n])(
+        fixtures["trial"]), 1),
+}
+
+
+@pytest.fixture(scope="module")
+def fixtures(big_trial):
+    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial)}
+
+
+@pytest.mark.parametrize("name", sorted(WORKLOADS))
+def test_long_calls_let_other_threads_run(name, fixtures):
+    call = WORKLOADS[name](fixtures)
+    seconds, stall = longest_stall(call)
+    assert seconds >= 0.2, f"{name}: the workload is too short to tell ({seconds:.3f} s)"
+    assert stall < seconds / 3, f"{name}: the other thread stalled {stall:.3f} s of a {seconds:.3f} s call"
+    one = time.perf_counter()
+    call()
+    one = time.perf_counter() - one
+    both = time.perf_counter()
+    threads = [threading.Thread(target=call) for _ in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    print(f"{name}: one call {one:.3f} s, two calls in two threads {time.perf_counter() - both:.3f} s")
