@@ -31,3 +31,9 @@ vakhum_strict_warnings(fe_mesh_bench)
 add_executable(ct_surface_driver ct_surface_driver.cpp)
 target_link_libraries(ct_surface_driver PRIVATE vakhum::vakhum)
 vakhum_strict_warnings(ct_surface_driver)
+
+# The library's time for read_pgd + Eq. 5 of every segment, the baseline of
+# the Python module's overhead in bench/python_bench.py.
+add_executable(poses_driver poses_driver.cpp)
+target_link_libraries(poses_driver PRIVATE vakhum::vakhum)
+vakhum_strict_warnings(poses_driver)
