@@ -105,6 +105,42 @@ void bind_kinematics(py::module_& m) {
                           "its segments (IPE, RTH, RSH, RFO, LTH, LSH, LFO), every record kept so that it writes back.\n"
                           "Arrays are indexed from 0: index n is the guide's frame n + 1.");
   trial
+      .def(py::init<>(), "An empty trial, to be filled with set_landmark, set_urp and set_dof and written by write_pgd.")
+      .def(
+          "set_landmark",
+          [](Trial& t, std::string_view landmark, const py::array_t<double, py::array::c_style | py::array::forcecast>& position) {
+            set_calibration_landmark(t, landmark, to_vector3(position, "set_landmark"));
+          },
+          py::arg("landmark"), py::arg("position"),
+          "Adds or replaces the CAL record of a landmark: position (3,) in its segment's technical frame, mm.")
+      .def(
+          "set_urp",
+          [](Trial& t, std::string_view segment, const py::array_t<double, py::array::c_style | py::array::forcecast>& six) {
+            if (six.size() != 6) throw py::value_error("set_urp: expected 6 numbers: rotation vector (deg), position (mm)");
+            const double* v = six.data();
+            set_reference_posture(t, segment, {v[0], v[1], v[2]}, {v[3], v[4], v[5]});
+          },
+          py::arg("segment"), py::arg("urp"),
+          "Adds or replaces the URP record of a segment (guide §6.2): shape (6,), rotation vector in degrees and\n"
+          "position in mm of the technical frame in the upright reference posture.")
+      .def(
+          "set_dof",
+          [](Trial& t, std::string_view segment, const py::array_t<double, py::array::c_style | py::array::forcecast>& rows,
+             double interval) {
+            if (rows.ndim() != 2 || rows.shape(1) != 6) throw py::value_error("set_dof: expected rows of shape (frames, 6)");
+            const DofRecord* existing = find_dof(t, segment);
+            if (existing != nullptr && existing->frame_count() != static_cast<std::size_t>(rows.shape(0))) {
+              throw py::value_error("set_dof: segment " + std::string(segment) + " has " +
+                                    std::to_string(existing->frame_count()) +
+                                    " frames; its frame count cannot change (arrays from dof() may view it): "
+                                    "build a new Trial");
+            }
+            set_dof(t, segment, interval, std::vector<double>(rows.data(), rows.data() + rows.size()));
+          },
+          py::arg("segment"), py::arg("rows"), py::arg("interval"),
+          "Adds or replaces the DOF record of a segment (guide §6.3): rows of shape (frames, 6), the rotation\n"
+          "vector in degrees and the position in mm of the technical frame at each frame; interval in s.\n"
+          "An existing record keeps its frame count (arrays from dof() stay valid).")
       .def_property_readonly("segments", &trial_segments,
                              "Segment codes with a URP or DOF record, in the order of Eq. 6, then others in file order.")
       .def_property_readonly(

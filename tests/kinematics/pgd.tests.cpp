@@ -3,6 +3,7 @@
 #include <unistd.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "guide_example.h"
@@ -175,6 +176,47 @@ TEST(Pgd, write_is_atomic_and_read_names_a_missing_file) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 1);  // no temporary left
   EXPECT_THROW(read_pgd(folder / "missing.pgd"), std::runtime_error);
   std::filesystem::remove_all(folder);
+}
+
+// A trial built from numbers, records added out of order: the file has
+// them in the VAKHUM order (CAL, URP, DOF) with the guide's header fields,
+// and reads back as the text typed here.
+TEST(Pgd, a_trial_built_from_numbers_writes_in_the_files_order) {
+  Trial trial;
+  set_dof(trial, "RTH", 0.01, {6.112831, -7.009994, 22.348749, 115.525369, -485.816173, 73.284135});
+  set_reference_posture(trial, "RTH", {1.057835, -13.833795, 2.395315}, {-46.152181, -521.877798, 98.028080});
+  set_calibration_landmark(trial, "RIT", {95.6, -46.4, 290.5});
+  EXPECT_EQ(format_pgd(trial),
+            "!CALRIT -3 -2\n"
+            "95.600000 -46.400000 290.500000\n"
+            "!URPRTH -3 -2\n"
+            "1.057835 -13.833795 2.395315 -46.152181 -521.877798 98.028080\n"
+            "!DOFRTH -3 -2;1; 0.010; 0.000\n"
+            " 6.112831 -7.009994 22.348749 115.525369 -485.816173 73.284135\n");
+}
+
+TEST(Pgd, setting_a_record_again_replaces_it_and_keeps_its_header) {
+  Trial trial = parse_pgd(canonical, "t.pgd");
+  const std::size_t records = trial.records.size();
+  set_dof(trial, "RTH", 0.02, std::vector<double>(12, 1.5));
+  set_calibration_landmark(trial, "RXX", {7, 8, 9});
+  EXPECT_EQ(trial.records.size(), records);
+  ASSERT_NE(find_dof(trial, "RTH"), nullptr);
+  EXPECT_EQ(find_dof(trial, "RTH")->frame_count(), 2u);
+  EXPECT_EQ(find_dof(trial, "RTH")->header_fields, "-3 -2");
+  EXPECT_EQ(find_dof(trial, "RTH")->third_field, 3.020);
+  EXPECT_EQ(calibration_landmarks(trial)[1]->header_fields, "");
+  EXPECT_EQ(calibration_landmarks(trial)[1]->position, Eigen::Vector3d(7, 8, 9));
+}
+
+TEST(Pgd, setting_a_record_refuses_what_a_file_could_not_hold) {
+  Trial trial;
+  EXPECT_THROW(set_dof(trial, "RTH", 0.01, std::vector<double>(7, 0.0)), InputError);
+  EXPECT_THROW(set_dof(trial, "RTH", 0.0, std::vector<double>(6, 0.0)), InputError);
+  EXPECT_THROW(set_dof(trial, "RTH", 0.01, {0, 0, 0, 0, 0, std::nan("")}), InputError);
+  EXPECT_THROW(set_calibration_landmark(trial, "R T", {0, 0, 0}), InputError);
+  EXPECT_THROW(set_reference_posture(trial, "", {0, 0, 0}, {0, 0, 0}), InputError);
+  EXPECT_TRUE(trial.records.empty());
 }
 
 }  // namespace

@@ -158,3 +158,23 @@ def test_segment_rules():
     assert vakhum.segment_of_landmark("RP1") == ""
     assert vakhum.segment_of_landmark("RP1", {"RP1": "RTH"}) == "RTH"
     assert vakhum.segment_name("IPE") == "pelvis"
+
+
+def test_a_trial_built_in_python_is_the_same_trial(trial, cli, tmp_path):
+    built = vakhum.Trial()
+    for segment in reversed(trial.segments):  # out of order: the file still has CAL, URP, DOF
+        built.set_dof(segment, trial.dof(segment), trial.interval(segment))
+        built.set_urp(segment, trial.urp(segment))
+    for name, position in trial.landmarks.items():
+        built.set_landmark(name, position)
+    vakhum.write_pgd(built, tmp_path / "built.pgd")
+    cli("pgd", "pose", tmp_path / "built.pgd", "--segment", "RTH", "-o", tmp_path / "built.csv")
+    cli("pgd", "pose", EXAMPLE, "--segment", "RTH", "-o", tmp_path / "example.csv")
+    assert (tmp_path / "built.csv").read_bytes() == (tmp_path / "example.csv").read_bytes()
+    view = built.dof("RTH")
+    built.set_dof("RTH", np.zeros_like(view), 0.01)
+    assert not view.any()  # replaced in the same buffer: the view sees it
+    with pytest.raises(ValueError, match="frame count cannot change"):
+        built.set_dof("RTH", np.zeros((3, 6)), 0.01)
+    with pytest.raises(vakhum.InputError, match="positive"):
+        built.set_dof("LXX", np.zeros((3, 6)), 0.0)

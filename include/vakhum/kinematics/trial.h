@@ -72,4 +72,19 @@ std::vector<const CalRecord*> calibration_landmarks(const Trial& trial);
 RigidTransform technical_to_global(const double six_numbers[6]);
 RigidTransform technical_to_global(const UrpRecord& urp);
 
+/// Building or editing a trial from numbers (the Python module's
+/// Trial.set_*). Each replaces the record of the same landmark or segment,
+/// keeping its header fields, or adds a new one with the header fields
+/// "-3 -2" of the guide's files, after the last record of its kind (CAL
+/// records first, then URP, then DOF, as the VAKHUM files have them).
+/// InputError for a code that is not letters and digits or a non-finite
+/// number; set_dof also for rows that are not 6 numbers a frame (rotation
+/// vector in degrees, position in mm) or an interval that is not positive.
+/// set_dof keeps the record's buffer of rows when the frame count is
+/// unchanged, so that a view of it (Trial.dof() in Python) stays valid.
+void set_calibration_landmark(Trial& trial, std::string_view landmark, const Eigen::Vector3d& position);
+void set_reference_posture(Trial& trial, std::string_view segment, const Eigen::Vector3d& rotation_vector_degrees,
+                           const Eigen::Vector3d& position);
+void set_dof(Trial& trial, std::string_view segment, double interval, std::vector<double> rows);
+
 }  // namespace vakhum
