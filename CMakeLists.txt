@@ -116,6 +116,10 @@ add_library(vakhum
   src/kinematics/joint_angles_csv.cpp
   src/kinematics/joint_angles_json.cpp
   src/kinematics/joint_angle_plot.cpp
+  src/kinematics/trc.cpp
+  src/kinematics/opensim_storage.cpp
+  src/kinematics/joint_angles_storage.cpp
+  src/kinematics/joint_angles_file.cpp
   src/landmarks/landmark_table.cpp
   src/landmarks/landmark_table_reader.cpp
   src/landmarks/landmark_table_writer.cpp
@@ -276,6 +280,7 @@ add_executable(vakhum_cli
   cli/rotation_command.cpp
   cli/pgd_command.cpp
   cli/pgd_angles_command.cpp
+  cli/pgd_export_command.cpp
   cli/demo_command.cpp
   cli/mesh_command.cpp
   cli/mesh_info_command.cpp

@@ -48,8 +48,9 @@ std::filesystem::path default_synthetic_subject(const Globals& globals);
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
-// The commands of the `pgd` group in their own file.
+// The commands of the `pgd` group in their own files.
 void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd angles
+void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd export
 // Commands of the `ct` and `skeleton` groups in their own files.
 void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run);         // ct fiducials
 void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Action& run);  // skeleton align

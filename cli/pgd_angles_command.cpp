@@ -7,7 +7,7 @@
 #include "commands.h"
 #include "vakhum/kinematics/joint_angle_plot.h"
 #include "vakhum/kinematics/joint_angles.h"
-#include "vakhum/kinematics/joint_angles_csv.h"
+#include "vakhum/kinematics/joint_angles_file.h"
 #include "vakhum/kinematics/pgd.h"
 
 namespace vakhum::cli {
@@ -18,6 +18,7 @@ struct AnglesOptions {
   std::string side = "both";
   std::string hip_centre = "fh";
   bool json = false;
+  bool knee_flexion_negative = false;
 };
 
 // [min, max] of a series, degrees.
@@ -30,7 +31,10 @@ nlohmann::json range_json(const std::vector<double>& values) {
 void run_angles(const Globals& globals, const AnglesOptions& o) {
   const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o.assign); });
   OutputSet outputs;
-  const std::filesystem::path csv = add_output(outputs, o.output, {.extensions = {".csv"}});
+  const std::filesystem::path table = add_output(outputs, o.output, {.extensions = joint_angles_extensions});
+  if (o.knee_flexion_negative && joint_angles_format(o.output) != JointAnglesFormat::opensim_storage) {
+    throw CLI::ValidationError("--knee-flexion-negative", "applies to an OpenSim output (.mot or .sto), not " + o.output);
+  }
   const std::filesystem::path plot =
       o.plot.empty() ? std::filesystem::path() : add_output(outputs, o.plot, {.extensions = {".svg", ".png"}});
 
@@ -40,14 +44,18 @@ void run_angles(const Globals& globals, const AnglesOptions& o) {
   const Trial trial = read_pgd(o.file);
   const JointAngles angles = joint_angles(trial, sides, overrides,
                                           o.hip_centre == "ac" ? HipCentre::acetabulum : HipCentre::femoral_head);
-  write_joint_angles_csv(csv, angles);
+  write_joint_angles(table, angles,
+                     {.knee = o.knee_flexion_negative ? KneeFlexion::negative : KneeFlexion::positive});
   if (!o.plot.empty()) {
     write_joint_angle_plot(plot, angles,
                            "Joint angles (JCS, z-x-y), " + std::filesystem::path(o.file).filename().string());
   }
-  outputs.commit();  // the CSV and the plot, or neither
+  outputs.commit();  // the table and the plot, or neither
 
-  const std::size_t rows = angles.frames * angles.series.size();
+  // Data rows of the file: one per frame, side and joint in the CSV, one per frame in a .mot / .sto.
+  const std::size_t rows = joint_angles_format(o.output) == JointAnglesFormat::csv
+                               ? angles.frames * angles.series.size()
+                               : angles.frames;
   if (o.json) {
     nlohmann::ordered_json ranges;
     for (const JointAngleSeries& s : angles.series) {
@@ -78,7 +86,10 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
       "z-x-y (ERRATA, frame annex): each segment's anatomical frame from its CAL landmarks (§7.3 recipes,\n"
       "Table 4 layout; the thigh's hip centre: --hip-centre), carried to each frame by its DOF row;\n"
       "R_proximal^T R_distal = Rz(a) Rx(b) Ry(c) for hip = pelvis->thigh, knee = thigh->shank, ankle =\n"
-      "shank->foot. CSV columns: frame,time,side,joint,flexion,adduction,rotation (degrees).\n"
+      "shank->foot. The output by its extension: .csv, columns frame,time,side,joint,flexion,adduction,\n"
+      "rotation (degrees); .mot or .sto, an OpenSim storage file (inDegrees=yes), columns time, then for\n"
+      "each side s = r, l: hip_flexion_s hip_adduction_s hip_rotation_s knee_angle_s knee_adduction_s\n"
+      "knee_rotation_s ankle_angle_s ankle_inversion_s ankle_rotation_s (docs/opensim.md).\n"
       "Signs, on both sides unless said:\n"
       "  flexion    hip  +a: flexion +, extension -\n"
       "             knee -a: flexion +, (hyper)extension -\n"
@@ -86,11 +97,16 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
       "  adduction  right +b, left -b: adduction + / abduction - (knee varus +, ankle inversion +)\n"
       "  rotation   right +c, left -c: internal rotation +, external -\n"
       "See docs/joint-angles.md.\n"
-      "Example: vakhum pgd angles vakhum_example-walking.pgd --side both -o angles.csv --plot angles.svg");
+      "Example: vakhum pgd angles vakhum_example-walking.pgd --side both -o angles.csv --plot angles.svg\n"
+      "Example: vakhum pgd angles vakhum_example-walking.pgd -o angles.mot --knee-flexion-negative");
   angles->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   angles->add_option("--side", o->side, "right, left or both (default both)")
       ->check(CLI::IsMember({"right", "left", "both"}));
-  angles->add_option("-o,--output", o->output, "Output CSV")->required();
+  angles->add_option("-o,--output", o->output, "Output table: .csv, or .mot / .sto for OpenSim")->required();
+  angles->add_flag("--knee-flexion-negative", o->knee_flexion_negative,
+                   "In a .mot / .sto, knee_angle with flexion negative, as OpenSim's gait2392, gait2354 and\n"
+                   "gait10dof18musc models define it (default: flexion positive, as in the CSV and in\n"
+                   "Rajagopal 2016)");
   angles->add_option("--plot", o->plot,
                      "Also draw the angles over time: a 3 x 3 grid (rows hip, knee, ankle; columns flexion,\n"
                      "adduction, rotation; right green, left red), .svg or .png");
@@ -101,7 +117,8 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
       ->check(CLI::IsMember({"fh", "ac"}));
   angles->add_option("--assign", o->assign,
                      "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
-  angles->add_flag("--json", o->json, "Print a summary as JSON: frames, rows, and [min, max] of every angle");
+  angles->add_flag("--json", o->json,
+                   "Print a summary as JSON: frames, rows (data rows of the file), and [min, max] of every angle");
   angles->callback([o, &globals, &run] { run = [o, &globals] { run_angles(globals, *o); }; });
 }
 

@@ -1,4 +1,5 @@
-// vakhum pgd info|pose|simulate|format (angles: pgd_angles_command.cpp): chapter VI from the command line.
+// vakhum pgd info|pose|simulate|format (angles, export: pgd_angles_command.cpp, pgd_export_command.cpp):
+// chapter VI from the command line.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -296,6 +297,7 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
     };
   });
   add_pgd_angles_command(*pgd, globals, run);
+  add_pgd_export_command(*pgd, globals, run);
 }
 
 }  // namespace vakhum::cli

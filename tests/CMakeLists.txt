@@ -15,6 +15,8 @@ add_executable(vakhum_tests
   kinematics/example_trial.tests.cpp
   kinematics/smoothing.tests.cpp
   kinematics/joint_angles.tests.cpp
+  kinematics/trc.tests.cpp
+  kinematics/opensim_storage.tests.cpp
   imaging/line_chart.tests.cpp
   landmarks/landmark_table.tests.cpp
   landmarks/anatomical_frame.tests.cpp
@@ -162,6 +164,9 @@ add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FI
 add_test(NAME cli_pgd_angles COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE_PGD=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-walking.pgd
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pgd_angles_cli_tests.sh)
+add_test(NAME cli_opensim COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE_PGD=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-walking.pgd
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/opensim_cli_tests.sh)
 add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <exception>
+#include <limits>
 #include <thread>
 
 #include "vakhum/io/atomic_output.h"
@@ -80,17 +81,6 @@ void append_numbers(std::string& text, const double* values, const int* decimals
   text.append(buffer, p);
 }
 
-// What both tables need of a segment: its DOF rows and its URP (Eq. 5).
-struct MovingSegment {
-  std::string code;
-  const DofRecord* dof;
-  RigidTransform technical_to_global_reference;
-
-  RigidTransform reference_to_frame(std::size_t n) const {
-    return relative_motion(technical_to_global(dof->rows.data() + 6 * n), technical_to_global_reference);  // Eq. 5
-  }
-};
-
 }  // namespace
 
 LandmarkSet landmarks_at_frame(const Trial& trial, std::string_view segment, std::size_t frame,
@@ -102,17 +92,17 @@ LandmarkSet landmarks_at_frame(const Trial& trial, std::string_view segment, std
 
 void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& segments,
                           const std::filesystem::path& path, const ProgressCallback& progress) {
-  std::vector<MovingSegment> moving;
+  std::vector<MovingSegmentLandmarks> moving;  // without their landmarks: the poses alone
   std::size_t frames = 0;
   for (const auto& segment : segments) {
-    moving.push_back({segment, &segment_dof(trial, segment), reference_pose(trial, segment)});
+    moving.push_back({segment, &segment_dof(trial, segment), reference_pose(trial, segment), {}});
     frames = std::max(frames, moving.back().dof->frame_count());
   }
   AtomicOutput out(path);
   out.write("frame,time,segment,r11,r12,r13,r21,r22,r23,r31,r32,r33,dx,dy,dz\n");
   write_blocks(out, frames, [&](std::size_t begin, std::size_t end, std::string& text) {
     for (std::size_t n = begin; n < end; ++n) {
-      for (const MovingSegment& segment : moving) {
+      for (const MovingSegmentLandmarks& segment : moving) {
         if (n >= segment.dof->frame_count()) continue;
         const RigidTransform pose = segment.reference_to_frame(n);
         static constexpr int decimals[12] = {9, 9, 9, 9, 9, 9, 9, 9, 9, 6, 6, 6};  // r: 9, d (mm): 6
@@ -122,7 +112,7 @@ void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& se
                                    pose.translation.x(), pose.translation.y(), pose.translation.z()};
         append_frame_time(text, n, segment.dof->interval);
         text += ',';
-        text += segment.code;
+        text += segment.segment;
         append_numbers(text, values, decimals, 12);
       }
     }
@@ -130,24 +120,24 @@ void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& se
   out.commit();
 }
 
-SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLandmarks option,
-                                                  const LandmarkAssignment& overrides,
-                                                  const std::filesystem::path& path,
-                                                  const ProgressCallback& progress) {
-  SimulationSummary summary;
+RigidTransform MovingSegmentLandmarks::reference_to_frame(std::size_t n) const {
+  return relative_motion(technical_to_global(dof->rows.data() + 6 * n), technical_to_global_reference);  // Eq. 5
+}
+
+LandmarkSimulation landmark_simulation(const Trial& trial, SegmentLandmarks option,
+                                       const LandmarkAssignment& overrides) {
+  LandmarkSimulation simulation;
+  SimulationSummary& summary = simulation.summary;
   summary.without_motion = segments_without_motion(trial, overrides);
-  std::vector<MovingSegment> moving;
-  std::vector<LandmarkSet> reference;  // Eq. 1, per moving segment
   for (const auto& segment : trial_segments(trial)) {
     const DofRecord* dof = find_dof(trial, segment);
     if (dof == nullptr || find_urp(trial, segment) == nullptr) continue;  // listed in without_motion
-    LandmarkSet set = reference_posture(trial, segment, option, overrides);
+    LandmarkSet set = reference_posture(trial, segment, option, overrides);  // Eq. 1
     if (set.names.empty()) continue;
     summary.segments.push_back(segment);
-    moving.push_back({segment, dof, reference_pose(trial, segment)});
-    reference.push_back(std::move(set));
     summary.frames = std::max(summary.frames, dof->frame_count());
-    summary.rows += dof->frame_count() * reference.back().names.size();
+    summary.rows += dof->frame_count() * set.names.size();
+    simulation.moving.push_back({segment, dof, reference_pose(trial, segment), std::move(set)});
   }
   for (const CalRecord* cal : calibration_landmarks(trial)) {
     const std::string segment = segment_of_landmark(cal->landmark, overrides);
@@ -157,19 +147,67 @@ SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLan
       summary.unmoved.push_back(cal->landmark);
     }
   }
+  return simulation;
+}
 
+MarkerTrajectories landmark_trajectories(const LandmarkSimulation& simulation) {
+  MarkerTrajectories trajectories;
+  double interval = 0.0;
+  const MovingSegmentLandmarks* first = nullptr;
+  for (const MovingSegmentLandmarks& segment : simulation.moving) {
+    if (!(segment.dof->interval > 0)) {
+      throw InputError("!DOF" + segment.segment + ": the sampling interval is " + format_shortest(segment.dof->interval) +
+                       " s; a marker file needs a positive one");
+    }
+    if (first == nullptr) {
+      first = &segment;
+      interval = segment.dof->interval;
+    } else if (segment.dof->interval != interval) {
+      throw InputError("!DOF" + segment.segment + " is sampled every " + format_shortest(segment.dof->interval) +
+                       " s but !DOF" + first->segment + " every " + format_shortest(interval) +
+                       " s; a marker file has one time column");
+    }
+    trajectories.names.insert(trajectories.names.end(), segment.reference.names.begin(), segment.reference.names.end());
+  }
+  const std::size_t frames = simulation.summary.frames;
+  const auto markers = static_cast<Eigen::Index>(trajectories.names.size());
+  trajectories.rate = interval > 0 ? 1.0 / interval : 0.0;
+  trajectories.positions.setConstant(3, static_cast<Eigen::Index>(frames) * markers,
+                                     std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t n = 0; n < frames; ++n) {
+    trajectories.time.push_back(static_cast<double>(n) * interval);
+    Eigen::Index column = static_cast<Eigen::Index>(n) * markers;
+    for (const MovingSegmentLandmarks& segment : simulation.moving) {
+      const Eigen::Index count = segment.reference.points.cols();
+      if (n < segment.dof->frame_count()) {
+        const RigidTransform reference_to_frame = segment.reference_to_frame(n);
+        for (Eigen::Index k = 0; k < count; ++k) {
+          trajectories.positions.col(column + k) = reference_to_frame(segment.reference.points.col(k));  // Eq. 4
+        }
+      }
+      column += count;
+    }
+  }
+  return trajectories;
+}
+
+SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLandmarks option,
+                                                  const LandmarkAssignment& overrides,
+                                                  const std::filesystem::path& path,
+                                                  const ProgressCallback& progress) {
+  const LandmarkSimulation simulation = landmark_simulation(trial, option, overrides);
   AtomicOutput out(path);
   out.write("frame,time,segment,landmark,x,y,z\n");
-  write_blocks(out, summary.frames, [&](std::size_t begin, std::size_t end, std::string& text) {
+  write_blocks(out, simulation.summary.frames, [&](std::size_t begin, std::size_t end, std::string& text) {
     for (std::size_t n = begin; n < end; ++n) {
-      for (std::size_t s = 0; s < moving.size(); ++s) {
-        if (n >= moving[s].dof->frame_count()) continue;
-        const RigidTransform reference_to_frame = moving[s].reference_to_frame(n);
-        const LandmarkSet& set = reference[s];
+      for (const MovingSegmentLandmarks& segment : simulation.moving) {
+        if (n >= segment.dof->frame_count()) continue;
+        const RigidTransform reference_to_frame = segment.reference_to_frame(n);
+        const LandmarkSet& set = segment.reference;
         std::string prefix;  // "frame,time,segment," of every row of this segment and frame
-        append_frame_time(prefix, n, moving[s].dof->interval);
+        append_frame_time(prefix, n, segment.dof->interval);
         prefix += ',';
-        prefix += moving[s].code;
+        prefix += segment.segment;
         prefix += ',';
         for (Eigen::Index k = 0; k < set.points.cols(); ++k) {
           const Eigen::Vector3d p = reference_to_frame(set.points.col(k));  // Eq. 4
@@ -182,7 +220,7 @@ SimulationSummary write_landmark_trajectories_csv(const Trial& trial, SegmentLan
     }
   }, progress);
   out.commit();
-  return summary;
+  return simulation.summary;
 }
 
 }  // namespace vakhum

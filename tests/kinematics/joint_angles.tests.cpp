@@ -4,11 +4,13 @@
 #include "vakhum/kinematics/joint_angles.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -19,6 +21,8 @@
 #include "vakhum/kinematics/example_trial.h"
 #include "vakhum/kinematics/jcs_angles.h"
 #include "vakhum/kinematics/joint_angles_csv.h"
+#include "vakhum/kinematics/joint_angles_file.h"
+#include "vakhum/kinematics/joint_angles_storage.h"
 #include "vakhum/kinematics/segment_anatomical_frame.h"
 #include "vakhum/kinematics/segment_motion.h"
 
@@ -516,6 +520,84 @@ TEST(JointAnglesCsv, header_order_and_numbers) {
             "frame,time,side,joint,flexion,adduction,rotation\n"
             "1,0.000000,left,knee,1.500000,0.125000,0.000000\n"
             "2,0.010000,left,knee,-2.250000,0.000000,3.000000\n");
+}
+
+// The OpenSim columns (joint_angles_storage.h) of the composed trial: the
+// names, and the values against the known JCS angles. The hip is checked
+// through OpenSim's gait2392 model itself: its CustomJoint hip_r turns about
+// z, x, y and hip_l about z, -x, -y (axes as its .osim file gives them), so
+// those rotations of the file's coordinates must give R_rel. Its knee_angle
+// turns about z with flexion negative (range -120..10 deg): the JCS a.
+TEST(JointAnglesStorage, composed_angles_land_in_gait2392s_coordinates) {
+  KnownAngles known;
+  const std::size_t frames = 20;
+  const Trial trial = composed_trial(compose(frames, known));
+  const JointAngles angles = joint_angles(trial, {Side::right, Side::left});
+  const OpenSimStorage storage = joint_angles_storage(angles, "composed.mot", KneeFlexion::negative);
+  EXPECT_EQ(storage.name, "composed.mot");
+  EXPECT_TRUE(storage.in_degrees);
+  EXPECT_EQ(storage.columns,
+            (std::vector<std::string>{"hip_flexion_r", "hip_adduction_r", "hip_rotation_r", "knee_angle_r",
+                                      "knee_adduction_r", "knee_rotation_r", "ankle_angle_r", "ankle_inversion_r",
+                                      "ankle_rotation_r", "hip_flexion_l", "hip_adduction_l", "hip_rotation_l",
+                                      "knee_angle_l", "knee_adduction_l", "knee_rotation_l", "ankle_angle_l",
+                                      "ankle_inversion_l", "ankle_rotation_l"}));
+  ASSERT_EQ(storage.row_count(), frames);
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
+  for (std::size_t n = 0; n < frames; ++n) {
+    EXPECT_NEAR(storage.time[n], 0.01 * static_cast<double>(n), 1e-12);
+    for (const char side : {'R', 'L'}) {
+      const std::size_t first = side == 'R' ? 0 : 9;
+      const double m = side == 'R' ? 1.0 : -1.0;
+      const auto q = [&](std::size_t c) { return storage.value(n, first + c); };
+      const std::string p(1, side);
+      const auto& hip = known.joint.at(p + "hip")[n];
+      const Eigen::Matrix3d gait2392_hip = (Eigen::AngleAxisd(q(0) * deg, z) * Eigen::AngleAxisd(q(1) * deg, m * x) *
+                                            Eigen::AngleAxisd(q(2) * deg, m * y))
+                                               .matrix();
+      EXPECT_LT((gait2392_hip - jcs(hip[0], hip[1], hip[2])).norm(), 1e-8) << side << " hip, frame " << n;
+      const auto& knee = known.joint.at(p + "knee")[n];
+      const auto& ankle = known.joint.at(p + "ankle")[n];
+      EXPECT_NEAR(q(3), knee[0], 1e-6) << side << " knee_angle, frame " << n;
+      EXPECT_NEAR(q(4), m * knee[1], 1e-6);
+      EXPECT_NEAR(q(5), m * knee[2], 1e-6);
+      EXPECT_NEAR(q(6), ankle[0], 1e-6) << side << " ankle_angle, frame " << n;
+      EXPECT_NEAR(q(7), m * ankle[1], 1e-6);
+      EXPECT_NEAR(q(8), m * ankle[2], 1e-6);
+    }
+  }
+  // By default knee_angle is our knee flexion (positive), as in the CSV.
+  const OpenSimStorage ours = joint_angles_storage(angles, "composed.mot");
+  for (std::size_t n = 0; n < frames; ++n) {
+    EXPECT_EQ(ours.value(n, 3), series_of(angles, Side::right, Joint::knee).flexion[n]);
+    EXPECT_EQ(ours.value(n, 12), -storage.value(n, 12));
+    EXPECT_EQ(ours.value(n, 0), storage.value(n, 0));
+  }
+}
+
+TEST(JointAnglesFile, the_extension_chooses_the_format) {
+  EXPECT_EQ(joint_angles_format("a.csv"), JointAnglesFormat::csv);
+  EXPECT_EQ(joint_angles_format("b.MOT"), JointAnglesFormat::opensim_storage);
+  EXPECT_EQ(joint_angles_format("c.sto"), JointAnglesFormat::opensim_storage);
+  EXPECT_THROW(joint_angles_format("d.txt"), InputError);
+  EXPECT_THROW(joint_angles_format("mot"), InputError);
+
+  KnownAngles known;
+  const JointAngles angles = joint_angles(composed_trial(compose(5, known)), {Side::left});
+  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_angles_file_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  write_joint_angles(folder / "left.sto", angles, {.knee = KneeFlexion::negative});
+  write_joint_angles(folder / "left.csv", angles, {.knee = KneeFlexion::negative});  // the CSV keeps ours
+  const OpenSimStorage back = read_opensim_storage(folder / "left.sto");
+  std::ifstream csv(folder / "left.csv");
+  std::string header;
+  std::getline(csv, header);
+  std::filesystem::remove_all(folder);
+  EXPECT_EQ(back.name, "left.sto");
+  ASSERT_EQ(back.columns.size(), 9u);
+  EXPECT_EQ(back.columns[3], "knee_angle_l");
+  EXPECT_NEAR(back.value(4, 3), -series_of(angles, Side::left, Joint::knee).flexion[4], 1e-6);
+  EXPECT_EQ(header, "frame,time,side,joint,flexion,adduction,rotation");
 }
 
 }  // namespace
