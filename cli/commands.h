@@ -128,6 +128,12 @@ void note(const Globals& globals, const std::string& text);
 void check_missing_motion(const std::vector<MissingMotion>& missing, const std::string& file, bool allow,
                           const Globals& globals, const std::string& consequence);
 
+/// The options that choose which landmarks a trial's simulation moves (`pgd
+/// simulate`, `pgd export`; cli/pgd_command.cpp): --landmarks all|subset,
+/// --allow-missing, --assign.
+void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, bool& allow_missing,
+                                     std::string& assign);
+
 /// A progress reporter for long work on stderr (io/progress_text.h): a bar
 /// updated in place when stderr is a terminal, else a line "label: 42%" every
 /// 10 % at most; silent with --quiet and for work that ends within a second.

@@ -166,6 +166,18 @@ void check_missing_motion(const std::vector<MissingMotion>& missing, const std::
                    (missing.size() == 1 ? "it" : "them"));
 }
 
+void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, bool& allow_missing,
+                                     std::string& assign) {
+  command.add_option("--landmarks", landmarks,
+                     "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
+      ->check(CLI::IsMember({"all", "subset"}));
+  command.add_flag("--allow-missing", allow_missing,
+                   "Leave out the landmarks of a segment without a URP or DOF record, with one note per\n"
+                   "segment (refused by default: exit 4 naming each segment)");
+  command.add_option("--assign", assign,
+                     "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+}
+
 void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
   pgd->require_subcommand(1);
@@ -247,15 +259,9 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       "frame,time,segment,landmark,x,y,z (mm, global frame).\n"
       "Example: vakhum pgd simulate trial.pgd --landmarks subset -o trial_landmarks.csv");
   simulate->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
-  simulate->add_option("--landmarks", o->landmarks,
-                       "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
-      ->check(CLI::IsMember({"all", "subset"}));
   simulate->add_option("-o,--output", o->output, "Output CSV")->required();
   simulate->add_flag("--json", o->json, "Print a summary as JSON");
-  simulate->add_flag("--allow-missing", o->allow_missing,
-                     "Leave out the landmarks of a segment without a URP or DOF record, with one note per\n"
-                     "segment (refused by default: exit 4 naming each segment)");
-  add_assign(simulate);
+  add_landmark_simulation_options(*simulate, o->landmarks, o->allow_missing, o->assign);
   simulate->callback([o, &globals, &run] {
     run = [o, &globals] {
       const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o->assign); });

@@ -60,16 +60,9 @@ void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run) 
       "Example: vakhum pgd export vakhum_example-walking.pgd -o walking.trc");
   command->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   command->add_option("-o,--output", o->output, "Output marker file (.trc)")->required();
-  command->add_option("--landmarks", o->landmarks,
-                      "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
-      ->check(CLI::IsMember({"all", "subset"}));
   command->add_flag("--json", o->json,
                     "Print a summary as JSON: frames, rate, units, markers, segments, and what was left out");
-  command->add_flag("--allow-missing", o->allow_missing,
-                    "Leave out the landmarks of a segment without a URP or DOF record, with one note per\n"
-                    "segment (refused by default: exit 4 naming each segment)");
-  command->add_option("--assign", o->assign,
-                      "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  add_landmark_simulation_options(*command, o->landmarks, o->allow_missing, o->assign);
   command->callback([o, &globals, &run] { run = [o, &globals] { run_export(globals, *o); }; });
 }
 
