@@ -75,11 +75,14 @@ std::vector<Fiducial> balls_of(const Balls& balls, const char* what) {
   return out;
 }
 
-// The vertices and triangles of a mesh as arrays over its buffers, kept alive by `owner`.
-py::tuple mesh_arrays(TriMesh& mesh, py::handle owner) {
-  const auto v = static_cast<py::ssize_t>(mesh.vertices.size()), f = static_cast<py::ssize_t>(mesh.triangles.size());
-  return py::make_tuple(view<double>(v == 0 ? nullptr : mesh.vertices.front().data(), {v, 3}, {3, 1}, owner),
-                        view<std::uint32_t>(f == 0 ? nullptr : mesh.triangles.front().data(), {f, 3}, {3, 1}, owner));
+// The vertices (n, 3) and triangles (m, 3) of a mesh as arrays over its buffers, kept alive by `owner`.
+py::array_t<double> vertex_view(TriMesh& mesh, py::handle owner) {
+  const auto v = static_cast<py::ssize_t>(mesh.vertices.size());
+  return view<double>(v == 0 ? nullptr : mesh.vertices.front().data(), {v, 3}, {3, 1}, owner);
+}
+py::array_t<std::uint32_t> triangle_view(TriMesh& mesh, py::handle owner) {
+  const auto f = static_cast<py::ssize_t>(mesh.triangles.size());
+  return view<std::uint32_t>(f == 0 ? nullptr : mesh.triangles.front().data(), {f, 3}, {3, 1}, owner);
 }
 
 TriMesh mesh_of(const InputArray& vertices, const std::optional<IndexArray>& faces) {
@@ -369,10 +372,10 @@ void bind_skeleton(py::module_& m) {
       .def_readonly("name", &PosedBone::name, "The bone's name, from its file ('femur_r').")
       .def_readonly("segment", &PosedBone::segment, "PGD segment that moves it: IPE RTH RSH RFO LTH LSH LFO.")
       .def_property_readonly(
-          "vertices", [](py::object self) { return mesh_arrays(self.cast<PosedBone&>().mesh, self)[0]; },
+          "vertices", [](py::object self) { return vertex_view(self.cast<PosedBone&>().mesh, self); },
           "Vertices (n, 3) float64 in the reference posture, mm: a view (no copy, .base is the bone).")
       .def_property_readonly(
-          "faces", [](py::object self) { return mesh_arrays(self.cast<PosedBone&>().mesh, self)[1]; },
+          "faces", [](py::object self) { return triangle_view(self.cast<PosedBone&>().mesh, self); },
           "Triangles (m, 3) uint32, 0-based vertex indices: a view (.base is the bone).");
   m.def(
       "register_bones",
