@@ -8,6 +8,7 @@ one that releases it lets it run, with gaps of a scheduler time slice. Each
 workload is grown until the call lasts at least 0.5 s, so that the two are
 far apart. The time of two such calls in two threads against one is printed
 (pytest -s), not asserted."""
+import os
 import subprocess
 import sys
 import threading
@@ -17,7 +18,7 @@ import numpy as np
 import pytest
 
 import vakhum
-from conftest import SOURCE_DIR
+from conftest import SOURCE_DIR, require
 
 
 def longest_stall(call):
@@ -69,11 +70,30 @@ def big_trial(tmp_path_factory):
     return path
 
 
+def ct_sequence(fixtures):
+    """One CT sequence of the synthetic subject (a zip of DICOM files), and its volume, loaded once."""
+    if "ct_sequence" not in fixtures:
+        tree = os.environ.get("VAKHUM_TREE")
+        require(tree and os.path.isdir(os.path.join(tree, "DATA")), "VAKHUM_TREE names no synthetic subject")
+        path = os.path.join(tree, "DATA", "vakhum_dicom", "subj901_dataset1_sequence1.zip")
+        fixtures["ct_sequence"], fixtures["ct_volume"] = path, vakhum.read_ct(path)
+    return fixtures["ct_sequence"]
+
+
+def ct_volume(fixtures):
+    ct_sequence(fixtures)
+    return fixtures["ct_volume"]
+
+
 WORKLOADS = {
     "rotation_matrix": lambda fixtures: grown(rotations, 1 << 20),
     "read_pgd": lambda fixtures: grown(lambda n: lambda: [vakhum.read_pgd(fixtures["big_trial"]) for _ in range(n)], 1),
     "Trial.poses": lambda fixtures: grown(lambda n: (lambda t: lambda: [t.poses(s) for s in t.segments * n])(
         fixtures["trial"]), 1),
+    "read_ct": lambda fixtures: grown(lambda n: (lambda path: lambda: [vakhum.read_ct(path, threads=1) for _ in range(n)])(
+        ct_sequence(fixtures)), 1),
+    "reslice": lambda fixtures: grown(lambda n: (lambda v: lambda: [vakhum.reslice(v, "frontal", pixel=0.5)
+                                                                    for _ in range(n)])(ct_volume(fixtures)), 1),
 }
 
 

@@ -43,7 +43,7 @@ def test_stubs_name_every_method_and_no_other():
         if not inspect.isclass(value) or issubclass(value, BaseException):
             continue
         actual = public(n for n, _ in inspect.getmembers(value))
-        assert sorted(members - actual) == [], f"{name}: declared but missing"
+        assert sorted(public(members) - actual) == [], f"{name}: declared but missing"
         assert sorted(actual - members) == [], f"{name}: not in the stubs"
 
 
