@@ -19,6 +19,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <Eigen/Core>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -56,6 +57,7 @@ py::array_t<T> owning_array(Container&& values, std::vector<py::ssize_t> shape, 
 /// is column-major, numpy's default row-major.
 py::array_t<double> to_numpy(const Eigen::Vector3d& v);
 py::array_t<double> to_numpy(const Eigen::Matrix3d& m);
+py::array_t<double> to_numpy(const Eigen::Matrix4d& m);
 
 /// A rigid transform as the 4 x 4 homogeneous matrix [R d; 0 0 0 1] (mm),
 /// the form in which every transform reaches Python, and back; ValueError
@@ -66,5 +68,12 @@ RigidTransform from_matrix4(const py::array_t<double, py::array::c_style | py::a
 /// A 3-vector argument; ValueError naming `what` unless it has 3 numbers.
 Eigen::Vector3d to_vector3(const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
                            const char* what);
+
+/// Points of shape (n, 3) as Eigen vectors (a copy); ValueError naming `what` otherwise.
+std::vector<Eigen::Vector3d> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
+                                       const char* what);
+
+/// A Python warning (UserWarning): what the CLI prints as a note. Needs the GIL.
+void warn(const std::string& message);
 
 }  // namespace vakhum::python

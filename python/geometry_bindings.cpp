@@ -22,6 +22,24 @@ py::array_t<double> to_numpy(const Eigen::Matrix3d& m) {
   return out;
 }
 
+py::array_t<double> to_numpy(const Eigen::Matrix4d& m) {
+  py::array_t<double> out({4, 4});
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) out.mutable_at(i, j) = m(i, j);
+  return out;
+}
+
+std::vector<Eigen::Vector3d> to_points(const InputArray& points, const char* what) {
+  if (points.ndim() != 2 || points.shape(1) != 3) {
+    throw py::value_error(std::string(what) + ": expected points of shape (n, 3), mm");
+  }
+  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(points.shape(0)));
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Eigen::Map<const Eigen::Vector3d>(points.data() + 3 * i);
+  return out;
+}
+
+void warn(const std::string& message) { py::module_::import("warnings").attr("warn")(message); }
+
 py::array_t<double> to_matrix4(const RigidTransform& transform) {
   py::array_t<double> out({4, 4});
   for (int i = 0; i < 4; ++i)

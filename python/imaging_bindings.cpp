@@ -29,19 +29,10 @@ namespace {
 
 using InputArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-void warn(const std::string& message) { py::module_::import("warnings").attr("warn")(message); }
-
 template <class T>
 py::array_t<T> read_only(py::array_t<T> array) {
   array.attr("setflags")(py::arg("write") = false);
   return array;
-}
-
-py::array_t<double> matrix_rows(const Eigen::Matrix4d& m) {
-  py::array_t<double> out({4, 4});
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) out.mutable_at(i, j) = m(i, j);
-  return out;
 }
 
 // [i, j, k, 1] (column, row, slice) -> CT frame, mm; InputError for unevenly spaced slices.
@@ -58,16 +49,6 @@ Eigen::Matrix4d volume_affine(const Volume& volume) {
   affine.block<3, 1>(0, 2) = volume.direction.col(2) * step;
   affine.block<3, 1>(0, 3) = volume.origin;
   return affine;
-}
-
-// (n, 3) points -> their rows as Eigen vectors; ValueError naming `what` otherwise.
-std::vector<Eigen::Vector3d> points_of(const InputArray& points, const char* what) {
-  if (points.ndim() != 2 || points.shape(1) != 3) {
-    throw py::value_error(std::string(what) + ": expected points of shape (n, 3)");
-  }
-  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(points.shape(0)));
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Eigen::Map<const Eigen::Vector3d>(points.data() + 3 * i);
-  return out;
 }
 
 py::dict dataset_info(const CtDataset& d) {
@@ -232,14 +213,14 @@ void bind_imaging(py::module_& m) {
           "CT-frame position of voxel (0, 0, k) of every slice, shape (slices, 3), mm: the\n"
           "ImagePositionPatient of each stacked slice.")
       .def_property_readonly(
-          "affine", [](const Volume& v) { return matrix_rows(volume_affine(v)); },
+          "affine", [](const Volume& v) { return to_numpy(volume_affine(v)); },
           "The 4 x 4 matrix from the voxel index [i, j, k, 1] (i column, j row, k slice: array[k, j, i])\n"
           "to the CT frame (LPS), mm: columns direction * spacing, last column the origin. InputError when\n"
           "the slices are not evenly spaced (guide Table 1): use slice_positions, or resample_volume().")
       .def(
           "sample",
           [](const Volume& v, const InputArray& points) {
-            const auto at = points_of(points, "sample");
+            const auto at = to_points(points, "sample");
             std::vector<float> hu(at.size());
             {
               py::gil_scoped_release release;
@@ -368,7 +349,7 @@ void bind_imaging(py::module_& m) {
             affine.block<3, 1>(0, 1) = s.v * s.pixel;
             affine.block<3, 1>(0, 2) = s.u.cross(s.v);
             affine.block<3, 1>(0, 3) = s.origin;
-            return matrix_rows(affine);
+            return to_numpy(affine);
           },
           "The 4 x 4 matrix from [column, row, 0, 1] (array[row, column]) to the CT frame, mm; its third\n"
           "column is the unit normal u x v.");

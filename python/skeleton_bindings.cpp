@@ -36,15 +36,6 @@ namespace fs = std::filesystem;
 using InputArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using IndexArray = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>;
 
-void warn(const std::string& message) { py::module_::import("warnings").attr("warn")(message); }
-
-py::array_t<double> matrix_rows(const Eigen::Matrix4d& m) {
-  py::array_t<double> out({4, 4});
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) out.mutable_at(i, j) = m(i, j);
-  return out;
-}
-
 Eigen::Matrix4d matrix4_of(const InputArray& matrix, const char* what) {
   if (matrix.ndim() != 2 || matrix.shape(0) != 4 || matrix.shape(1) != 4) {
     throw py::value_error(std::string(what) + ": expected a 4 x 4 homogeneous matrix (mm)");
@@ -55,21 +46,12 @@ Eigen::Matrix4d matrix4_of(const InputArray& matrix, const char* what) {
   return out;
 }
 
-std::vector<Eigen::Vector3d> points_of(const InputArray& points, const char* what) {
-  if (points.ndim() != 2 || points.shape(1) != 3) {
-    throw py::value_error(std::string(what) + ": expected points of shape (n, 3), mm");
-  }
-  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(points.shape(0)));
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = Eigen::Map<const Eigen::Vector3d>(points.data() + 3 * i);
-  return out;
-}
-
 // Balls given as Fiducial objects, or as centres (n, 3) numbered from 1.
 using Balls = std::variant<std::vector<Fiducial>, InputArray>;
 std::vector<Fiducial> balls_of(const Balls& balls, const char* what) {
   if (const auto* given = std::get_if<std::vector<Fiducial>>(&balls)) return *given;
   std::vector<Fiducial> out;
-  for (const Eigen::Vector3d& centre : points_of(std::get<InputArray>(balls), what)) {
+  for (const Eigen::Vector3d& centre : to_points(std::get<InputArray>(balls), what)) {
     out.push_back(Fiducial{out.size() + 1, centre, 0.0, 0.0, 0});
   }
   return out;
@@ -87,7 +69,7 @@ py::array_t<std::uint32_t> triangle_view(TriMesh& mesh, py::handle owner) {
 
 TriMesh mesh_of(const InputArray& vertices, const std::optional<IndexArray>& faces) {
   TriMesh mesh;
-  mesh.vertices = points_of(vertices, "vertices");
+  mesh.vertices = to_points(vertices, "vertices");
   if (faces) {
     if (faces->ndim() != 2 || faces->shape(1) != 3) throw py::value_error("faces: expected shape (m, 3)");
     mesh.triangles.resize(static_cast<std::size_t>(faces->shape(0)));
@@ -225,10 +207,10 @@ void bind_skeleton(py::module_& m) {
       .def(py::init([](const InputArray& matrix, std::string from_frame, std::string to_frame) {
              return Alignment{std::move(from_frame), std::move(to_frame), matrix4_of(matrix, "matrix"), ""};
            }),
-           py::arg("matrix") = matrix_rows(Eigen::Matrix4d::Identity()), py::arg("from_frame") = "low",
+           py::arg("matrix") = to_numpy(Eigen::Matrix4d(Eigen::Matrix4d::Identity())), py::arg("from_frame") = "low",
            py::arg("to_frame") = "up", "An alignment from its 4 x 4 matrix (mm) and the names of its frames.")
       .def_property(
-          "matrix", [](const Alignment& a) { return matrix_rows(a.matrix); },
+          "matrix", [](const Alignment& a) { return to_numpy(a.matrix); },
           [](Alignment& a, const InputArray& matrix) { a.matrix = matrix4_of(matrix, "matrix"); },
           "C_low->up, 4 x 4, last row 0 0 0 1, translation in mm (a copy; assign to change it).")
       .def_readwrite("from_frame", &Alignment::from_frame, "The frame C maps from ('low').")

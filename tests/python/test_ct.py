@@ -193,8 +193,8 @@ def test_export_reads_back_in_nibabel_and_as_nrrd(volume, dicom, cli, tmp_path):
         vakhum.write_nifti(volume, tmp_path / "x.nii")
     finest = np.diff(volume.slice_offsets).min()
     uniform = vakhum.resample_volume(volume, (volume.spacing[0], volume.spacing[1], finest))
-    vakhum.write_nifti(uniform, tmp_path / "v.nii.gz")
-    image = nibabel.load(tmp_path / "v.nii.gz")
+    vakhum.write_nifti(uniform, tmp_path / "v.nii")
+    image = nibabel.load(tmp_path / "v.nii")
     np.testing.assert_array_equal(np.asarray(image.dataobj), uniform.array.transpose(2, 1, 0))
     np.testing.assert_allclose(image.affine, np.diag([-1, -1, 1, 1]) @ uniform.affine, atol=1e-5)  # RAS = LPS with x, y negated
     # The resampled grid keeps the origin and axes; its HU at the original slices are the original ones.
@@ -214,7 +214,7 @@ def test_export_reads_back_in_nibabel_and_as_nrrd(volume, dicom, cli, tmp_path):
     np.testing.assert_allclose(origin, uniform.origin, atol=1e-9)
     np.testing.assert_array_equal(np.frombuffer(raw, "<i2").reshape(uniform.shape), uniform.array)
     np.testing.assert_array_equal(vakhum.read_nrrd(tmp_path / "v.nrrd").array, uniform.array)
-    np.testing.assert_array_equal(vakhum.read_nifti(tmp_path / "v.nii.gz").array, uniform.array)
+    np.testing.assert_array_equal(vakhum.read_nifti(tmp_path / "v.nii").array, uniform.array)
 
 
 def test_fiducials_are_the_truths(tree, volume, tmp_path):
