@@ -36,6 +36,7 @@ py::array_t<T> read_only(py::array_t<T> array) {
 }
 
 // [i, j, k, 1] (column, row, slice) -> CT frame, mm; InputError for unevenly spaced slices.
+// A single slice has no step: 1 mm along the normal, so that the matrix stays invertible.
 Eigen::Matrix4d volume_affine(const Volume& volume) {
   double step = volume.slices > 1 ? uniform_slice_spacing(volume) : 1.0;
   if (step == 0.0) {
@@ -215,8 +216,9 @@ void bind_imaging(py::module_& m) {
       .def_property_readonly(
           "affine", [](const Volume& v) { return to_numpy(volume_affine(v)); },
           "The 4 x 4 matrix from the voxel index [i, j, k, 1] (i column, j row, k slice: array[k, j, i])\n"
-          "to the CT frame (LPS), mm: columns direction * spacing, last column the origin. InputError when\n"
-          "the slices are not evenly spaced (guide Table 1): use slice_positions, or resample_volume().")
+          "to the CT frame (LPS), mm: columns direction * spacing, last column the origin (one slice: a 1 mm\n"
+          "step along the normal). InputError when the slices are not evenly spaced (guide Table 1): use\n"
+          "slice_positions, or resample_volume().")
       .def(
           "sample",
           [](const Volume& v, const InputArray& points) {

@@ -287,3 +287,21 @@ def test_full_skeleton_and_skeleton_vrml(truth, bones, tmp_path, cli):
         tmp_path / "cli" / "skeleton.wrl")
     for path in written:
         assert path.read_bytes() == (tmp_path / "cli" / path.relative_to(tmp_path / "mine")).read_bytes()
+
+
+def test_a_segment_without_motion_is_refused_unless_allowed(tmp_path, cli):
+    lines, keep = [], True
+    for line in vakhum.format_pgd(vakhum.example_trial()).splitlines():
+        if line.startswith("!"):
+            keep = not line.startswith("!DOFLFO")
+        if keep:
+            lines.append(line)
+    (tmp_path / "no_lfo.pgd").write_text("\n".join(lines) + "\n")
+    with pytest.raises(vakhum.InputError, match="LFO"):
+        vakhum.animate(tmp_path / "no_lfo.pgd", tmp_path / "mine.x3d")
+    assert not (tmp_path / "mine.x3d").exists()
+    with pytest.warns(UserWarning, match="LFO"):
+        summary = vakhum.animate(tmp_path / "no_lfo.pgd", tmp_path / "mine.x3d", allow_missing=True)
+    assert "l_ankle" not in [j["joint"] for j in summary["joints"]]
+    cli("animate", tmp_path / "no_lfo.pgd", "--allow-missing", "-o", tmp_path / "cli.x3d")
+    assert (tmp_path / "mine.x3d").read_bytes() == (tmp_path / "cli.x3d").read_bytes()
