@@ -212,6 +212,7 @@ add_library(vakhum
   src/database/index_repository.cpp
   src/database/entry_dataset.cpp
   src/database/subject_inputs.cpp
+  src/database/read_entry.cpp
   src/database/trial_preview.cpp
   src/database/landmarks_preview.cpp
   src/database/skeleton_preview.cpp

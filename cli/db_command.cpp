@@ -8,10 +8,9 @@
 
 #include "commands.h"
 #include "vakhum/database/index_repository.h"
+#include "vakhum/database/read_entry.h"
 #include "vakhum/io/atomic_output.h"
-#include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
-#include "vakhum/io/sha256.h"
 
 namespace vakhum::cli {
 namespace {
@@ -143,11 +142,7 @@ void print_show(const Options& o) {
 
 void get_member(const Options& o, const Globals& globals) {
   check_output(o.output);  // before any input is read
-  const CatalogEntry entry = find_entry(o);
-  const std::string bytes = read_file(std::filesystem::path(o.root) / entry.path);
-  if (!entry.sha256.empty() && sha256_hex(bytes) != entry.sha256) {
-    throw InputError(entry.path + ": changed since the index (sha256 differs): run `vakhum db index " + o.root + "`");
-  }
+  const std::string bytes = read_entry(o.root, find_entry(o));
   write_file_atomically(o.output, bytes);
   note(globals, "wrote " + o.output + " (" + std::to_string(bytes.size()) + " bytes)");
 }

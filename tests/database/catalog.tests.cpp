@@ -22,6 +22,7 @@
 #include "../surface/scratch_directory.h"
 #include "../test_support/postgres.h"
 #include "../test_support/skip.h"
+#include "vakhum/database/read_entry.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
@@ -330,6 +331,26 @@ TEST_P(CatalogOn, check_finds_changed_vanished_and_unindexed_files) {
   EXPECT_EQ(problems[1].what.rfind("changed since the index", 0), 0u) << problems[1].what;
   EXPECT_EQ(problems[2].path, "DOC/VAKHUM-1-Data_Collection_Procedure.pdf");
   EXPECT_EQ(problems[2].what, "not in the catalog: run `vakhum db index`");
+}
+
+TEST(Catalog, read_entry_gives_a_members_bytes_and_refuses_a_file_changed_since_the_index) {
+  Tree tree;
+  index_repository(tree.root);
+  const auto catalog = open_catalog(default_catalog_path(tree.root).string(), true);
+  const auto member = catalog->entry("DATA/vakhum_landmarks/subj006.zip/vakhum_subj006_landmarks_right.txt");
+  ASSERT_TRUE(member);
+  EXPECT_EQ(read_entry(tree.root, *member), landmark_table_text());  // the bytes written before zipping
+  const auto pdf = catalog->entry("DOC/VAKHUM-0-How-To-Use.pdf");
+  ASSERT_TRUE(pdf);
+  // Same size, other bytes: only the hash can tell.
+  write_file_atomically(tree.root / "DOC" / "VAKHUM-0-How-To-Use.pdf", "%PDF-1.4\n%fake but a PDF by its magiC\n");
+  try {
+    read_entry(tree.root, *pdf);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("DOC/VAKHUM-0-How-To-Use.pdf: changed since the index (sha256 differs)", 0), 0u)
+        << error.what();
+  }
 }
 
 // The paths of the entries a full-text query finds.
