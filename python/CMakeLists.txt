@@ -8,6 +8,9 @@ pybind11_add_module(vakhum_python MODULE NO_EXTRAS
   errors.cpp
   geometry_bindings.cpp
   kinematics_bindings.cpp
+  landmarks_bindings.cpp
+  database_bindings.cpp
+  json_value.cpp
 )
 set(VAKHUM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/vakhum)
 set_target_properties(vakhum_python PROPERTIES

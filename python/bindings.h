@@ -19,6 +19,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -31,6 +32,8 @@ namespace py = pybind11;
 void bind_errors(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_kinematics(py::module_& m);
+void bind_landmarks(py::module_& m);
+void bind_database(py::module_& m);
 
 /// An array over `data`, which `owner` keeps alive: no copy; .base is owner.
 /// Shape and strides are in elements of T.
@@ -64,5 +67,9 @@ RigidTransform from_matrix4(const py::array_t<double, py::array::c_style | py::a
 /// A 3-vector argument; ValueError naming `what` unless it has 3 numbers.
 Eigen::Vector3d to_vector3(const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
                            const char* what);
+
+/// A JSON value as the Python object json.loads would give (dict, list,
+/// str, int, float, bool, None): the catalog's figures and entry objects.
+py::object to_python(const nlohmann::json& value);
 
 }  // namespace vakhum::python

@@ -8,6 +8,8 @@ one that releases it lets it run, with gaps of a scheduler time slice. Each
 workload is grown until the call lasts at least 0.5 s, so that the two are
 far apart. The time of two such calls in two threads against one is printed
 (pytest -s), not asserted."""
+import itertools
+import shutil
 import subprocess
 import sys
 import threading
@@ -69,7 +71,30 @@ def big_trial(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module")
+def small_tree(tree, tmp_path_factory):
+    """Part of the synthetic subject's tree (its PGD, landmarks and STL archives), for index runs."""
+    root = tmp_path_factory.mktemp("gil_tree") / "tree"
+    for section in ("vakhum_pgd_register", "vakhum_pgd_invivo", "vakhum_landmarks", "vakhum_stl"):
+        shutil.copytree(tree / "DATA" / section, root / "DATA" / section)
+    return root
+
+
+def indexes(fixtures, n):
+    """n index runs of the small tree, each into a fresh catalog (so that each reads every file)."""
+    root, folder, count = fixtures["small_tree"](), fixtures["catalogs"], fixtures["count"]
+    return lambda: [vakhum.index_repository(root, catalog=folder / f"{next(count)}.sqlite") for _ in range(n)]
+
+
+def searches(fixtures, n):
+    root = fixtures["small_tree"]()
+    catalog = vakhum.open_catalog(vakhum.index_repository(root, catalog=fixtures["catalogs"] / "search.sqlite")["catalog"])
+    return lambda: [catalog.entries(query="femu* OR tibia", side="r") for _ in range(n)]
+
+
 WORKLOADS = {
+    "index_repository": lambda fixtures: grown(lambda n: indexes(fixtures, n), 1),
+    "Catalog.entries": lambda fixtures: grown(lambda n: searches(fixtures, n), 16),
     "rotation_matrix": lambda fixtures: grown(rotations, 1 << 20),
     "read_pgd": lambda fixtures: grown(lambda n: lambda: [vakhum.read_pgd(fixtures["big_trial"]) for _ in range(n)], 1),
     "Trial.poses": lambda fixtures: grown(lambda n: (lambda t: lambda: [t.poses(s) for s in t.segments * n])(
@@ -78,13 +103,15 @@ WORKLOADS = {
 
 
 @pytest.fixture(scope="module")
-def fixtures(big_trial):
-    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial)}
+def fixtures(big_trial, tmp_path_factory):
+    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial),
+            "catalogs": tmp_path_factory.mktemp("gil_catalogs"), "count": itertools.count()}
 
 
 @pytest.mark.parametrize("name", sorted(WORKLOADS))
-def test_long_calls_let_other_threads_run(name, fixtures):
-    call = WORKLOADS[name](fixtures)
+def test_long_calls_let_other_threads_run(name, fixtures, request):
+    # The tree is asked for only by the workloads that need it (a skip without it, a failure under CI).
+    call = WORKLOADS[name](dict(fixtures, small_tree=lambda: request.getfixturevalue("small_tree")))
     seconds, stall = longest_stall(call)
     assert seconds >= 0.2, f"{name}: the workload is too short to tell ({seconds:.3f} s)"
     assert stall < seconds / 3, f"{name}: the other thread stalled {stall:.3f} s of a {seconds:.3f} s call"
