@@ -218,3 +218,25 @@ def test_name_facts_of_the_doc_examples(kind, path, expected):
                           "side", "resolution", "level", "dataset", "sequence", "smoothed", "simulation", "role",
                           "document", "unknown_words"}
     assert {key: facts[key] for key in expected} == expected
+
+
+def test_read_entry_refuses_a_member_changed_since_the_index(tree, tmp_path):
+    # A tree of one archive, rewritten by Python's zipfile with one member changed after the index.
+    source = tree / "DATA" / "vakhum_landmarks" / "subj901_landmarks.zip"
+    root = tmp_path / "tree"
+    (root / "DATA" / "vakhum_landmarks").mkdir(parents=True)
+    archive = root / "DATA" / "vakhum_landmarks" / source.name
+    archive.write_bytes(source.read_bytes())
+    vakhum.index_repository(root)
+    catalog = vakhum.open_catalog(vakhum.default_catalog_path(root))
+    entry = catalog.entries(kind="alignment")[0]
+    original = vakhum.read_entry(root, entry)
+    with zipfile.ZipFile(source) as old, zipfile.ZipFile(archive, "w", zipfile.ZIP_DEFLATED) as new:
+        for info in old.infolist():
+            data = old.read(info)
+            new.writestr(info, data.replace(b"1", b"2") if info.filename == entry.path[len(entry.archive) + 1:] else data)
+    with pytest.raises(vakhum.InputError, match="changed since the index"):
+        vakhum.read_entry(root, entry)
+    assert vakhum.check_repository(root) != []
+    assert original != vakhum.read_entry(root, vakhum.open_catalog(
+        vakhum.index_repository(root)["catalog"]).entry(entry.path))
