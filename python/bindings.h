@@ -19,6 +19,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,8 @@ void bind_geometry(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_imaging(py::module_& m);
 void bind_skeleton(py::module_& m);
+void bind_landmarks(py::module_& m);
+void bind_database(py::module_& m);
 
 /// An array over `data`, which `owner` keeps alive: no copy; .base is owner.
 /// Shape and strides are in elements of T.
@@ -75,5 +78,9 @@ std::vector<Eigen::Vector3d> to_points(const py::array_t<double, py::array::c_st
 
 /// A Python warning (UserWarning): what the CLI prints as a note. Needs the GIL.
 void warn(const std::string& message);
+
+/// A JSON value as the Python object json.loads would give (dict, list,
+/// str, int, float, bool, None): the catalog's figures and entry objects.
+py::object to_python(const nlohmann::json& value);
 
 }  // namespace vakhum::python

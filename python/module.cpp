@@ -10,4 +10,6 @@ PYBIND11_MODULE(_vakhum, m) {
   bind_kinematics(m);
   bind_imaging(m);
   bind_skeleton(m);
+  bind_landmarks(m);
+  bind_database(m);
 }
