@@ -9,11 +9,15 @@
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
 #include "vakhum/kinematics/joint_angles.h"
+#include "vakhum/kinematics/joint_angles_file.h"
+#include "vakhum/kinematics/opensim_storage.h"
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/kinematics/reference_posture.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/segment_motion.h"
+#include "vakhum/kinematics/simulation.h"
 #include "vakhum/kinematics/smoothing.h"
+#include "vakhum/kinematics/trc.h"
 
 namespace vakhum::python {
 namespace {
@@ -41,28 +45,25 @@ py::tuple landmark_arrays(LandmarkSet&& set) {
   return py::make_tuple(names, owning_array<double>(std::move(points), {n, 3}, {3, 1}));
 }
 
-// Eq. 1 then Eq. 4 for every landmark of every moving segment, at every frame.
-std::map<std::string, py::array_t<double>> simulate(const Trial& trial, bool subset, const LandmarkAssignment& assign) {
-  std::vector<std::pair<std::string, std::vector<Eigen::Vector3d>>> paths;
-  {
-    py::gil_scoped_release release;
-    for (const auto& segment : trial_segments(trial)) {
-      if (find_dof(trial, segment) == nullptr || find_urp(trial, segment) == nullptr) continue;
-      const LandmarkSet reference = reference_posture(trial, segment, landmark_option(subset), assign);  // Eq. 1
-      const std::vector<RigidTransform> motions = segment_motions(trial, segment);                     // Eq. 5
-      for (Eigen::Index k = 0; k < reference.points.cols(); ++k) {
-        std::vector<Eigen::Vector3d> path(motions.size());
-        for (std::size_t n = 0; n < motions.size(); ++n) path[n] = motions[n](reference.points.col(k));  // Eq. 4
-        paths.emplace_back(reference.names[static_cast<std::size_t>(k)], std::move(path));
-      }
-    }
-  }
+// Marker trajectories as a dict name -> (frames, 3) view of one buffer
+// (marker m of M at frame f is column f M + m), moved into a capsule.
+std::map<std::string, py::array_t<double>> marker_arrays(MarkerTrajectories&& trajectories) {
+  auto* heap = new MarkerTrajectories(std::move(trajectories));
+  py::capsule owner(heap, [](void* p) { delete static_cast<MarkerTrajectories*>(p); });
+  const auto markers = static_cast<py::ssize_t>(heap->names.size());
+  const auto frames = static_cast<py::ssize_t>(heap->frame_count());
   std::map<std::string, py::array_t<double>> result;
-  for (auto& [name, path] : paths) {
-    const auto frames = static_cast<py::ssize_t>(path.size());
-    result.emplace(name, owning_array<double>(std::move(path), {frames, 3}, {3, 1}));
+  for (py::ssize_t m = 0; m < markers; ++m) {
+    result.emplace(heap->names[static_cast<std::size_t>(m)],
+                   view<double>(heap->positions.data() + 3 * m, {frames, 3}, {3 * markers, 1}, owner));
   }
   return result;
+}
+
+// Eq. 1 then Eq. 4 for every landmark of every moving segment, at every frame.
+MarkerTrajectories trajectories(const Trial& trial, bool subset, const LandmarkAssignment& assign) {
+  py::gil_scoped_release release;
+  return landmark_trajectories(landmark_simulation(trial, landmark_option(subset), assign));
 }
 
 Side parse_side(const std::string& text) {
@@ -71,18 +72,20 @@ Side parse_side(const std::string& text) {
   throw py::value_error("unknown side '" + text + "': expected 'right' or 'left'");
 }
 
-std::map<std::string, py::array_t<double>> angles(const Trial& trial, const std::vector<std::string>& side_names,
-                                                   const std::string& hip_centre, const LandmarkAssignment& assign) {
+JointAngles compute_angles(const Trial& trial, const std::vector<std::string>& side_names, const std::string& hip_centre,
+                           const LandmarkAssignment& assign) {
   std::vector<Side> sides;
   for (const auto& name : side_names) sides.push_back(parse_side(name));
   if (hip_centre != "femoral_head" && hip_centre != "acetabulum") {
     throw py::value_error("unknown hip_centre '" + hip_centre + "': expected 'femoral_head' or 'acetabulum'");
   }
-  JointAngles result;
-  {
-    py::gil_scoped_release release;
-    result = joint_angles(trial, sides, assign, hip_centre == "acetabulum" ? HipCentre::acetabulum : HipCentre::femoral_head);
-  }
+  py::gil_scoped_release release;
+  return joint_angles(trial, sides, assign, hip_centre == "acetabulum" ? HipCentre::acetabulum : HipCentre::femoral_head);
+}
+
+std::map<std::string, py::array_t<double>> angles(const Trial& trial, const std::vector<std::string>& side_names,
+                                                   const std::string& hip_centre, const LandmarkAssignment& assign) {
+  const JointAngles result = compute_angles(trial, side_names, hip_centre, assign);
   std::map<std::string, py::array_t<double>> out;
   for (const JointAngleSeries& series : result.series) {
     std::vector<double> values(3 * result.frames);
@@ -231,10 +234,16 @@ void bind_kinematics(py::module_& m) {
           py::arg("segment"), py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
           "Eq. 1 (guide §6.2): A_segment,ref = R_URP A_segment + d_URP: (names, points (n, 3) mm) of the\n"
           "segment's landmarks in the upright reference posture.")
-      .def("simulate", &simulate, py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
-           "Eq. 1 then Eq. 4 (guide §6.2-6.3): every landmark of every segment that has URP and DOF records,\n"
-           "at every frame: a dict landmark code -> positions of shape (frames, 3), mm, in the global frame.\n"
-           "The same numbers as `vakhum pgd simulate`.")
+      .def(
+          "simulate",
+          [](const Trial& t, bool subset, const LandmarkAssignment& assign) {
+            return marker_arrays(trajectories(t, subset, assign));
+          },
+          py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
+          "Eq. 1 then Eq. 4 (guide §6.2-6.3): every landmark of every segment that has URP and DOF records,\n"
+          "at every frame: a dict landmark code -> positions of shape (frames, 3), mm, in the global frame\n"
+          "(NaN after the last frame of a segment with fewer frames). The same numbers as `vakhum pgd\n"
+          "simulate`; the arrays are views of one buffer.")
       .def("__repr__", [](const Trial& t) {
         std::string text = "<vakhum.Trial segments=[";
         for (const auto& s : trial_segments(t)) text += (text.back() == '[' ? "" : ", ") + s;
@@ -265,6 +274,74 @@ void bind_kinematics(py::module_& m) {
         "the §7.3 anatomical frames): a dict 'right_hip', 'right_knee', ..., 'left_ankle' -> shape\n"
         "(frames, 3), degrees: flexion (ankle: dorsiflexion) +, adduction +, internal rotation +.\n"
         "The same numbers as `vakhum pgd angles`.");
+  m.def(
+      "write_trc",
+      [](const Trial& t, const std::filesystem::path& path, bool subset, const LandmarkAssignment& assign) {
+        const MarkerTrajectories markers = trajectories(t, subset, assign);
+        py::gil_scoped_release release;
+        write_trc(path, markers);
+      },
+      py::arg("trial"), py::arg("path"), py::arg("subset") = false, py::arg("assign") = LandmarkAssignment{},
+      "The simulated landmarks (Eq. 1, 4) as an OpenSim TRC marker file (docs/opensim.md): mm, rate 1 / the\n"
+      "DOF interval, one X/Y/Z triple per landmark; the guide's global frame has OpenSim's axes. As\n"
+      "`vakhum pgd export -o x.trc`. Atomic.");
+  m.def(
+      "read_trc",
+      [](const std::filesystem::path& path) {
+        MarkerTrajectories markers;
+        {
+          py::gil_scoped_release release;
+          markers = read_trc(path);
+        }
+        py::dict result;
+        result["rate"] = markers.rate;
+        result["units"] = markers.units;
+        result["time"] = py::array_t<double>(static_cast<py::ssize_t>(markers.time.size()), markers.time.data());
+        result["markers"] = marker_arrays(std::move(markers));
+        return result;
+      },
+      py::arg("path"),
+      "Reads an OpenSim TRC marker file (docs/opensim.md): a dict with 'rate' (Hz), 'units', 'time' (frames,)\n"
+      "in s, and 'markers': name -> (frames, 3) positions in the file's units (NaN where not seen).");
+  m.def(
+      "write_joint_angles",
+      [](const Trial& t, const std::filesystem::path& path, const std::vector<std::string>& sides,
+         const std::string& hip_centre, const LandmarkAssignment& assign, bool knee_flexion_negative) {
+        const JointAnglesFormat format = joint_angles_format(path);
+        if (knee_flexion_negative && format == JointAnglesFormat::csv) {
+          throw py::value_error("knee_flexion_negative applies to .mot/.sto files only");
+        }
+        const JointAngles result = compute_angles(t, sides, hip_centre, assign);
+        py::gil_scoped_release release;
+        write_joint_angles(path, result, {knee_flexion_negative ? KneeFlexion::negative : KneeFlexion::positive});
+      },
+      py::arg("trial"), py::arg("path"), py::arg("sides") = std::vector<std::string>{"right", "left"},
+      py::arg("hip_centre") = "femoral_head", py::arg("assign") = LandmarkAssignment{},
+      py::arg("knee_flexion_negative") = false,
+      "The joint angles of joint_angles() written as `vakhum pgd angles -o` does, by extension: .csv, or an\n"
+      "OpenSim storage file .mot/.sto (docs/opensim.md: inDegrees=yes, columns hip_flexion_r, ...,\n"
+      "knee_angle_r, ...); knee_flexion_negative gives gait2392's knee_angle sign. Degrees. Atomic.");
+  m.def(
+      "read_opensim_storage",
+      [](const std::filesystem::path& path) {
+        OpenSimStorage storage;
+        {
+          py::gil_scoped_release release;
+          storage = read_opensim_storage(path);
+        }
+        py::dict result;
+        result["name"] = storage.name;
+        result["in_degrees"] = storage.in_degrees;
+        result["columns"] = storage.columns;
+        const auto rows = static_cast<py::ssize_t>(storage.row_count());
+        const auto columns = static_cast<py::ssize_t>(storage.columns.size());
+        result["time"] = owning_array<double>(std::move(storage.time), {rows}, {1});
+        result["values"] = owning_array<double>(std::move(storage.values), {rows, columns}, {columns, 1});
+        return result;
+      },
+      py::arg("path"),
+      "Reads an OpenSim storage file (.mot/.sto, docs/opensim.md): a dict with 'name', 'in_degrees',\n"
+      "'columns' (the labels after time), 'time' (rows,) in s and 'values' (rows, columns).");
   m.def("smooth_trial", &smooth_trial, py::arg("trial"), py::arg("cutoff_hz"), py::call_guard<py::gil_scoped_release>(),
         "The trial with every DOF record low-pass filtered (the 'sm' simulations of vakhum_simulation):\n"
         "order-2 Butterworth, forward and backward, as scipy.signal.filtfilt; rotations through\n"

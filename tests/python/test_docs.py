@@ -9,7 +9,7 @@ from conftest import SOURCE_DIR
 def test_every_code_block_of_docs_python_md_runs(tree, tmp_path, monkeypatch):
     text = (SOURCE_DIR / "docs" / "python.md").read_text()
     blocks = re.findall(r"^```python\n(.*?)^```", text, flags=re.S | re.M)
-    assert len(blocks) >= 4
+    assert len(blocks) >= 12
     monkeypatch.chdir(tmp_path)
     namespace = {"TREE": str(tree)}
     for number, block in enumerate(blocks, 1):

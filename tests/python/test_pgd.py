@@ -178,3 +178,27 @@ def test_a_trial_built_in_python_is_the_same_trial(trial, cli, tmp_path):
         built.set_dof("RTH", np.zeros((3, 6)), 0.01)
     with pytest.raises(vakhum.InputError, match="positive"):
         built.set_dof("LXX", np.zeros((3, 6)), 0.0)
+
+
+def test_opensim_files_are_the_clis(trial, cli, tmp_path):
+    cli("pgd", "export", EXAMPLE, "-o", tmp_path / "cli.trc")
+    vakhum.write_trc(trial, tmp_path / "python.trc")
+    assert (tmp_path / "python.trc").read_text().split("\n", 1)[1] == (tmp_path / "cli.trc").read_text().split("\n", 1)[1]
+    markers = vakhum.read_trc(tmp_path / "cli.trc")
+    assert markers["units"] == "mm" and markers["rate"] == pytest.approx(100.0)
+    np.testing.assert_allclose(markers["time"], np.arange(174) * 0.01, atol=1e-9)
+    paths = trial.simulate()
+    assert sorted(markers["markers"]) == sorted(paths)
+    for name, path in paths.items():
+        np.testing.assert_allclose(markers["markers"][name], path, atol=5e-6)
+    cli("pgd", "angles", EXAMPLE, "-o", tmp_path / "cli.mot", "--knee-flexion-negative")
+    vakhum.write_joint_angles(trial, tmp_path / "cli.mot.python.mot", knee_flexion_negative=True)
+    storage = vakhum.read_opensim_storage(tmp_path / "cli.mot")
+    assert storage["in_degrees"] and storage["values"].shape == (174, 18)
+    angles = vakhum.joint_angles(trial)
+    knee = storage["columns"].index("knee_angle_r")
+    np.testing.assert_allclose(storage["values"][:, knee], -angles["right_knee"][:, 0], atol=5e-6)
+    mine = vakhum.read_opensim_storage(tmp_path / "cli.mot.python.mot")
+    np.testing.assert_array_equal(mine["values"], storage["values"])
+    with pytest.raises(ValueError, match=r"\.mot/\.sto"):
+        vakhum.write_joint_angles(trial, tmp_path / "x.csv", knee_flexion_negative=True)
