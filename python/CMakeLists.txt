@@ -8,6 +8,8 @@ pybind11_add_module(vakhum_python MODULE NO_EXTRAS
   errors.cpp
   geometry_bindings.cpp
   kinematics_bindings.cpp
+  surface_bindings.cpp
+  fe_bindings.cpp
 )
 set(VAKHUM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/vakhum)
 set_target_properties(vakhum_python PROPERTIES

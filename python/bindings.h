@@ -31,6 +31,8 @@ namespace py = pybind11;
 void bind_errors(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_kinematics(py::module_& m);
+void bind_surface(py::module_& m);
+void bind_fe(py::module_& m);
 
 /// An array over `data`, which `owner` keeps alive: no copy; .base is owner.
 /// Shape and strides are in elements of T.

@@ -8,4 +8,6 @@ PYBIND11_MODULE(_vakhum, m) {
   bind_errors(m);
   bind_geometry(m);
   bind_kinematics(m);
+  bind_surface(m);  // chapter III
+  bind_fe(m);       // chapter IV
 }
