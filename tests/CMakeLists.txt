@@ -190,7 +190,7 @@ endforeach()
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
 # python3-dev) one test says so: a skip, a failure when CI=true.
 if(VAKHUM_PYTHON)
-  foreach(name errors geometry pgd gil stubs docs)
+  foreach(name errors geometry pgd gil stubs docs mesh fe)
     add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
@@ -199,7 +199,7 @@ if(VAKHUM_PYTHON)
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 600)
   endforeach()
-  set_tests_properties(python_docs PROPERTIES FIXTURES_REQUIRED browser_tree)
+  set_tests_properties(python_docs python_gil python_mesh python_fe PROPERTIES FIXTURES_REQUIRED browser_tree)
 else()
   add_test(NAME python_module COMMAND sh -c
            "echo 'the Python module is not built (VAKHUM_PYTHON is OFF: pybind11-dev, python3-dev)'; [ \"$CI\" = true ] && exit 1; exit 77")

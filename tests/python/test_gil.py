@@ -12,6 +12,7 @@ import subprocess
 import sys
 import threading
 import time
+import zipfile
 
 import numpy as np
 import pytest
@@ -74,12 +75,29 @@ WORKLOADS = {
     "read_pgd": lambda fixtures: grown(lambda n: lambda: [vakhum.read_pgd(fixtures["big_trial"]) for _ in range(n)], 1),
     "Trial.poses": lambda fixtures: grown(lambda n: (lambda t: lambda: [t.poses(s) for s in t.segments * n])(
         fixtures["trial"]), 1),
+    "read_mesh": lambda fixtures: grown(lambda n: lambda: [vakhum.read_mesh(fixtures["femur"]) for _ in range(n)], 1),
+    "mesh_distance": lambda fixtures: grown(lambda n: (lambda m: lambda: vakhum.mesh_distance(m, m, samples=n))(
+        vakhum.read_mesh(fixtures["femur"])), 1 << 16),
+    "decimate": lambda fixtures: grown(lambda n: (lambda m: lambda: [vakhum.decimate(m, facets=2000)
+                                                                    for _ in range(n)])(
+        vakhum.read_mesh(fixtures["femur"])), 1),
+    "fe_mesh": lambda fixtures: grown(lambda n: (lambda m: lambda: [vakhum.fe_mesh(m, 2) for _ in range(n)])(
+        vakhum.read_mesh(SOURCE_DIR / "data" / "example" / "vakhum_example-sphere.stl")), 1),
 }
 
 
 @pytest.fixture(scope="module")
-def fixtures(big_trial):
-    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial)}
+def femur(tree, tmp_path_factory):
+    """The synthetic subject's right femur, full resolution (79,000 facets), as a plain binary STL."""
+    path = tmp_path_factory.mktemp("gil") / "femur_r.stl"
+    with zipfile.ZipFile(tree / "DATA" / "vakhum_stl" / "subj901_femur_r_full.zip") as z:
+        path.write_bytes(z.read("femur_r.stl"))
+    return path
+
+
+@pytest.fixture(scope="module")
+def fixtures(big_trial, femur):
+    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial), "femur": femur}
 
 
 @pytest.mark.parametrize("name", sorted(WORKLOADS))

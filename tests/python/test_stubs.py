@@ -43,6 +43,7 @@ def test_stubs_name_every_method_and_no_other():
         if not inspect.isclass(value) or issubclass(value, BaseException):
             continue
         actual = public(n for n, _ in inspect.getmembers(value))
+        members = public(members)  # a stub may type __init__ (a constructor), which is not public
         assert sorted(members - actual) == [], f"{name}: declared but missing"
         assert sorted(actual - members) == [], f"{name}: not in the stubs"
 
