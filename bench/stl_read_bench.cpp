@@ -1,6 +1,9 @@
 // Times one STL read or write in-process, for bench/stl_bench.py:
 //
 //   stl_read_bench read FILE             -> {"seconds":..,"peak_rss_bytes":..,"mesh_bytes":..,...}
+//   stl_read_bench read_mesh FILE        -> the same through read_mesh (mesh_io.h: format detection,
+//                                           archive members), the call vakhum.read_mesh makes
+//                                           (bench/python_mesh_bench.py)
 //   stl_read_bench write IN OUT [ascii]  -> reads IN, times writing OUT
 //
 // mesh_bytes is the in-memory size of the mesh's payload: 24 bytes a vertex
@@ -13,6 +16,7 @@
 #include <fstream>
 #include <string>
 
+#include "vakhum/surface/mesh_io.h"
 #include "vakhum/surface/stl.h"
 
 // Peak resident memory of this process (VmHWM). Not getrusage's ru_maxrss:
@@ -30,13 +34,14 @@ long peak_rss_bytes() {
 
 int main(int argc, char** argv) {
   if (argc < 3 || (std::strcmp(argv[1], "write") == 0 && argc < 4)) {
-    std::fprintf(stderr, "usage: %s read FILE | write IN OUT [ascii]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s read FILE | read_mesh FILE | write IN OUT [ascii]\n", argv[0]);
     return 2;
   }
   try {
     const bool write = std::strcmp(argv[1], "write") == 0;
     const auto start = std::chrono::steady_clock::now();
-    const vakhum::TriMesh mesh = vakhum::read_stl(argv[2]);
+    const vakhum::TriMesh mesh =
+        std::strcmp(argv[1], "read_mesh") == 0 ? vakhum::read_mesh(argv[2]) : vakhum::read_stl(argv[2]);
     auto stop = std::chrono::steady_clock::now();
     const long read_peak = peak_rss_bytes();
     double seconds = std::chrono::duration<double>(stop - start).count();
