@@ -103,6 +103,7 @@ add_library(vakhum
   src/geometry/aabb_tree.cpp
   src/surface/mesh_topology.cpp
   src/surface/mesh_checks.cpp
+  src/surface/mesh_json.cpp
   src/surface/mesh_distance.cpp
   src/io/parse_error.cpp
   src/io/atomic_output.cpp
@@ -244,6 +245,7 @@ add_library(vakhum
   src/fe/hex_mesh.cpp
   src/fe/fe_boundary_faces.cpp
   src/fe/mesh_quality.cpp
+  src/fe/fe_info_json.cpp
   src/surface/inside_grid.cpp
   src/imaging/line_chart.cpp
   src/imaging/isosurface.cpp

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "vakhum/fe/fe_info_json.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/hex_mesh.h"
 #include "vakhum/fe/mesh_quality.h"
@@ -16,24 +17,6 @@
 
 namespace vakhum::cli {
 namespace {
-
-nlohmann::json quality_json(const FeQuality& q) {
-  nlohmann::json out = {{"hexa8_elements", q.hexa8_elements},
-                        {"scaled_jacobian_min", q.scaled_jacobian_min},
-                        {"scaled_jacobian_p1", q.scaled_jacobian_p1},
-                        {"scaled_jacobian_mean", q.scaled_jacobian_mean},
-                        {"inverted_elements", q.inverted_elements},
-                        {"boundary_faces", q.boundary_faces}};
-  if (q.surface) {
-    out["surface_volume"] = q.surface->surface_volume;
-    out["volume_ratio"] = q.surface->volume_ratio;
-    out["hausdorff"] = q.surface->hausdorff;
-    out["rms"] = q.surface->rms;
-    out["mean_distance"] = q.surface->mean;
-    out["distance_samples"] = q.surface->samples;
-  }
-  return out;
-}
 
 void print_quality(const FeQuality& q) {
   std::printf("  scaled Jacobian  min %.3f, 1st percentile %.3f, mean %.3f (Verdict, over %zu hexa8; 1 is a cuboid)\n",
@@ -76,7 +59,7 @@ void mesh(const MeshOptions& o, const Globals& globals) {
                                 {"nodes", hexes.nodes.size()},
                                 {"elements", hexes.elements.size()},
                                 {"volume", q.volume},
-                                {"quality", quality_json(q)}};
+                                {"quality", fe_quality_json(q)}};
     std::cout << out.dump(2) << '\n';
     return;
   }
@@ -96,22 +79,14 @@ void info(const InfoOptions& o) {
   std::optional<TriMesh> surface;
   if (!o.surface.empty()) surface = read_mesh(o.surface);
   const FeQuality q = fe_quality(m, surface ? &*surface : nullptr);
+  if (o.json) {
+    std::cout << fe_info_json(m, q).dump(2) << '\n';
+    return;
+  }
   std::map<std::string, std::size_t> types;
   for (const FeElement& e : m.elements) ++types[std::string(element_type_name(e.type))];
   Eigen::AlignedBox3d box;
   for (const auto& p : m.nodes) box.extend(p);
-  if (o.json) {
-    nlohmann::json out = {{"nodes", m.nodes.size()},     {"elements", m.elements.size()},
-                          {"element_types", types},      {"materials", m.materials.size()},
-                          {"bounding_box", nullptr},     {"volume", q.volume},
-                          {"quality", quality_json(q)}};
-    if (!box.isEmpty()) {
-      out["bounding_box"] = {{"min", {box.min().x(), box.min().y(), box.min().z()}},
-                             {"max", {box.max().x(), box.max().y(), box.max().z()}}};
-    }
-    std::cout << out.dump(2) << '\n';
-    return;
-  }
   std::string type_list;
   for (const auto& [name, count] : types) type_list += (type_list.empty() ? "" : ", ") + std::to_string(count) + " " + name;
   std::printf("%s\n  %zu nodes, %zu elements (%s), %zu materials\n", o.mesh.c_str(), m.nodes.size(),

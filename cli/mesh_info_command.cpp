@@ -8,16 +8,10 @@
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
 #include "vakhum/surface/mesh_io.h"
+#include "vakhum/surface/mesh_json.h"
 
 namespace vakhum::cli {
 namespace {
-
-nlohmann::json vector_json(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
-
-const char* normals_word(const MeshReport& report) {
-  if (!report.closed() || report.signed_volume == 0.0) return "undefined";
-  return report.signed_volume > 0.0 ? "outward" : "inward";
-}
 
 const char* yes_no(bool value) { return value ? "yes" : "no"; }
 
@@ -25,32 +19,8 @@ void print_info(const std::string& file, const MeshCheckOptions& options, bool j
   const MeshReport r = check_mesh(read_mesh(file), options);
   const bool has_box = !r.bounding_box.isEmpty();
   if (json) {
-    nlohmann::json out = {{"file", file},
-                          {"vertices", r.vertex_count},
-                          {"facets", r.triangle_count},
-                          {"unused_vertices", r.unused_vertex_count},
-                          {"bounding_box", nullptr},
-                          {"area_mm2", r.area},
-                          {"volume_mm3", std::abs(r.signed_volume)},
-                          {"signed_volume_mm3", r.signed_volume},
-                          {"normals", normals_word(r)},
-                          {"components", r.component_count},
-                          {"boundary_edges", r.boundary_edge_count},
-                          {"non_manifold_edges", r.non_manifold_edge_count},
-                          {"non_manifold_vertices", r.non_manifold_vertex_count},
-                          {"degenerate_facets", r.degenerate_triangle_count},
-                          {"degenerate_ratio", options.degenerate_ratio},
-                          {"duplicate_facets", r.duplicate_triangle_count},
-                          {"misoriented_edges", r.misoriented_edge_count},
-                          {"self_intersections", r.self_intersection_count},
-                          {"self_intersections_capped", r.self_intersections_capped},
-                          {"closed", r.closed()},
-                          {"manifold", r.manifold()},
-                          {"consistently_oriented", r.consistently_oriented()},
-                          {"watertight", r.watertight()}};
-    if (has_box) {
-      out["bounding_box"] = {{"min", vector_json(r.bounding_box.min())}, {"max", vector_json(r.bounding_box.max())}};
-    }
+    nlohmann::json out = mesh_report_json(r, options);
+    out["file"] = file;
     std::cout << out.dump(2) << '\n';
     return;
   }
@@ -104,18 +74,10 @@ void print_distance(const std::string& file_a, const std::string& file_b, const 
   const TriMesh a = read_mesh(file_a);
   const TriMesh b = read_mesh(file_b);
   const SurfaceDistance d = surface_distance(a, b, options);
-  const auto side_json = [](const OneSidedDistance& s) {
-    return nlohmann::json{{"max_mm", s.max},       {"mean_mm", s.mean},       {"rms_mm", s.rms},
-                          {"max_at", vector_json(s.max_at)}, {"samples", s.sample_count}, {"area_mm2", s.area}};
-  };
   if (json) {
-    const nlohmann::json out = {{"a", file_a},
-                                {"b", file_b},
-                                {"a_to_b", side_json(d.a_to_b)},
-                                {"b_to_a", side_json(d.b_to_a)},
-                                {"hausdorff_mm", d.hausdorff},
-                                {"mean_mm", d.mean},
-                                {"rms_mm", d.rms}};
+    nlohmann::json out = surface_distance_json(d);
+    out["a"] = file_a;
+    out["b"] = file_b;
     std::cout << out.dump(2) << '\n';
     return;
   }

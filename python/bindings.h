@@ -19,6 +19,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -50,6 +51,12 @@ py::array_t<T> owning_array(Container&& values, std::vector<py::ssize_t> shape, 
   auto* heap = new Container(std::forward<Container>(values));
   py::capsule owner(heap, [](void* p) { delete static_cast<Container*>(p); });
   return view<T>(reinterpret_cast<T*>(heap->data()), std::move(shape), std::move(strides), owner);
+}
+
+/// A JSON report of the library (what a command prints with --json) as
+/// Python objects: dicts, lists, numbers (doubles exact), str, bool, None.
+inline py::object from_json(const nlohmann::json& value) {
+  return py::module_::import("json").attr("loads")(value.dump());
 }
 
 /// A C-ordered copy of a small array (a point, a matrix): Eigen's storage

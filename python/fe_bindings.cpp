@@ -6,7 +6,6 @@
 // from the CT (§2; fe/bonemat.h, fe/bonemat_parameters.h).
 // FeMesh.nodes and node_ids are views of the C++ buffers; the element
 // arrays are built for the call (each element holds its own node list).
-#include <map>
 #include <optional>
 #include <string>
 
@@ -14,6 +13,7 @@
 #include "vakhum/fe/align_fe_mesh.h"
 #include "vakhum/fe/bonemat.h"
 #include "vakhum/fe/bonemat_parameters.h"
+#include "vakhum/fe/fe_info_json.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/hex_mesh.h"
 #include "vakhum/fe/mesh_quality.h"
@@ -103,45 +103,6 @@ py::list material_list(const FeMesh& mesh) {
     d["name"] = material.name;
     out.append(d);
   }
-  return out;
-}
-
-// The keys and values of `vakhum fe info --json`.
-py::dict info_dict(const FeMesh& mesh, const FeQuality& q) {
-  std::map<std::string, std::size_t> types;
-  for (const FeElement& e : mesh.elements) ++types[std::string(element_type_name(e.type))];
-  Eigen::AlignedBox3d box;
-  for (const auto& p : mesh.nodes) box.extend(p);
-  py::dict quality;
-  quality["hexa8_elements"] = q.hexa8_elements;
-  quality["scaled_jacobian_min"] = q.scaled_jacobian_min;
-  quality["scaled_jacobian_p1"] = q.scaled_jacobian_p1;
-  quality["scaled_jacobian_mean"] = q.scaled_jacobian_mean;
-  quality["inverted_elements"] = q.inverted_elements;
-  quality["boundary_faces"] = q.boundary_faces;
-  if (q.surface) {
-    quality["surface_volume"] = q.surface->surface_volume;
-    quality["volume_ratio"] = q.surface->volume_ratio;
-    quality["hausdorff"] = q.surface->hausdorff;
-    quality["rms"] = q.surface->rms;
-    quality["mean_distance"] = q.surface->mean;
-    quality["distance_samples"] = q.surface->samples;
-  }
-  py::dict out;
-  out["nodes"] = mesh.nodes.size();
-  out["elements"] = mesh.elements.size();
-  out["element_types"] = types;
-  out["materials"] = mesh.materials.size();
-  if (box.isEmpty()) {
-    out["bounding_box"] = py::none();
-  } else {
-    py::dict b;
-    b["min"] = std::vector<double>{box.min().x(), box.min().y(), box.min().z()};
-    b["max"] = std::vector<double>{box.max().x(), box.max().y(), box.max().z()};
-    out["bounding_box"] = b;
-  }
-  out["volume"] = q.volume;
-  out["quality"] = quality;
   return out;
 }
 
@@ -302,7 +263,7 @@ void bind_fe(py::module_& m) {
           py::gil_scoped_release release;
           quality = fe_quality(mesh, surface);
         }
-        return info_dict(mesh, quality);
+        return from_json(fe_info_json(mesh, quality));
       },
       py::arg("mesh"), py::arg("surface") = py::none(),
       "The measures of an FE mesh (guide chapter IV), as `vakhum fe info --json`: a dict with nodes,\n"

@@ -14,6 +14,7 @@
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
 #include "vakhum/surface/mesh_io.h"
+#include "vakhum/surface/mesh_json.h"
 #include "vakhum/surface/model_resolution.h"
 
 namespace vakhum::python {
@@ -51,64 +52,6 @@ TriMesh make_mesh(const Points& vertices, const Faces& faces) {
   }
   check_tri_mesh(mesh, "Mesh");
   return mesh;
-}
-
-py::list xyz(const Eigen::Vector3d& p) { return py::cast(std::vector<double>{p.x(), p.y(), p.z()}); }
-
-// The keys and values of `vakhum mesh info --json` (but "file").
-py::dict report_dict(const MeshReport& r, const MeshCheckOptions& options) {
-  py::dict out;
-  out["vertices"] = r.vertex_count;
-  out["facets"] = r.triangle_count;
-  out["unused_vertices"] = r.unused_vertex_count;
-  if (r.bounding_box.isEmpty()) {
-    out["bounding_box"] = py::none();
-  } else {
-    py::dict box;
-    box["min"] = xyz(r.bounding_box.min());
-    box["max"] = xyz(r.bounding_box.max());
-    out["bounding_box"] = box;
-  }
-  out["area_mm2"] = r.area;
-  out["volume_mm3"] = std::abs(r.signed_volume);
-  out["signed_volume_mm3"] = r.signed_volume;
-  out["normals"] = !r.closed() || r.signed_volume == 0.0 ? "undefined" : r.signed_volume > 0.0 ? "outward" : "inward";
-  out["components"] = r.component_count;
-  out["boundary_edges"] = r.boundary_edge_count;
-  out["non_manifold_edges"] = r.non_manifold_edge_count;
-  out["non_manifold_vertices"] = r.non_manifold_vertex_count;
-  out["degenerate_facets"] = r.degenerate_triangle_count;
-  out["degenerate_ratio"] = options.degenerate_ratio;
-  out["duplicate_facets"] = r.duplicate_triangle_count;
-  out["misoriented_edges"] = r.misoriented_edge_count;
-  out["self_intersections"] = r.self_intersection_count;
-  out["self_intersections_capped"] = r.self_intersections_capped;
-  out["closed"] = r.closed();
-  out["manifold"] = r.manifold();
-  out["consistently_oriented"] = r.consistently_oriented();
-  out["watertight"] = r.watertight();
-  return out;
-}
-
-// The keys and values of `vakhum mesh distance --json` (but "a" and "b").
-py::dict distance_dict(const SurfaceDistance& d) {
-  const auto side = [](const OneSidedDistance& s) {
-    py::dict out;
-    out["max_mm"] = s.max;
-    out["mean_mm"] = s.mean;
-    out["rms_mm"] = s.rms;
-    out["max_at"] = xyz(s.max_at);
-    out["samples"] = s.sample_count;
-    out["area_mm2"] = s.area;
-    return out;
-  };
-  py::dict out;
-  out["a_to_b"] = side(d.a_to_b);
-  out["b_to_a"] = side(d.b_to_a);
-  out["hausdorff_mm"] = d.hausdorff;
-  out["mean_mm"] = d.mean;
-  out["rms_mm"] = d.rms;
-  return out;
 }
 
 // decimate() to `facets`, or decimate_shells() to the Table 2 count of
@@ -210,7 +153,7 @@ void bind_surface(py::module_& m) {
           py::gil_scoped_release release;
           report = check_mesh(t, options);
         }
-        return report_dict(report, options);
+        return from_json(mesh_report_json(report, options));
       },
       py::arg("mesh"), py::arg("degenerate_ratio") = 1e-6, py::arg("max_self_intersections") = 1000,
       "The measures and defects of a surface model (guide chapter III), as `vakhum mesh info --json`:\n"
@@ -246,7 +189,7 @@ void bind_surface(py::module_& m) {
           py::gil_scoped_release release;
           d = surface_distance(a, b, options);
         }
-        return distance_dict(d);
+        return from_json(surface_distance_json(d));
       },
       py::arg("a"), py::arg("b"), py::arg("samples") = 800000, py::arg("spacing") = 0.0, py::arg("threads") = 2,
       "The distance between two surfaces (guide chapter III), as Metro measures it (Cignoni et al. 1998)\n"

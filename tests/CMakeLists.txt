@@ -9,6 +9,7 @@ add_executable(vakhum_tests
   geometry/triangle_intersection.tests.cpp
   geometry/aabb_tree.tests.cpp
   surface/mesh_checks.tests.cpp
+  surface/mesh_json.tests.cpp
   surface/mesh_distance.tests.cpp
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
@@ -80,6 +81,7 @@ add_executable(vakhum_tests
   synthetic/subject.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
+  fe/fe_info_json.tests.cpp
   surface/inside_grid.tests.cpp
   imaging/isosurface.tests.cpp
   surface/component_selection.tests.cpp
