@@ -6,6 +6,8 @@
 // from the CT (§2; fe/bonemat.h, fe/bonemat_parameters.h).
 // FeMesh.nodes and node_ids are views of the C++ buffers; the element
 // arrays are built for the call (each element holds its own node list).
+#include <limits>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -90,6 +92,25 @@ py::array_t<std::int64_t> element_field(const FeMesh& mesh, Field field) {
   for (const FeElement& element : mesh.elements) values.push_back(element.*field);
   const auto m = static_cast<py::ssize_t>(values.size());
   return owning_array<std::int64_t>(std::move(values), {m}, {1});
+}
+
+// Each element's E (MPa) or density (g/cm^3), from its material; NaN for
+// an element without a material or a material without a density.
+py::array_t<double> element_material_values(const FeMesh& mesh, bool density) {
+  std::map<std::int64_t, const FeMaterial*> by_id;
+  for (const FeMaterial& material : mesh.materials) by_id[material.id] = &material;
+  std::vector<double> values;
+  values.reserve(mesh.elements.size());
+  for (const FeElement& element : mesh.elements) {
+    const auto found = by_id.find(element.material);
+    const FeMaterial* m = found == by_id.end() ? nullptr : found->second;
+    values.push_back(m == nullptr                ? std::numeric_limits<double>::quiet_NaN()
+                     : !density                  ? m->youngs_modulus
+                     : m->density.has_value()    ? *m->density
+                                                 : std::numeric_limits<double>::quiet_NaN());
+  }
+  const auto n = static_cast<py::ssize_t>(values.size());
+  return owning_array<double>(std::move(values), {n}, {1});
 }
 
 py::list material_list(const FeMesh& mesh) {
@@ -204,6 +225,12 @@ void bind_fe(py::module_& m) {
       .def_property_readonly(
           "element_materials", [](const FeMesh& mesh) { return element_field(mesh, &FeElement::material); },
           "The material id of each element, shape (m,) int64 (0: none; a copy); see materials.")
+      .def_property_readonly(
+          "element_E", [](const FeMesh& mesh) { return element_material_values(mesh, false); },
+          "Each element's Young's modulus from its material, shape (m,), MPa; NaN without a material (a copy).")
+      .def_property_readonly(
+          "element_density", [](const FeMesh& mesh) { return element_material_values(mesh, true); },
+          "Each element's density from its material, shape (m,), g/cm^3; NaN where none is given (a copy).")
       .def_property_readonly("materials", &material_list,
                              "The materials: a list of dicts {id, E (MPa), nu, density (g/cm^3 or None), name}.")
       .def("__repr__", [](const FeMesh& mesh) {

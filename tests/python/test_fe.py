@@ -79,9 +79,11 @@ def test_write_fe_mesh_reads_in_meshio(femur, tmp_path, name):
     theirs = meshio.read(tmp_path / name)
     np.testing.assert_allclose(theirs.points, mesh.nodes, rtol=1e-6, atol=1e-4)  # NASTRAN's fields are short
     np.testing.assert_array_equal(hexahedra(theirs), mesh.elements)
-    if name.endswith(".vtu"):  # each element's E, as the materials give it
+    if name.endswith(".vtu"):  # each element's E and density, as the materials give them
         E = {m["id"]: m["E"] for m in mesh.materials}
-        np.testing.assert_allclose(theirs.cell_data["E"][0], [E[i] for i in mesh.element_materials], rtol=1e-12)
+        np.testing.assert_array_equal(mesh.element_E, [E[i] for i in mesh.element_materials])
+        np.testing.assert_allclose(theirs.cell_data["E"][0], mesh.element_E, rtol=1e-12)
+        np.testing.assert_allclose(theirs.cell_data["density"][0], mesh.element_density, rtol=1e-12)
 
 
 @pytest.mark.parametrize("name, format", [("out.neu", None), ("out.cdb", None), ("out.ans", None),
@@ -118,6 +120,7 @@ def test_fe_mesh_from_arrays_a_cube():
                      [0, 0, 10], [10, 0, 10], [10, 10, 10], [0, 10, 10]], dtype=float)
     mesh = vakhum.FeMesh(cube, [list(range(8))])
     info = vakhum.fe_info(mesh)
+    assert np.isnan(mesh.element_E).all() and mesh.materials == []
     assert info["volume"] == pytest.approx(1000.0, rel=1e-12)
     assert info["quality"]["scaled_jacobian_min"] == pytest.approx(1.0, abs=1e-12)
     assert info["quality"]["boundary_faces"] == 6
