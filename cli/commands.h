@@ -48,8 +48,9 @@ std::filesystem::path default_synthetic_subject(const Globals& globals);
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
 void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
-// The commands of the `pgd` group in their own file.
+// The commands of the `pgd` group in their own files.
 void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd angles
+void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd export
 // Commands of the `ct` and `skeleton` groups in their own files.
 void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run);         // ct fiducials
 void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Action& run);  // skeleton align
@@ -126,6 +127,12 @@ void note(const Globals& globals, const std::string& text);
 /// `allow`; then one note per segment: "note: <file>: <what is missing>: <consequence>".
 void check_missing_motion(const std::vector<MissingMotion>& missing, const std::string& file, bool allow,
                           const Globals& globals, const std::string& consequence);
+
+/// The options that choose which landmarks a trial's simulation moves (`pgd
+/// simulate`, `pgd export`; cli/pgd_command.cpp): --landmarks all|subset,
+/// --allow-missing, --assign.
+void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, bool& allow_missing,
+                                     std::string& assign);
 
 /// A progress reporter for long work on stderr (io/progress_text.h): a bar
 /// updated in place when stderr is a terminal, else a line "label: 42%" every

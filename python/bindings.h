@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,10 @@ namespace py = pybind11;
 void bind_errors(py::module_& m);
 void bind_geometry(py::module_& m);
 void bind_kinematics(py::module_& m);
+void bind_imaging(py::module_& m);
+void bind_skeleton(py::module_& m);
+void bind_landmarks(py::module_& m);
+void bind_database(py::module_& m);
 void bind_surface(py::module_& m);
 void bind_fe(py::module_& m);
 
@@ -53,16 +58,11 @@ py::array_t<T> owning_array(Container&& values, std::vector<py::ssize_t> shape, 
   return view<T>(reinterpret_cast<T*>(heap->data()), std::move(shape), std::move(strides), owner);
 }
 
-/// A JSON report of the library (what a command prints with --json) as
-/// Python objects: dicts, lists, numbers (doubles exact), str, bool, None.
-inline py::object from_json(const nlohmann::json& value) {
-  return py::module_::import("json").attr("loads")(value.dump());
-}
-
 /// A C-ordered copy of a small array (a point, a matrix): Eigen's storage
 /// is column-major, numpy's default row-major.
 py::array_t<double> to_numpy(const Eigen::Vector3d& v);
 py::array_t<double> to_numpy(const Eigen::Matrix3d& m);
+py::array_t<double> to_numpy(const Eigen::Matrix4d& m);
 
 /// A rigid transform as the 4 x 4 homogeneous matrix [R d; 0 0 0 1] (mm),
 /// the form in which every transform reaches Python, and back; ValueError
@@ -73,5 +73,16 @@ RigidTransform from_matrix4(const py::array_t<double, py::array::c_style | py::a
 /// A 3-vector argument; ValueError naming `what` unless it has 3 numbers.
 Eigen::Vector3d to_vector3(const py::array_t<double, py::array::c_style | py::array::forcecast>& array,
                            const char* what);
+
+/// Points of shape (n, 3) as Eigen vectors (a copy); ValueError naming `what` otherwise.
+std::vector<Eigen::Vector3d> to_points(const py::array_t<double, py::array::c_style | py::array::forcecast>& points,
+                                       const char* what);
+
+/// A Python warning (UserWarning): what the CLI prints as a note. Needs the GIL.
+void warn(const std::string& message);
+
+/// A JSON value as the Python object json.loads would give (dict, list,
+/// str, int, float, bool, None): the catalog's figures and entry objects.
+py::object to_python(const nlohmann::json& value);
 
 }  // namespace vakhum::python

@@ -19,9 +19,6 @@
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/hex_mesh.h"
 #include "vakhum/fe/mesh_quality.h"
-#include "vakhum/imaging/ct_dataset.h"
-#include "vakhum/imaging/dicom_scan.h"
-#include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/tri_mesh.h"
 
@@ -127,21 +124,8 @@ py::list material_list(const FeMesh& mesh) {
   return out;
 }
 
-// Dataset `choice` (from 1, as `vakhum ct info` lists them) of the DICOM
-// files under `folder` (guide chapter II), stacked into a volume.
-Volume read_ct_dataset(const std::filesystem::path& folder, std::size_t choice, std::size_t threads) {
-  const DicomScan scan = scan_dicom(folder, threads);
-  const std::vector<CtDataset> datasets = group_ct_datasets(scan.slices);
-  if (choice < 1 || choice > datasets.size()) {
-    throw InputError(folder.string() + ": no CT dataset " + std::to_string(choice) + " (" +
-                     std::to_string(datasets.size()) + " found in " + std::to_string(scan.files) + " file(s))");
-  }
-  std::vector<std::string> problems;
-  return load_volume(datasets[choice - 1], problems, threads);
-}
-
-BonematResult bonemat_map(const FeMesh& mesh, const std::filesystem::path& ct, std::size_t dataset,
-                          std::optional<std::filesystem::path> params, std::optional<std::string> method,
+BonematResult bonemat_map(const FeMesh& mesh, const Volume& ct, std::optional<std::filesystem::path> params,
+                          std::optional<std::string> method,
                           std::optional<std::size_t> steps, std::optional<double> gap,
                           std::optional<std::string> grouping, std::optional<std::size_t> max_materials,
                           std::optional<double> poisson, std::optional<double> min_modulus, std::size_t threads) {
@@ -166,8 +150,7 @@ BonematResult bonemat_map(const FeMesh& mesh, const std::filesystem::path& ct, s
   if (min_modulus) options.min_modulus = *min_modulus;
   options.threads = threads;
   check_bone_density_relations(options.relations, "bonemat_map: the density and elasticity relations");
-  const Volume volume = read_ct_dataset(ct, dataset, threads);
-  return map_materials(mesh, volume, options);
+  return map_materials(mesh, ct, options);
 }
 
 py::array_t<double> result_view(py::object self, std::vector<double> BonematResult::*field) {
@@ -290,7 +273,7 @@ void bind_fe(py::module_& m) {
           py::gil_scoped_release release;
           quality = fe_quality(mesh, surface);
         }
-        return from_json(fe_info_json(mesh, quality));
+        return to_python(fe_info_json(mesh, quality));
       },
       py::arg("mesh"), py::arg("surface") = py::none(),
       "The measures of an FE mesh (guide chapter IV), as `vakhum fe info --json`: a dict with nodes,\n"
@@ -359,13 +342,12 @@ void bind_fe(py::module_& m) {
            },
            py::arg("path"), "Writes BONEMAT's frequency file: rho, E and element count per material.");
 
-  m.def("bonemat_map", &bonemat_map, py::arg("mesh"), py::arg("ct"), py::kw_only(), py::arg("dataset") = 1,
-        py::arg("params") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
+  m.def("bonemat_map", &bonemat_map, py::arg("mesh"), py::arg("ct"), py::kw_only(), py::arg("params") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
         py::arg("gap") = py::none(), py::arg("grouping") = py::none(), py::arg("max_materials") = py::none(),
         py::arg("poisson") = py::none(), py::arg("min_modulus") = py::none(), py::arg("threads") = 0,
         "BONEMAT (guide chapter IV §2), as `vakhum fe map`: the material of every hexa8 or tetra4 element\n"
-        "from the CT, read from the DICOM files under the folder `ct` (dataset from 1, as `vakhum ct info`\n"
-        "lists them; the nodes must be in its frame, mm). method 'v1' (HU averaged), 'v2' (HU integrated,\n"
+        "from the CT, a Volume (vakhum.read_ct(folder, dataset)), the nodes in its frame (mm).\n"
+        "method 'v1' (HU averaged), 'v2' (HU integrated,\n"
         "the default) or 'v3' (E integrated), steps sub-cells per axis, rho = a + b HU and E = a + b rho^c\n"
         "(Pegg & Gill 2016 by default, or params: py_bonemat_abaqus's parameter file or our .json, which\n"
         "the other keywords override), moduli grouped with `gap` MPa (at most max_materials), grouping\n"

@@ -8,6 +8,10 @@ PYBIND11_MODULE(_vakhum, m) {
   bind_errors(m);
   bind_geometry(m);
   bind_kinematics(m);
+  bind_imaging(m);
   bind_surface(m);  // chapter III
   bind_fe(m);       // chapter IV
+  bind_skeleton(m);
+  bind_landmarks(m);
+  bind_database(m);
 }

@@ -153,7 +153,7 @@ void bind_surface(py::module_& m) {
           py::gil_scoped_release release;
           report = check_mesh(t, options);
         }
-        return from_json(mesh_report_json(report, options));
+        return to_python(mesh_report_json(report, options));
       },
       py::arg("mesh"), py::arg("degenerate_ratio") = 1e-6, py::arg("max_self_intersections") = 1000,
       "The measures and defects of a surface model (guide chapter III), as `vakhum mesh info --json`:\n"
@@ -189,7 +189,7 @@ void bind_surface(py::module_& m) {
           py::gil_scoped_release release;
           d = surface_distance(a, b, options);
         }
-        return from_json(surface_distance_json(d));
+        return to_python(surface_distance_json(d));
       },
       py::arg("a"), py::arg("b"), py::arg("samples") = 800000, py::arg("spacing") = 0.0, py::arg("threads") = 2,
       "The distance between two surfaces (guide chapter III), as Metro measures it (Cignoni et al. 1998)\n"

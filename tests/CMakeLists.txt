@@ -16,6 +16,8 @@ add_executable(vakhum_tests
   kinematics/example_trial.tests.cpp
   kinematics/smoothing.tests.cpp
   kinematics/joint_angles.tests.cpp
+  kinematics/trc.tests.cpp
+  kinematics/opensim_storage.tests.cpp
   imaging/line_chart.tests.cpp
   landmarks/landmark_table.tests.cpp
   landmarks/anatomical_frame.tests.cpp
@@ -164,6 +166,9 @@ add_test(NAME cli_fe_pictures COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FI
 add_test(NAME cli_pgd_angles COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE_PGD=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-walking.pgd
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pgd_angles_cli_tests.sh)
+add_test(NAME cli_opensim COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_EXAMPLE_PGD=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-walking.pgd
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/opensim_cli_tests.sh)
 add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
@@ -192,7 +197,7 @@ endforeach()
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
 # python3-dev) one test says so: a skip, a failure when CI=true.
 if(VAKHUM_PYTHON)
-  foreach(name errors geometry pgd gil stubs docs mesh fe)
+  foreach(name errors geometry pgd ct skeleton landmarks catalog gil stubs docs mesh fe)
     add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
@@ -201,7 +206,8 @@ if(VAKHUM_PYTHON)
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 600)
   endforeach()
-  set_tests_properties(python_docs python_gil python_mesh python_fe PROPERTIES FIXTURES_REQUIRED browser_tree)
+  set_tests_properties(python_docs python_ct python_skeleton python_catalog python_gil python_mesh python_fe PROPERTIES
+                       FIXTURES_REQUIRED browser_tree)
 else()
   add_test(NAME python_module COMMAND sh -c
            "echo 'the Python module is not built (VAKHUM_PYTHON is OFF: pybind11-dev, python3-dev)'; [ \"$CI\" = true ] && exit 1; exit 77")

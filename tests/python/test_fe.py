@@ -161,7 +161,8 @@ def test_align_fe_mesh_moves_the_nodes():
 def test_bonemat_map_equals_the_cli_and_the_laws(femur, tree, cli, tmp_path):
     ct = tree / "DATA" / "vakhum_dicom"
     mesh = vakhum.read_fe_mesh(femur)
-    result = vakhum.bonemat_map(mesh, ct, dataset=2, gap=20.0)  # v2, the default; dataset 2 is the upper CT
+    volume = vakhum.read_ct(ct, dataset=2)  # the upper CT
+    result = vakhum.bonemat_map(mesh, volume, gap=20.0)  # v2, the default
     printed = json.loads(cli("fe", "map", femur, ct, "--dataset", 2, "--gap", 20, "-o", tmp_path / "cli.vtu",
                              "--json").stdout)
     assert result.materials == printed["materials"]
