@@ -9,6 +9,8 @@ pybind11_add_module(vakhum_python MODULE NO_EXTRAS
   geometry_bindings.cpp
   kinematics_bindings.cpp
   imaging_bindings.cpp
+  surface_bindings.cpp
+  fe_bindings.cpp
   skeleton_bindings.cpp
   landmarks_bindings.cpp
   database_bindings.cpp

@@ -37,6 +37,8 @@ void bind_imaging(py::module_& m);
 void bind_skeleton(py::module_& m);
 void bind_landmarks(py::module_& m);
 void bind_database(py::module_& m);
+void bind_surface(py::module_& m);
+void bind_fe(py::module_& m);
 
 /// An array over `data`, which `owner` keeps alive: no copy; .base is owner.
 /// Shape and strides are in elements of T.

@@ -9,6 +9,7 @@ add_executable(vakhum_tests
   geometry/triangle_intersection.tests.cpp
   geometry/aabb_tree.tests.cpp
   surface/mesh_checks.tests.cpp
+  surface/mesh_json.tests.cpp
   surface/mesh_distance.tests.cpp
   kinematics/pgd.tests.cpp
   kinematics/segment_motion.tests.cpp
@@ -82,6 +83,7 @@ add_executable(vakhum_tests
   synthetic/subject.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
+  fe/fe_info_json.tests.cpp
   surface/inside_grid.tests.cpp
   imaging/isosurface.tests.cpp
   surface/component_selection.tests.cpp
@@ -195,7 +197,7 @@ endforeach()
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
 # python3-dev) one test says so: a skip, a failure when CI=true.
 if(VAKHUM_PYTHON)
-  foreach(name errors geometry pgd ct skeleton landmarks catalog gil stubs docs)
+  foreach(name errors geometry pgd ct skeleton landmarks catalog gil stubs docs mesh fe)
     add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
@@ -204,7 +206,7 @@ if(VAKHUM_PYTHON)
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python_${name} PROPERTIES LABELS python TIMEOUT 600)
   endforeach()
-  set_tests_properties(python_docs python_ct python_skeleton python_catalog python_gil PROPERTIES
+  set_tests_properties(python_docs python_ct python_skeleton python_catalog python_gil python_mesh python_fe PROPERTIES
                        FIXTURES_REQUIRED browser_tree)
 else()
   add_test(NAME python_module COMMAND sh -c

@@ -14,6 +14,7 @@ import subprocess
 import sys
 import threading
 import time
+import zipfile
 
 import numpy as np
 import pytest
@@ -84,6 +85,15 @@ def ct_volume(fixtures):
     return fixtures["ct_volume"]
 
 
+def femur(fixtures):
+    """The synthetic subject's right femur, full resolution (79,000 facets), as a plain binary STL."""
+    path = fixtures["scratch"] / "femur_r.stl"
+    if not path.exists():
+        with zipfile.ZipFile(fixtures["tree"]() / "DATA" / "vakhum_stl" / "subj901_femur_r_full.zip") as z:
+            path.write_bytes(z.read("femur_r.stl"))
+    return path
+
+
 @pytest.fixture(scope="module")
 def small_tree(tree, tmp_path_factory):
     """Part of the synthetic subject's tree (its PGD, landmarks and STL archives), for index runs."""
@@ -116,12 +126,21 @@ WORKLOADS = {
         ct_sequence(fixtures)), 1),
     "reslice": lambda fixtures: grown(lambda n: (lambda v: lambda: [vakhum.reslice(v, "frontal", pixel=0.5)
                                                                     for _ in range(n)])(ct_volume(fixtures)), 1),
+    "read_mesh": lambda fixtures: grown(lambda n: (lambda path: lambda: [vakhum.read_mesh(path) for _ in range(n)])(
+        femur(fixtures)), 1),
+    "mesh_distance": lambda fixtures: grown(lambda n: (lambda m: lambda: vakhum.mesh_distance(m, m, samples=n))(
+        vakhum.read_mesh(femur(fixtures))), 1 << 16),
+    "decimate": lambda fixtures: grown(lambda n: (lambda m: lambda: [vakhum.decimate(m, facets=2000)
+                                                                    for _ in range(n)])(
+        vakhum.read_mesh(femur(fixtures))), 1),
+    "fe_mesh": lambda fixtures: grown(lambda n: (lambda m: lambda: [vakhum.fe_mesh(m, 2) for _ in range(n)])(
+        vakhum.read_mesh(SOURCE_DIR / "data" / "example" / "vakhum_example-sphere.stl")), 1),
 }
 
 
 @pytest.fixture(scope="module")
 def fixtures(big_trial, tmp_path_factory):
-    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial),
+    return {"big_trial": big_trial, "trial": vakhum.read_pgd(big_trial), "scratch": tmp_path_factory.mktemp("gil"),
             "catalogs": tmp_path_factory.mktemp("gil_catalogs"), "count": itertools.count()}
 
 
