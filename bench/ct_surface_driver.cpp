@@ -37,7 +37,10 @@ int main(int argc, char** argv) {
     }
     const vakhum::MeshReport report = vakhum::check_mesh(mesh, {.max_self_intersections = 1});
     std::string all;
-    for (double t : times) all += (all.empty() ? "" : ",") + std::to_string(t);
+    for (double t : times) {
+      if (!all.empty()) all += ',';  // (not "," + to_string: g++ 12 warns -Wrestrict on it, wrongly)
+      all += std::to_string(t);
+    }
     std::printf("{\"seconds\":%.6f,\"all_seconds\":[%s],\"vertices\":%zu,\"facets\":%zu,\"area_mm2\":%.6f,"
                 "\"volume_mm3\":%.6f,\"closed\":%s,\"manifold\":%s}\n",
                 *std::min_element(times.begin(), times.end()), all.c_str(), report.vertex_count,
