@@ -30,9 +30,10 @@ foreach(file ${VAKHUM_PYTHON_FILES})
   configure_file(vakhum/${file} ${VAKHUM_PYTHON_PACKAGE_DIR}/${file} COPYONLY)
 endforeach()
 
-# cmake --install: into a folder on the system Python's path (Debian reads
-# $prefix/lib/python3/dist-packages for /usr/local and /usr).
-set(VAKHUM_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
+# cmake --install: into a folder on the system Python's path: Debian's
+# python3 reads $prefix/lib/python3.X/dist-packages for both /usr/local
+# (the default prefix) and /usr.
+set(VAKHUM_PYTHON_INSTALL_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages CACHE STRING
     "Where cmake --install puts the vakhum package, relative to the prefix")
 install(TARGETS vakhum_python LIBRARY DESTINATION ${VAKHUM_PYTHON_INSTALL_DIR}/vakhum)
 list(TRANSFORM VAKHUM_PYTHON_FILES PREPEND vakhum/)
