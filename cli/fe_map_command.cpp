@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "vakhum/fe/bonemat.h"
+#include "vakhum/fe/fe_info_json.h"
 #include "vakhum/fe/bonemat_parameters.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/material_binning.h"
@@ -128,10 +129,7 @@ void run_map(const Globals& globals, const MapOptions& o) {
   }
   const BonematOptions& b = parameters.options;
   if (o.json) {
-    nlohmann::json materials = nlohmann::json::array();
-    for (const auto& g : result.binning.groups) {
-      materials.push_back({{"E", g.modulus}, {"density", g.density}, {"elements", g.elements}});
-    }
+    const nlohmann::json materials = material_groups_json(result.binning.groups);
     std::cout << nlohmann::json{{"mesh", o.mesh},
                                 {"ct", o.ct},
                                 {"output", o.output},

@@ -317,17 +317,7 @@ void bind_fe(py::module_& m) {
           "Shape (m,): each element's Young's modulus before grouping, MPa (v3: E integrated); a view.")
       .def_property_readonly(
           "materials",
-          [](const BonematResult& r) {
-            py::list out;
-            for (const MaterialGroup& g : r.binning.groups) {
-              py::dict d;
-              d["E"] = g.modulus;
-              d["density"] = g.density;
-              d["elements"] = g.elements;
-              out.append(d);
-            }
-            return out;
-          },
+          [](const BonematResult& r) { return to_python(material_groups_json(r.binning.groups)); },
           "The groups, stiffest first, as `vakhum fe map --json` lists them: dicts {E (MPa), density, elements}.")
       .def_property_readonly(
           "gap", [](const BonematResult& r) { return r.binning.gap; },

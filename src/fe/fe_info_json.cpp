@@ -41,4 +41,10 @@ nlohmann::json fe_info_json(const FeMesh& mesh, const FeQuality& quality) {
   return out;
 }
 
+nlohmann::json material_groups_json(const std::vector<MaterialGroup>& groups) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const MaterialGroup& g : groups) out.push_back({{"E", g.modulus}, {"density", g.density}, {"elements", g.elements}});
+  return out;
+}
+
 }  // namespace vakhum

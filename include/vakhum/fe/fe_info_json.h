@@ -9,9 +9,14 @@
 //   distance_samples.
 // fe_info_json: nodes, elements, element_types {name: count}, materials,
 //   bounding_box {min, max} (mm; null without nodes), volume (mm^3), quality.
+// material_groups_json: the BONEMAT groups (material_binning.h), stiffest
+//   first, as `fe map --json`'s "materials" and BonematResult.materials in
+//   Python: [{E (MPa), density (g/cm^3), elements}].
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "vakhum/fe/fe_mesh.h"
+#include "vakhum/fe/material_binning.h"
 #include "vakhum/fe/mesh_quality.h"
 
 namespace vakhum {
@@ -20,5 +25,7 @@ nlohmann::json fe_quality_json(const FeQuality& quality);
 
 /// `quality` is fe_quality(mesh, ...).
 nlohmann::json fe_info_json(const FeMesh& mesh, const FeQuality& quality);
+
+nlohmann::json material_groups_json(const std::vector<MaterialGroup>& groups);
 
 }  // namespace vakhum
