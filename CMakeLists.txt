@@ -106,6 +106,7 @@ add_library(vakhum
   src/surface/mesh_json.cpp
   src/surface/mesh_distance.cpp
   src/io/parse_error.cpp
+  src/io/ascii_case.cpp
   src/io/atomic_output.cpp
   src/io/mapped_file.cpp
   src/io/text_scanner.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(vakhum_tests
   geometry/rotation_vector.tests.cpp
   geometry/rigid_transform.tests.cpp
+  io/ascii_case.tests.cpp
   io/number_format.tests.cpp
   geometry/point_triangle_distance.tests.cpp
   geometry/triangle_intersection.tests.cpp

@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "catalog_rows.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/skeleton/bone_names.h"
 
@@ -126,15 +127,6 @@ std::vector<Condition> filter_conditions(const EntryFilter& filter) {
 
 }  // namespace catalog_rows
 
-namespace {
-
-std::string lowercase(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return text;
-}
-
-}  // namespace
-
 std::filesystem::path default_catalog_path(const std::filesystem::path& root) {
   return root / ".vakhum" / "catalog.sqlite";
 }
@@ -196,7 +188,7 @@ EntryFilter normalised_filter(EntryFilter filter) {
     filter.bone = bone->bone;
   }
   if (filter.side) {
-    const std::string side = lowercase(*filter.side);
+    const std::string side = ascii_lower(*filter.side);
     if (side == "r" || side == "right") filter.side = "right";
     else if (side == "l" || side == "left") filter.side = "left";
     else throw InputError("--side '" + *filter.side + "': expected right, left, r or l");
@@ -207,7 +199,7 @@ EntryFilter normalised_filter(EntryFilter filter) {
   }
   for (std::optional<std::string>* word : {&filter.section, &filter.kind, &filter.format, &filter.resolution,
                                            &filter.simulation}) {
-    if (*word) **word = lowercase(**word);
+    if (*word) **word = ascii_lower(**word);
   }
   return filter;
 }

@@ -8,6 +8,7 @@
 
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/imaging/dicom_header.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/landmarks/landmark_table_io.h"
@@ -19,14 +20,6 @@ namespace vakhum {
 namespace {
 
 bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
-std::string extension_of(const std::filesystem::path& path) { return lower(path.extension().string()); }
 
 // Text: no NUL and few control bytes in the first 4 KiB.
 bool looks_like_text(std::string_view bytes) {
@@ -142,7 +135,7 @@ EntryContent fe_content(const std::filesystem::path& path, FeFormat format, cons
 
 EntryContent read_entry_content(const std::filesystem::path& path, std::string_view bytes, const NameFacts& facts) {
   const std::string name = path.string();
-  const std::string extension = extension_of(path);
+  const std::string extension = lower_extension(path);
   const bool in_doc = facts.section == "doc";
   const bool in_dicom = facts.section == "vakhum_dicom";
 
@@ -181,7 +174,7 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
   if (starts_with(bytes, "#VRML") || (starts_with(bytes, "\x1f\x8b") && extension == ".gz")) mesh_format = "vrml";
   else if (starts_with(bytes, "# HyperSurface")) mesh_format = "surf";
   else if (starts_with(bytes, "ply\n") || starts_with(bytes, "ply\r\n")) mesh_format = "ply";
-  else if (binary_stl || (text && first_lines(bytes, 1).size() == 1 && lower(first_lines(bytes, 1)[0].substr(0, 5)) == "solid")) mesh_format = "stl";
+  else if (binary_stl || (text && first_lines(bytes, 1).size() == 1 && ascii_lower(first_lines(bytes, 1)[0].substr(0, 5)) == "solid")) mesh_format = "stl";
   else if (text && extension == ".obj") mesh_format = "obj";
   if (!mesh_format.empty()) {
     try {

@@ -9,6 +9,7 @@
 // rules below claim tokens in a fixed order, and what no rule claims in the
 // last component is an unknown word.
 #include "vakhum/database/name_facts.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 
 #include <algorithm>
@@ -67,13 +68,6 @@ struct Token {
   bool follows_subject = false;  // the first token after the subject (and registered) number
 };
 
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
-
 bool is_digits(std::string_view text) {
   return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
 }
@@ -118,7 +112,7 @@ std::string_view without_extensions(std::string_view name) {
   while (true) {
     const std::size_t dot = name.rfind('.');
     if (dot == std::string_view::npos || dot == 0) return name;
-    if (!one_of(lower(name.substr(dot + 1)), extensions)) break;
+    if (!one_of(ascii_lower(name.substr(dot + 1)), extensions)) break;
     name = name.substr(0, dot);
   }
   const std::size_t dot = name.rfind('.');
@@ -152,7 +146,7 @@ std::vector<Token> tokens_of(std::string_view stem) {
     std::string_view piece = stem.substr(i, end - i);
     // "VAKHUMsubject006" reads as "vakhum" "subject006" (before the camel
     // humps, which would cut it as "VAKHU" "Msubject006").
-    if (piece.size() > 6 && lower(piece.substr(0, 6)) == "vakhum") {
+    if (piece.size() > 6 && ascii_lower(piece.substr(0, 6)) == "vakhum") {
       tokens.push_back({"vakhum", separator});
       separator = glued;
       piece.remove_prefix(6);
@@ -642,7 +636,7 @@ class ComponentReader {
 };
 
 Context context_of_kind(std::string_view kind, bool& known) {
-  const std::string k = lower(kind);
+  const std::string k = ascii_lower(kind);
   known = true;
   if (k == "ct" || k == "dicom") return Context::ct;
   if (k == "fe" || k == "fem") return Context::fe;
@@ -655,7 +649,7 @@ Context context_of_kind(std::string_view kind, bool& known) {
 
 // "vakhum_stl", "VAKHUM-STL" -> the section; "" when none.
 std::string_view section_of(std::string_view stem) {
-  std::string key = lower(stem);
+  std::string key = ascii_lower(stem);
   std::replace(key.begin(), key.end(), '-', '_');
   std::replace(key.begin(), key.end(), ' ', '_');
   if (key == "doc") return "doc";
@@ -695,7 +689,7 @@ NameFacts name_facts(std::string_view path, std::string_view kind) {
     for (const std::string_view stem : stems) {
       const std::string_view section = section_of(stem);
       if (!section.empty()) context = context_of_section(section);
-      if (section.empty() && context == Context::none && lower(stem) == "hanimsimulation")
+      if (section.empty() && context == Context::none && ascii_lower(stem) == "hanimsimulation")
         context = Context::kinematics;
     }
   }
@@ -713,7 +707,7 @@ NameFacts name_facts(std::string_view path, std::string_view kind) {
       if (section == "vakhum_pgd_invivo") facts.smoothed = false;
       continue;
     }
-    if (lower(stem) == "data") continue;  // chapter I: the DATA section's root
+    if (ascii_lower(stem) == "data") continue;  // chapter I: the DATA section's root
     ComponentReader reader(tokens_of(stem), context, facts);
     reader.read();
     simulation_marker = simulation_marker || reader.simulation_marker();

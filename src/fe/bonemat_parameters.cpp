@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
@@ -22,12 +23,6 @@ const char* const known_keys[] = {
     "rhoAshb2",    "rhoAshb3",   "numEparam",     "Ethresh1", "Ethresh2", "Ea1",      "Ea2",
     "Ea3",         "Eb1",        "Eb2",           "Eb3",      "Ec1",      "Ec2",      "Ec3",
     "minVal",      "poisson",    "ignore"};
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 // The `key = value` lines of a parameter file, each with its line number.
 class ParameterLines {
@@ -82,7 +77,7 @@ class ParameterLines {
     if (!has(key)) return std::nullopt;
     const Entry& entry = entries_.at(key);
     for (std::size_t i = 0; i < words.size(); ++i) {
-      if (lower(entry.value) == lower(words[i])) return i;
+      if (ascii_lower(entry.value) == ascii_lower(words[i])) return i;
     }
     std::string list;
     for (const auto& w : words) list += (list.empty() ? "" : " or ") + w;
@@ -342,7 +337,7 @@ BonematOptions parse_bonemat_json(const std::string& text, const std::string& fi
 
 BonematParameterFile read_bonemat_parameters(const std::filesystem::path& path) {
   const std::string text = read_file(path);
-  if (lower(path.extension().string()) == ".json") return {parse_bonemat_json(text, path.string()), {}};
+  if (lower_extension(path) == ".json") return {parse_bonemat_json(text, path.string()), {}};
   return parse_bonemat_parameters(text, path.string());
 }
 

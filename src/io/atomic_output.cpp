@@ -9,6 +9,7 @@
 #include <random>
 #include <system_error>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
@@ -17,11 +18,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string system_message() { return std::strerror(errno); }
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 std::string random_suffix() {
   std::random_device random;
@@ -105,9 +101,9 @@ void check_output_path(const fs::path& named, const OutputRules& rules) {
     if (!destination.has_filename()) refuse(destination, "names a folder: give a file name");
   }
   if (!rules.extensions.empty()) {
-    const std::string name = lower(destination.filename().string());
+    const std::string name = ascii_lower(destination.filename().string());
     const bool known = std::any_of(rules.extensions.begin(), rules.extensions.end(), [&](const std::string& e) {
-      return name.size() > e.size() && name.ends_with(lower(e));
+      return name.size() > e.size() && name.ends_with(ascii_lower(e));
     });
     if (!known) {
       std::string list;

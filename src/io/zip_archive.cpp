@@ -8,6 +8,7 @@
 #include <cctype>
 #include <memory>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -171,12 +172,7 @@ bool is_safe_member_name(std::string_view name) {
   return true;
 }
 
-bool has_zip_extension(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension == ".zip";
-}
+bool has_zip_extension(const std::filesystem::path& path) { return lower_extension(path) == ".zip"; }
 
 std::vector<ZipMember> list_zip_members(const std::filesystem::path& archive) {
   const std::string name = archive.string();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "vakhum/imaging/png_writer.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
@@ -56,9 +57,7 @@ LineChart joint_angle_chart(const JointAngles& angles, const std::string& title)
 }
 
 void write_joint_angle_plot(const std::filesystem::path& path, const JointAngles& angles, const std::string& title) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = lower_extension(path);
   const LineChart chart = joint_angle_chart(angles, title);
   if (extension == ".svg") {
     write_file_atomically(path, line_chart_svg(chart));

@@ -3,15 +3,14 @@
 #include <algorithm>
 #include <cctype>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/joint_angles_csv.h"
 
 namespace vakhum {
 
 JointAnglesFormat joint_angles_format(const std::filesystem::path& path) {
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string extension = lower_extension(path);
   if (extension == ".csv") return JointAnglesFormat::csv;
   if (extension == ".mot" || extension == ".sto") return JointAnglesFormat::opensim_storage;
   throw InputError(path.string() + ": unknown joint angles format '" + extension + "': expected .csv, .mot or .sto");

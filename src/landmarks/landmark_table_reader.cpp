@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/landmarks/landmark_table_io.h"
@@ -16,8 +17,7 @@ namespace {
 enum class Column { number, name, body, status, x, y, z };
 
 std::optional<Column> header_column(std::string_view token) {
-  std::string lower(token);
-  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = ascii_lower(token);
   if (lower == "n") return Column::number;
   if (lower == "name" || lower == "acr" || lower == "ac" || lower == "acronym") return Column::name;
   if (lower == "b") return Column::body;

@@ -20,6 +20,7 @@
 #include <boost/beast/core.hpp>
 #include <boost/beast/http.hpp>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/server/http_semantics.h"
 
 namespace vakhum::server {
@@ -97,9 +98,7 @@ class Session : public std::enable_shared_from_this<Session> {
     if (!request) return respond_now(error_response(400, "malformed request target"), keep_alive);
     request->method = std::string(method);
     for (const auto& field : message) {
-      std::string name(field.name_string());
-      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return std::tolower(c); });
-      request->headers[name] = std::string(field.value());
+      request->headers[ascii_lower(std::string(field.name_string()))] = std::string(field.value());
     }
     Response response;
     try {

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cstdlib>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/mapped_file.h"
 #include "vakhum/io/parse_error.h"
@@ -184,8 +185,7 @@ std::string content_type_of(const std::string& name) {
       {".vtu", "application/xml"},             {".xml", "application/xml"},
       {".nrrd", "application/octet-stream"},   {".wasm", "application/wasm"},
   };
-  std::string extension = fs::path(name).extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string extension = lower_extension(name);
   const auto it = types.find(extension);
   return it == types.end() ? "application/octet-stream" : it->second;
 }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <map>
 
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/number_format.h"
@@ -17,12 +18,6 @@ namespace {
 
 // Table 3 prints 4 subjects; a wider table is fine, an absurd one is refused.
 constexpr std::size_t max_fields = 3 * 256 + 8;
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
 
 std::string_view without_comment(std::string_view line) { return trim(line.substr(0, line.find('#'))); }
 
@@ -42,7 +37,7 @@ class Parser {
   RegistrationTable parse() {
     std::string_view line;
     while (next(line)) {
-      if (lower(fields_[0]) == "subject") return parse_tsv();
+      if (ascii_lower(fields_[0]) == "subject") return parse_tsv();
       return parse_printed();
     }
     throw ParseError(name_, 0, "empty file: expected Table 3 (a line of subject names) or a TSV header "
@@ -98,7 +93,7 @@ class Parser {
   RegistrationTable parse_tsv() {
     static constexpr std::array<std::string_view, 8> header = {"subject", "segment", "tx", "ty", "tz", "dx", "dy", "dz"};
     if (count_ != header.size() ||
-        !std::equal(header.begin(), header.end(), fields_.begin(), [](std::string_view h, std::string_view f) { return h == lower(f); })) {
+        !std::equal(header.begin(), header.end(), fields_.begin(), [](std::string_view h, std::string_view f) { return h == ascii_lower(f); })) {
       fail("expected the TSV header 'subject segment tx ty tz dx dy dz'");
     }
     std::string_view line;
@@ -208,7 +203,7 @@ std::string table3_segment_key(std::string_view name) {
 }
 
 std::string subject_key(std::string_view name) {
-  std::string key = lower(trim(name));
+  std::string key = ascii_lower(trim(name));
   std::size_t digits = 0;
   if (key.rfind("subject", 0) == 0) {
     digits = 7;

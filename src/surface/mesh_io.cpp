@@ -13,6 +13,7 @@
 #include <string>
 
 #include "vakhum/io/byte_order.h"
+#include "vakhum/io/ascii_case.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/mesh_io.h"
@@ -25,21 +26,16 @@
 namespace vakhum {
 namespace {
 
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
 
 }  // namespace
 
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
-  const std::string extension = lower(path.extension().string());
+  const std::string extension = lower_extension(path);
   if (extension == ".stl") return MeshFormat::stl;
   if (extension == ".surf") return MeshFormat::surf;
   if (extension == ".wrl" || extension == ".vrml") return MeshFormat::vrml;
-  if (extension == ".gz" && lower(path.stem().extension().string()) == ".wrl") return MeshFormat::vrml;
+  if (extension == ".gz" && lower_extension(path.stem()) == ".wrl") return MeshFormat::vrml;
   if (extension == ".obj") return MeshFormat::obj;
   if (extension == ".ply") return MeshFormat::ply;
   throw InputError(path.string() + ": unknown surface format '" + extension +
@@ -57,7 +53,7 @@ MeshFormat detect_mesh_format(const std::filesystem::path& path) {
     if (*size >= binary_size && *size - binary_size < 50) return MeshFormat::stl;
   }
   const std::size_t word = head.find_first_not_of(" \t\r\n");
-  if (word != std::string::npos && lower(head.substr(word, 5)) == "solid") return MeshFormat::stl;
+  if (word != std::string::npos && ascii_lower(head.substr(word, 5)) == "solid") return MeshFormat::stl;
   return mesh_format_from_extension(path);
 }
 
