@@ -205,6 +205,7 @@ add_library(vakhum
   src/skeleton/hanim_vrml.cpp
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
+  src/skeleton/scene_walk.cpp
   src/skeleton/trial_animation.cpp
   src/skeleton/full_skeleton.cpp
   src/skeleton/bake.cpp

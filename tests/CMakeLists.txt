@@ -48,6 +48,7 @@ add_executable(vakhum_tests
   skeleton/hanim_vrml.tests.cpp
   skeleton/x3d.tests.cpp
   skeleton/gltf.tests.cpp
+  skeleton/scene_walk.tests.cpp
   database/name_facts.tests.cpp
   database/catalog.tests.cpp
   database/entry_dataset.tests.cpp

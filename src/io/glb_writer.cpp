@@ -3,10 +3,7 @@
 #include "vakhum/io/glb_writer.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <limits>
-
-#include "vakhum/io/number_format.h"
 
 namespace vakhum {
 namespace {
@@ -23,51 +20,21 @@ const char* accessor_type(std::size_t components) {
   }
 }
 
-template <class Items>
-std::string json_list(const Items& items) {
-  std::string text = "[";
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (i > 0) text += ',';
-    text += items[i];
-  }
-  return text + "]";
-}
-
 }  // namespace
-
-std::string gltf_json_string(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + '"';
-}
-
-std::string gltf_json_float(float value) { return format_shortest(static_cast<double>(value)); }
 
 std::size_t GlbBuffer::add_view(const void* data, std::size_t bytes, GltfTarget target) {
   const std::size_t offset = bin_.size();
   bin_.append(static_cast<const char*>(data), bytes);
-  std::string view = "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(bytes);
-  if (target != GltfTarget::none) view += ",\"target\":" + std::to_string(static_cast<int>(target));
-  views_.push_back(view + "}");
+  nlohmann::ordered_json view = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes}};
+  if (target != GltfTarget::none) view["target"] = static_cast<int>(target);
+  views_.push_back(std::move(view));
   return views_.size() - 1;
 }
 
 std::size_t GlbBuffer::add_accessor(std::size_t view, int component_type, std::size_t count, std::size_t components,
                                     const std::vector<float>* bounds) {
-  std::string accessor = "{\"bufferView\":" + std::to_string(view) + ",\"componentType\":" +
-                         std::to_string(component_type) + ",\"count\":" + std::to_string(count) + ",\"type\":\"" +
-                         accessor_type(components) + "\"";
+  nlohmann::ordered_json accessor = {
+      {"bufferView", view}, {"componentType", component_type}, {"count", count}, {"type", accessor_type(components)}};
   if (bounds != nullptr) {
     std::vector<float> low(components, std::numeric_limits<float>::max());
     std::vector<float> high(components, std::numeric_limits<float>::lowest());
@@ -75,14 +42,10 @@ std::size_t GlbBuffer::add_accessor(std::size_t view, int component_type, std::s
       low[i % components] = std::min(low[i % components], (*bounds)[i]);
       high[i % components] = std::max(high[i % components], (*bounds)[i]);
     }
-    std::vector<std::string> low_text, high_text;
-    for (std::size_t k = 0; k < components; ++k) {
-      low_text.push_back(gltf_json_float(low[k]));
-      high_text.push_back(gltf_json_float(high[k]));
-    }
-    accessor += ",\"min\":" + json_list(low_text) + ",\"max\":" + json_list(high_text);
+    accessor["min"] = low;  // each float as the double of its value
+    accessor["max"] = high;
   }
-  accessors_.push_back(accessor + "}");
+  accessors_.push_back(std::move(accessor));
   return accessors_.size() - 1;
 }
 
@@ -98,13 +61,15 @@ std::size_t GlbBuffer::add_indices(const std::vector<std::uint32_t>& indices) {
   return add_accessor(view, unsigned_int_type, indices.size(), 1, nullptr);
 }
 
-std::string GlbBuffer::json_members() const {
-  return "\"accessors\":" + json_list(accessors_) + ",\"bufferViews\":" + json_list(views_) +
-         ",\"buffers\":[{\"byteLength\":" + std::to_string((bin_.size() + 3) / 4 * 4) + "}]";
+void GlbBuffer::add_members(nlohmann::ordered_json& document) const {
+  document["accessors"] = accessors_;
+  document["bufferViews"] = views_;
+  document["buffers"] = nlohmann::ordered_json::array({{{"byteLength", (bin_.size() + 3) / 4 * 4}}});
 }
 
-std::string GlbBuffer::glb(std::string_view json) const {
-  std::string chunk_json(json);
+std::string GlbBuffer::glb(const nlohmann::ordered_json& document) const {
+  // A name that is not UTF-8 (a Latin-1 file name) gets U+FFFD, not an exception.
+  std::string chunk_json = document.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   while (chunk_json.size() % 4 != 0) chunk_json += ' ';
   std::string bin = bin_;
   while (bin.size() % 4 != 0) bin += '\0';

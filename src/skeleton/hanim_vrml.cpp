@@ -5,6 +5,7 @@
 #include "vakhum/skeleton/hanim_vrml.h"
 
 #include "scene_text.h"
+#include "scene_walk.h"
 #include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
@@ -165,12 +166,17 @@ void append_shape(std::string& out, const AnimationShape& shape, const Eigen::Ve
   out += "}\n";
 }
 
-class Writer {
+// The H-Anim VRML97 file, one scene_walk.h callback at a time. A joint of
+// depth d is indented 2 + 2 d levels, its segment two more (inside
+// `children [`), the segment's shapes and sites two more again.
+class HanimVrmlEmitter final : public SceneEmitter {
  public:
-  Writer(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
+  HanimVrmlEmitter(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
       : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
 
-  std::string text() {
+  std::string take_text() { return std::move(out_); }
+
+  void begin_scene() override {
     out_ += "#VRML V2.0 utf8\n";
     out_ += "# H-Anim 1.1 humanoid: " + a_.name + ", " + std::to_string(a_.frames) + " frames, written by vakhum.\n";
     out_ += "# Units: metres. Frame: y up, x anterior, z right (guide §6.2).\n\n";
@@ -186,127 +192,127 @@ class Writer {
     if (scene_.ground) append_ground();
     out_ += "DEF hanim_humanoid Humanoid {\n  name " + vrml_string(a_.name) + "\n  version \"1.1\"\n";
     out_ += "  info [ \"humanoidVersion=1.1\" \"authorName=vakhum\" ]\n  humanoidBody [\n";
-    for (std::size_t j = 0; j < a_.joints.size(); ++j) {
-      if (a_.joints[j].parent == AnimationJoint::no_parent) append_joint(j, 2);
+  }
+
+  void begin_joint(std::size_t j, std::size_t depth, const std::optional<RigidTransform>& rest) override {
+    const AnimationJoint& joint = a_.joints[j];
+    const std::size_t indent = joint_indent(depth);
+    const std::string def = "hanim_" + joint.name;
+    joint_defs_.push_back(def);
+    append_indent(out_, indent);
+    out_ += "DEF " + def + " Joint {\n";
+    append_indent(out_, indent + 1);
+    out_ += "name " + vrml_string(joint.name) + "\n";
+    append_indent(out_, indent + 1);
+    out_ += "center ";
+    append_numbers(out_, Eigen::Vector3d(joint.center * metres_per_mm));
+    out_ += '\n';
+    if (rest) {
+      const TransformFields first = transform_fields(*rest, joint.center);
+      append_indent(out_, indent + 1);
+      out_ += "rotation ";
+      append_numbers(out_, first.rotation);
+      out_ += "\n";
+      append_indent(out_, indent + 1);
+      out_ += "translation ";
+      append_numbers(out_, first.translation);
+      out_ += "\n";
     }
+    append_indent(out_, indent + 1);
+    out_ += "children [\n";
+  }
+
+  void begin_segment(std::size_t j, std::size_t depth) override {
+    const AnimationJoint& joint = a_.joints[j];
+    const std::size_t indent = joint_indent(depth) + 2;
+    const std::string def = "hanim_" + joint.segment_name;
+    segment_defs_.push_back(def);
+    append_indent(out_, indent);
+    out_ += "DEF " + def + " Segment {\n";
+    append_indent(out_, indent + 1);
+    out_ += "name " + vrml_string(joint.segment_name) + "\n";
+    append_indent(out_, indent + 1);
+    out_ += "children [\n";
+  }
+
+  void shape(std::size_t j, const AnimationShape& shape, std::size_t depth) override {
+    append_shape(out_, shape, scene_text::shape_colour(a_.joints[j], bones_), bones_, joint_indent(depth) + 4);
+  }
+
+  void site(std::size_t j, std::size_t i, std::size_t depth) override {
+    const AnimationJoint& joint = a_.joints[j];
+    const std::string site = joint.sites.names[i] + "_pt";
+    site_defs_.push_back("hanim_" + site);
+    append_indent(out_, joint_indent(depth) + 4);
+    out_ += "DEF hanim_" + site + " Site { name " + vrml_string(site) + " translation ";
+    append_numbers(out_, Eigen::Vector3d(joint.sites.points.col(static_cast<Eigen::Index>(i)) * metres_per_mm));
+    out_ += " }\n";
+  }
+
+  void end_segment(std::size_t, std::size_t depth) override { close_children(joint_indent(depth) + 2); }
+
+  void end_joint(std::size_t, std::size_t depth) override { close_children(joint_indent(depth)); }
+
+  void end_skeleton() override {
     out_ += "  ]\n";
     append_uses("joints", joint_defs_);
     append_uses("segments", segment_defs_);
     append_uses("sites", site_defs_);
     out_ += "}\n\n";
-    append_animation();
-    return std::move(out_);
+    out_ += "DEF hanim_clock TimeSensor { cycleInterval ";
+    append_number(out_, a_.duration(), 9);
+    out_ += " loop TRUE }\n";
+    keys_ = "  key [";
+    for (std::size_t n = 0; n < a_.frames; ++n) {
+      keys_ += (n % 10 == 0) ? "\n    " : " ";
+      append_number(keys_, scene_text::key_fraction(a_, n));
+    }
+    keys_ += "\n  ]\n";
   }
 
+  void motion(std::size_t j, const std::vector<RigidTransform>& local) override {
+    const AnimationJoint& joint = a_.joints[j];
+    std::vector<TransformFields> fields;
+    fields.reserve(local.size());
+    for (const RigidTransform& motion : local) fields.push_back(transform_fields(motion, joint.center));
+    for (const bool rotation : {true, false}) {
+      const std::string def = joint.name + (rotation ? "_rotation" : "_translation");
+      out_ += "DEF " + def + (rotation ? " OrientationInterpolator {\n" : " PositionInterpolator {\n");
+      out_ += keys_;
+      out_ += "  keyValue [\n";
+      for (const TransformFields& f : fields) {
+        out_ += "    ";
+        if (rotation) {
+          append_numbers(out_, f.rotation);
+        } else {
+          append_numbers(out_, f.translation);
+        }
+        out_ += ",\n";
+      }
+      out_ += "  ]\n}\n";
+      routes_ += "ROUTE hanim_clock.fraction_changed TO " + def + ".set_fraction\n";
+      routes_ += "ROUTE " + def + ".value_changed TO hanim_" + joint.name +
+                 (rotation ? ".set_rotation\n" : ".set_translation\n");
+    }
+  }
+
+  void end_scene() override { out_ += routes_; }
+
  private:
+  static std::size_t joint_indent(std::size_t depth) { return 2 + 2 * depth; }
+
+  // The `children [ ... ]` of a Joint or Segment at `indent`, and the node.
+  void close_children(std::size_t indent) {
+    append_indent(out_, indent + 1);
+    out_ += "]\n";
+    append_indent(out_, indent);
+    out_ += "}\n";
+  }
+
   void append_uses(const char* field, const std::vector<std::string>& defs) {
     out_ += std::string("  ") + field + " [";
     for (const std::string& def : defs) out_ += " USE " + def;
     out_ += " ]\n";
-  }
-
-  void append_joint(std::size_t j, std::size_t depth) {
-    const AnimationJoint& joint = a_.joints[j];
-    const TransformFields first = transform_fields(joint_local_motion(a_, j, 0), joint.center);
-    const std::string def = "hanim_" + joint.name;
-    joint_defs_.push_back(def);
-    append_indent(out_, depth);
-    out_ += "DEF " + def + " Joint {\n";
-    append_indent(out_, depth + 1);
-    out_ += "name " + vrml_string(joint.name) + "\n";
-    append_indent(out_, depth + 1);
-    out_ += "center ";
-    append_numbers(out_, Eigen::Vector3d(joint.center * metres_per_mm));
-    out_ += '\n';
-    if (joint_moves(a_, j)) {
-      append_indent(out_, depth + 1);
-      out_ += "rotation ";
-      append_numbers(out_, first.rotation);
-      out_ += "\n";
-      append_indent(out_, depth + 1);
-      out_ += "translation ";
-      append_numbers(out_, first.translation);
-      out_ += "\n";
-    }
-    append_indent(out_, depth + 1);
-    out_ += "children [\n";
-    if (!joint.segment_name.empty()) append_segment(joint, depth + 2);
-    for (std::size_t child = j + 1; child < a_.joints.size(); ++child) {
-      if (a_.joints[child].parent == j) append_joint(child, depth + 2);
-    }
-    append_indent(out_, depth + 1);
-    out_ += "]\n";
-    append_indent(out_, depth);
-    out_ += "}\n";
-  }
-
-  void append_segment(const AnimationJoint& joint, std::size_t depth) {
-    const std::string def = "hanim_" + joint.segment_name;
-    segment_defs_.push_back(def);
-    append_indent(out_, depth);
-    out_ += "DEF " + def + " Segment {\n";
-    append_indent(out_, depth + 1);
-    out_ += "name " + vrml_string(joint.segment_name) + "\n";
-    append_indent(out_, depth + 1);
-    out_ += "children [\n";
-    for (const AnimationShape& shape : joint.shapes) {
-      append_shape(out_, shape, scene_text::shape_colour(joint, bones_), bones_, depth + 2);
-    }
-    for (std::size_t i = 0; i < joint.sites.names.size(); ++i) {
-      const std::string site = joint.sites.names[i] + "_pt";
-      site_defs_.push_back("hanim_" + site);
-      append_indent(out_, depth + 2);
-      out_ += "DEF hanim_" + site + " Site { name " + vrml_string(site) + " translation ";
-      append_numbers(out_, Eigen::Vector3d(joint.sites.points.col(static_cast<Eigen::Index>(i)) * metres_per_mm));
-      out_ += " }\n";
-    }
-    append_indent(out_, depth + 1);
-    out_ += "]\n";
-    append_indent(out_, depth);
-    out_ += "}\n";
-  }
-
-  void append_keys() {
-    out_ += "  key [";
-    for (std::size_t n = 0; n < a_.frames; ++n) {
-      out_ += (n % 10 == 0) ? "\n    " : " ";
-      append_number(out_, a_.frames > 1 ? static_cast<double>(n) / static_cast<double>(a_.frames - 1) : 0.0);
-    }
-    out_ += "\n  ]\n";
-  }
-
-  void append_animation() {
-    out_ += "DEF hanim_clock TimeSensor { cycleInterval ";
-    append_number(out_, a_.duration(), 9);
-    out_ += " loop TRUE }\n";
-    std::string routes;
-    for (std::size_t j = 0; j < a_.joints.size(); ++j) {
-      if (!joint_moves(a_, j)) continue;
-      const AnimationJoint& joint = a_.joints[j];
-      std::vector<TransformFields> fields;
-      fields.reserve(a_.frames);
-      for (std::size_t n = 0; n < a_.frames; ++n) fields.push_back(transform_fields(joint_local_motion(a_, j, n), joint.center));
-      for (const bool rotation : {true, false}) {
-        const std::string def = joint.name + (rotation ? "_rotation" : "_translation");
-        out_ += "DEF " + def + (rotation ? " OrientationInterpolator {\n" : " PositionInterpolator {\n");
-        append_keys();
-        out_ += "  keyValue [\n";
-        for (const TransformFields& f : fields) {
-          out_ += "    ";
-          if (rotation) {
-            append_numbers(out_, f.rotation);
-          } else {
-            append_numbers(out_, f.translation);
-          }
-          out_ += ",\n";
-        }
-        out_ += "  ]\n}\n";
-        routes += "ROUTE hanim_clock.fraction_changed TO " + def + ".set_fraction\n";
-        routes += "ROUTE " + def + ".value_changed TO hanim_" + joint.name +
-                  (rotation ? ".set_rotation\n" : ".set_translation\n");
-      }
-    }
-    out_ += routes;
   }
 
   // ground_corners, drawn from both sides.
@@ -328,6 +334,8 @@ class Writer {
   bool bones_;
   SceneOptions scene_;
   std::string out_;
+  std::string keys_;    // the interpolators' key field, the same for all
+  std::string routes_;  // after the interpolators they name
   std::vector<std::string> joint_defs_;
   std::vector<std::string> segment_defs_;
   std::vector<std::string> site_defs_;
@@ -336,7 +344,9 @@ class Writer {
 }  // namespace
 
 std::string hanim_vrml_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
-  return Writer(animation, style, scene).text();
+  HanimVrmlEmitter emitter(animation, style, scene);
+  walk_scene(animation, emitter);
+  return emitter.take_text();
 }
 
 void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,

@@ -1,7 +1,7 @@
 #pragma once
 // Text pieces the H-Anim VRML97 and X3D writers share: numbers rounded to a
 // fixed number of decimals without trailing zeros, appended in place; the
-// viewpoint and colours of the humanoid.
+// viewpoint, the interpolators' keys and the colours of the humanoid.
 
 #include <Eigen/Core>
 #include <string>
@@ -45,6 +45,12 @@ void append_numbers(std::string& out, const Vector& values, int max_decimals = d
 /// direction -z, y up), framing the whole motion; position in metres.
 inline Eigen::Vector3d side_viewpoint(const Animation& animation) {
   return side_view(animation).position * metres_per_mm;
+}
+
+/// The interpolators' key of 0-based frame n: n / (frames - 1), the
+/// TimeSensor's fraction at the frame's time; 0 for a one-frame trial.
+inline double key_fraction(const Animation& animation, std::size_t frame) {
+  return animation.frames > 1 ? static_cast<double>(frame) / static_cast<double>(animation.frames - 1) : 0.0;
 }
 
 /// The ground's grey.

@@ -97,9 +97,10 @@ std::string mesh_glb(const TriMesh& input, const MeshGlbOptions& options) {
   }
 
   GlbBuffer buffer;
-  std::string attributes = "\"POSITION\":" + std::to_string(buffer.add_floats(positions, 3, true, GltfTarget::array_buffer));
-  attributes += ",\"NORMAL\":" + std::to_string(buffer.add_floats(normals, 3, false, GltfTarget::array_buffer));
-  if (coloured) attributes += ",\"COLOR_0\":" + std::to_string(buffer.add_floats(colours, 3, false, GltfTarget::array_buffer));
+  nlohmann::ordered_json attributes = {
+      {"POSITION", buffer.add_floats(positions, 3, true, GltfTarget::array_buffer)},
+      {"NORMAL", buffer.add_floats(normals, 3, false, GltfTarget::array_buffer)}};
+  if (coloured) attributes["COLOR_0"] = buffer.add_floats(colours, 3, false, GltfTarget::array_buffer);
   const std::size_t index = buffer.add_indices(indices);
 
   nlohmann::json extras = options.extras;
@@ -107,17 +108,23 @@ std::string mesh_glb(const TriMesh& input, const MeshGlbOptions& options) {
                            {"vertices", input.vertices.size()},
                            {"shown_triangles", mesh.triangles.size()},
                            {"decimated", decimated}};
-  const std::string name = gltf_json_string(options.name);
-  const std::string base = coloured ? "1,1,1,1" : "0.89,0.86,0.79,1";  // white, or bone-white
-  std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"vakhum mesh_glb\"},\"scene\":0,";
-  json += "\"scenes\":[{\"name\":" + name + ",\"nodes\":[0],\"extras\":" + extras.dump() + "}],";
-  json += "\"nodes\":[{\"name\":" + name + ",\"mesh\":0}],";
-  json += "\"meshes\":[{\"name\":" + name + ",\"primitives\":[{\"attributes\":{" + attributes +
-          "},\"indices\":" + std::to_string(index) + ",\"material\":0,\"mode\":4}]}],";
-  json += "\"materials\":[{\"name\":" + std::string(coloured ? "\"vertex colours\"" : "\"bone\"") +
-          ",\"pbrMetallicRoughness\":{\"baseColorFactor\":[" + base + "],\"metallicFactor\":0,\"roughnessFactor\":0.8}}],";
-  json += buffer.json_members() + "}";
-  return buffer.glb(json);
+  const nlohmann::ordered_json base =
+      coloured ? nlohmann::ordered_json::array({1, 1, 1, 1}) : nlohmann::ordered_json::array({0.89, 0.86, 0.79, 1});
+  nlohmann::ordered_json document = {
+      {"asset", {{"version", "2.0"}, {"generator", "vakhum mesh_glb"}}},
+      {"scene", 0},
+      {"scenes", nlohmann::ordered_json::array({{{"name", options.name}, {"nodes", nlohmann::ordered_json::array({0})}, {"extras", extras}}})},
+      {"nodes", nlohmann::ordered_json::array({{{"name", options.name}, {"mesh", 0}}})},
+      {"meshes", nlohmann::ordered_json::array({{{"name", options.name},
+                                                  {"primitives", nlohmann::ordered_json::array({{{"attributes", attributes},
+                                                                                                  {"indices", index},
+                                                                                                  {"material", 0},
+                                                                                                  {"mode", 4}}})}}})},
+      {"materials", nlohmann::ordered_json::array(
+                        {{{"name", coloured ? "vertex colours" : "bone"},
+                          {"pbrMetallicRoughness", {{"baseColorFactor", base}, {"metallicFactor", 0}, {"roughnessFactor", 0.8}}}}})}};
+  buffer.add_members(document);
+  return buffer.glb(document);
 }
 
 }  // namespace vakhum

@@ -10,11 +10,16 @@
 // view starts 4-byte aligned (float32 and uint32 only); the buffer is padded
 // with zeros to 4 bytes, the JSON chunk with spaces (§4.4.3). Values are
 // written in the host's byte order, which glTF's little-endian requires.
+//
+// The JSON is built as a nlohmann::ordered_json document (members in the
+// order they are set). A float is put in it as the double of the same value
+// (gltf_number), which the document prints with the shortest digits that
+// read back as that double: a reader gets the float exactly.
 
 #include <cstddef>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace vakhum {
@@ -23,11 +28,9 @@ namespace vakhum {
 /// animation data, which no vertex attribute reads.
 enum class GltfTarget { none = 0, array_buffer = 34962, element_array_buffer = 34963 };
 
-/// A JSON string literal: quoted, with '"', '\\' and control characters escaped.
-std::string gltf_json_string(std::string_view text);
-
-/// A float's exact value as JSON: the shortest text that reads back as it.
-std::string gltf_json_float(float value);
+/// `value` rounded to float32, the precision of the accessors' data, as
+/// the double the JSON document holds.
+inline double gltf_number(double value) { return static_cast<double>(static_cast<float>(value)); }
 
 class GlbBuffer {
  public:
@@ -42,14 +45,14 @@ class GlbBuffer {
   /// ELEMENT_ARRAY_BUFFER view. Returns the accessor's index.
   std::size_t add_indices(const std::vector<std::uint32_t>& indices);
 
-  /// The document's members for this buffer, without braces:
-  /// "accessors":[...],"bufferViews":[...],"buffers":[{"byteLength":N}].
-  std::string json_members() const;
+  /// Sets the document's members for this buffer: "accessors", "bufferViews"
+  /// and "buffers":[{"byteLength":N}].
+  void add_members(nlohmann::ordered_json& document) const;
 
   /// The .glb: the 12-byte header (magic "glTF", version 2, length), the
-  /// JSON chunk holding `json` (a whole glTF document that ends with
-  /// json_members()), the BIN chunk holding the buffer.
-  std::string glb(std::string_view json) const;
+  /// JSON chunk holding `document` (a whole glTF document, add_members
+  /// called on it), the BIN chunk holding the buffer.
+  std::string glb(const nlohmann::ordered_json& document) const;
 
  private:
   std::size_t add_view(const void* data, std::size_t bytes, GltfTarget target);
@@ -57,8 +60,8 @@ class GlbBuffer {
                            const std::vector<float>* bounds);
 
   std::string bin_;
-  std::vector<std::string> views_;
-  std::vector<std::string> accessors_;
+  nlohmann::ordered_json views_ = nlohmann::ordered_json::array();
+  nlohmann::ordered_json accessors_ = nlohmann::ordered_json::array();
 };
 
 }  // namespace vakhum

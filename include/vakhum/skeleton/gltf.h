@@ -21,7 +21,10 @@
 //   - with SceneOptions::ground, a root node "ground" with a one-quad mesh
 //     (ground_corners) and a double-sided grey material.
 // Accessors of POSITION and of animation input carry min/max, as the
-// specification requires; buffer views are 4-byte aligned.
+// specification requires; buffer views are 4-byte aligned. The JSON is a
+// nlohmann::ordered_json document (io/glb_writer.h: floats as the doubles of
+// their float32 values); the H-Anim VRML and X3D writers walk the same
+// scene (src/skeleton/scene_walk.h) in the same order.
 
 #include <filesystem>
 #include <string>
