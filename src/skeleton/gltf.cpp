@@ -165,12 +165,11 @@ class GltfEmitter final : public SceneEmitter {
       for (int k = 0; k < 3; ++k) positions.push_back(static_cast<float>(corner[k] * metres_per_mm));
     }
     const Eigen::Vector3d colour = scene_text::ground_colour();
-    // Emissive too: a side view sees the ground at a grazing angle to the light.
     Json base = colour_factor(colour);
     base.push_back(1);
     materials_.push_back({{"name", "ground"},
                           {"doubleSided", true},
-                          {"emissiveFactor", colour_factor(0.6 * colour)},
+                          {"emissiveFactor", colour_factor(scene_text::ground_emissive_colour())},
                           {"pbrMetallicRoughness", {{"baseColorFactor", base}, {"metallicFactor", 0}, {"roughnessFactor", 1}}}});
     primitives_ = Json::array();
     primitive(positions, {0, 1, 2, 0, 2, 3}, materials_.size() - 1);

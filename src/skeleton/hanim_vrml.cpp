@@ -5,7 +5,6 @@
 #include "vakhum/skeleton/hanim_vrml.h"
 
 #include "scene_text.h"
-#include "scene_walk.h"
 #include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
@@ -169,12 +168,10 @@ void append_shape(std::string& out, const AnimationShape& shape, const Eigen::Ve
 // The H-Anim VRML97 file, one scene_walk.h callback at a time. A joint of
 // depth d is indented 2 + 2 d levels, its segment two more (inside
 // `children [`), the segment's shapes and sites two more again.
-class HanimVrmlEmitter final : public SceneEmitter {
+class HanimVrmlEmitter final : public scene_text::TextEmitter {
  public:
   HanimVrmlEmitter(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
-      : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
-
-  std::string take_text() { return std::move(out_); }
+      : TextEmitter(animation, style, scene) {}
 
   void begin_scene() override {
     out_ += "#VRML V2.0 utf8\n";
@@ -199,27 +196,15 @@ class HanimVrmlEmitter final : public SceneEmitter {
     const std::size_t indent = joint_indent(depth);
     const std::string def = "hanim_" + joint.name;
     joint_defs_.push_back(def);
-    append_indent(out_, indent);
-    out_ += "DEF " + def + " Joint {\n";
-    append_indent(out_, indent + 1);
-    out_ += "name " + vrml_string(joint.name) + "\n";
-    append_indent(out_, indent + 1);
-    out_ += "center ";
-    append_numbers(out_, Eigen::Vector3d(joint.center * metres_per_mm));
-    out_ += '\n';
+    line(indent, "DEF " + def + " Joint {");
+    line(indent + 1, "name " + vrml_string(joint.name));
+    field(indent + 1, "center", Eigen::Vector3d(joint.center * metres_per_mm));
     if (rest) {
       const TransformFields first = transform_fields(*rest, joint.center);
-      append_indent(out_, indent + 1);
-      out_ += "rotation ";
-      append_numbers(out_, first.rotation);
-      out_ += "\n";
-      append_indent(out_, indent + 1);
-      out_ += "translation ";
-      append_numbers(out_, first.translation);
-      out_ += "\n";
+      field(indent + 1, "rotation", first.rotation);
+      field(indent + 1, "translation", first.translation);
     }
-    append_indent(out_, indent + 1);
-    out_ += "children [\n";
+    line(indent + 1, "children [");
   }
 
   void begin_segment(std::size_t j, std::size_t depth) override {
@@ -227,12 +212,9 @@ class HanimVrmlEmitter final : public SceneEmitter {
     const std::size_t indent = joint_indent(depth) + 2;
     const std::string def = "hanim_" + joint.segment_name;
     segment_defs_.push_back(def);
-    append_indent(out_, indent);
-    out_ += "DEF " + def + " Segment {\n";
-    append_indent(out_, indent + 1);
-    out_ += "name " + vrml_string(joint.segment_name) + "\n";
-    append_indent(out_, indent + 1);
-    out_ += "children [\n";
+    line(indent, "DEF " + def + " Segment {");
+    line(indent + 1, "name " + vrml_string(joint.segment_name));
+    line(indent + 1, "children [");
   }
 
   void shape(std::size_t j, const AnimationShape& shape, std::size_t depth) override {
@@ -301,12 +283,26 @@ class HanimVrmlEmitter final : public SceneEmitter {
  private:
   static std::size_t joint_indent(std::size_t depth) { return 2 + 2 * depth; }
 
+  void line(std::size_t indent, const std::string& text) {
+    append_indent(out_, indent);
+    out_ += text;
+    out_ += '\n';
+  }
+
+  // A field of numbers on its own line.
+  template <class Vector>
+  void field(std::size_t indent, const char* name, const Vector& values) {
+    append_indent(out_, indent);
+    out_ += name;
+    out_ += ' ';
+    append_numbers(out_, values);
+    out_ += '\n';
+  }
+
   // The `children [ ... ]` of a Joint or Segment at `indent`, and the node.
   void close_children(std::size_t indent) {
-    append_indent(out_, indent + 1);
-    out_ += "]\n";
-    append_indent(out_, indent);
-    out_ += "}\n";
+    line(indent + 1, "]");
+    line(indent, "}");
   }
 
   void append_uses(const char* field, const std::vector<std::string>& defs) {
@@ -319,34 +315,18 @@ class HanimVrmlEmitter final : public SceneEmitter {
   void append_ground() {
     out_ += "DEF vakhum_ground Shape {\n  appearance Appearance { material Material { diffuseColor ";
     append_numbers(out_, scene_text::ground_colour(), 3);
-    out_ += " emissiveColor ";  // lit by itself: a side view sees it at a grazing angle
-    append_numbers(out_, Eigen::Vector3d(0.6 * scene_text::ground_colour()), 3);
+    out_ += " emissiveColor ";
+    append_numbers(out_, scene_text::ground_emissive_colour(), 3);
     out_ += " } }\n  geometry IndexedFaceSet {\n    solid FALSE\n    coord Coordinate { point [ ";
-    const auto corners = ground_corners(a_);
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-      if (i > 0) out_ += ", ";
-      append_numbers(out_, Eigen::Vector3d(corners[i] * metres_per_mm));
-    }
+    append_ground_points();
     out_ += " ] }\n    coordIndex [ 0 1 2 3 -1 ]\n  }\n}\n\n";
   }
-
-  const Animation& a_;
-  bool bones_;
-  SceneOptions scene_;
-  std::string out_;
-  std::string keys_;    // the interpolators' key field, the same for all
-  std::string routes_;  // after the interpolators they name
-  std::vector<std::string> joint_defs_;
-  std::vector<std::string> segment_defs_;
-  std::vector<std::string> site_defs_;
 };
 
 }  // namespace
 
 std::string hanim_vrml_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
-  HanimVrmlEmitter emitter(animation, style, scene);
-  walk_scene(animation, emitter);
-  return emitter.take_text();
+  return scene_text::emitted_text<HanimVrmlEmitter>(animation, style, scene);
 }
 
 void write_hanim_vrml(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,

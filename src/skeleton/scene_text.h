@@ -1,11 +1,14 @@
 #pragma once
-// Text pieces the H-Anim VRML97 and X3D writers share: numbers rounded to a
-// fixed number of decimals without trailing zeros, appended in place; the
-// viewpoint, the interpolators' keys and the colours of the humanoid.
+// What the H-Anim VRML97 and X3D writers share: numbers rounded to a fixed
+// number of decimals without trailing zeros, appended in place; the
+// viewpoint, the interpolators' keys and the colours of the humanoid and the
+// ground; the base of their two emitters (scene_walk.h).
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
+#include "scene_walk.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/skeleton/animation.h"
 
@@ -53,8 +56,10 @@ inline double key_fraction(const Animation& animation, std::size_t frame) {
   return animation.frames > 1 ? static_cast<double>(frame) / static_cast<double>(animation.frames - 1) : 0.0;
 }
 
-/// The ground's grey.
+/// The ground's grey, and what of it the ground emits: lit by itself, as a
+/// side view sees it at a grazing angle to the headlight.
 inline Eigen::Vector3d ground_colour() { return {0.55, 0.57, 0.52}; }
+inline Eigen::Vector3d ground_emissive_colour() { return 0.6 * ground_colour(); }
 
 /// Diffuse colour of a joint's shapes: right side warm, left side cool,
 /// pelvis and bones bone-white.
@@ -63,6 +68,45 @@ inline Eigen::Vector3d shape_colour(const AnimationJoint& joint, bool bones) {
   if (!joint.segment_code.empty() && joint.segment_code[0] == 'R') return {0.85, 0.42, 0.36};
   if (!joint.segment_code.empty() && joint.segment_code[0] == 'L') return {0.36, 0.52, 0.85};
   return {0.85, 0.80, 0.65};
+}
+
+/// The state both text emitters keep: the file's text, the DEF names that
+/// the Humanoid lists again (USE), the interpolators' key field, and the
+/// ROUTEs, written after the interpolators they name.
+class TextEmitter : public SceneEmitter {
+ public:
+  std::string take_text() { return std::move(out_); }
+
+ protected:
+  TextEmitter(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
+      : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
+
+  /// ground_corners in metres, "x y z, x y z, x y z, x y z".
+  void append_ground_points() {
+    const auto corners = ground_corners(a_);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      if (i > 0) out_ += ", ";
+      append_numbers(out_, Eigen::Vector3d(corners[i] * metres_per_mm));
+    }
+  }
+
+  const Animation& a_;
+  bool bones_;
+  SceneOptions scene_;
+  std::string out_;
+  std::string keys_;
+  std::string routes_;
+  std::vector<std::string> joint_defs_;
+  std::vector<std::string> segment_defs_;
+  std::vector<std::string> site_defs_;
+};
+
+/// The text of an Emitter (a TextEmitter) walked over `animation`.
+template <class Emitter>
+std::string emitted_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
+  Emitter emitter(animation, style, scene);
+  walk_scene(animation, emitter);
+  return emitter.take_text();
 }
 
 }  // namespace vakhum::scene_text

@@ -4,7 +4,6 @@
 #include "vakhum/io/xml_text.h"
 
 #include "scene_text.h"
-#include "scene_walk.h"
 #include "vakhum/io/atomic_output.h"
 
 namespace vakhum {
@@ -16,12 +15,10 @@ using scene_text::append_numbers;
 // The X3D file, one scene_walk.h callback at a time. A joint of depth d is
 // indented 2 + d levels, its segment one more, the segment's shapes and
 // sites one more again.
-class X3dEmitter final : public SceneEmitter {
+class X3dEmitter final : public scene_text::TextEmitter {
  public:
   X3dEmitter(const Animation& animation, AnimationStyle style, const SceneOptions& scene)
-      : a_(animation), bones_(style == AnimationStyle::bones), scene_(scene) {}
-
-  std::string take_text() { return std::move(out_); }
+      : TextEmitter(animation, style, scene) {}
 
   void begin_scene() override {
     out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -175,34 +172,18 @@ class X3dEmitter final : public SceneEmitter {
   void append_ground() {
     out_ += "  <Shape DEF=\"vakhum_ground\">\n    <Appearance><Material diffuseColor=\"";
     append_numbers(out_, scene_text::ground_colour(), 3);
-    out_ += "\" emissiveColor=\"";  // lit by itself: a side view sees it at a grazing angle
-    append_numbers(out_, Eigen::Vector3d(0.6 * scene_text::ground_colour()), 3);
+    out_ += "\" emissiveColor=\"";
+    append_numbers(out_, scene_text::ground_emissive_colour(), 3);
     out_ += "\"/></Appearance>\n    <IndexedFaceSet solid=\"false\" coordIndex=\"0 1 2 3 -1\">\n      <Coordinate point=\"";
-    const auto corners = ground_corners(a_);
-    for (std::size_t i = 0; i < corners.size(); ++i) {
-      if (i > 0) out_ += ", ";
-      append_numbers(out_, Eigen::Vector3d(corners[i] * metres_per_mm));
-    }
+    append_ground_points();
     out_ += "\"/>\n    </IndexedFaceSet>\n  </Shape>\n";
   }
-
-  const Animation& a_;
-  bool bones_;
-  SceneOptions scene_;
-  std::string out_;
-  std::string keys_;    // the interpolators' key field, the same for all
-  std::string routes_;  // after the interpolators they name
-  std::vector<std::string> joint_defs_;
-  std::vector<std::string> segment_defs_;
-  std::vector<std::string> site_defs_;
 };
 
 }  // namespace
 
 std::string x3d_text(const Animation& animation, AnimationStyle style, const SceneOptions& scene) {
-  X3dEmitter emitter(animation, style, scene);
-  walk_scene(animation, emitter);
-  return emitter.take_text();
+  return scene_text::emitted_text<X3dEmitter>(animation, style, scene);
 }
 
 void write_x3d(const Animation& animation, AnimationStyle style, const std::filesystem::path& path,
