@@ -173,6 +173,27 @@ TEST(Gltf, every_joint_of_the_example_trial_composes_to_eq5_computed_from_the_pg
   EXPECT_LT(worst_degrees, 0.001);
 }
 
+TEST(Gltf, the_nodes_rest_trs_without_the_animation_compose_to_eq5_at_frame_1) {
+  // What a viewer that does not play the animation shows (§5.25: the node's
+  // own rotation and translation).
+  const Trial trial = example_trial();
+  const Glb glb(gltf_binary(segment_animation(trial, "walking"), AnimationStyle::segments));
+  NodeMotion rest(glb);
+  for (auto& values : rest.rotations) values.clear();
+  for (auto& values : rest.translations) values.clear();
+  for (const auto& [joint, segment] : test::joint_segments()) {
+    const UrpRecord* urp = find_urp(trial, segment);
+    const DofRecord* dof = find_dof(trial, segment);
+    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
+    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
+                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
+    const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data());
+    const test::ReferencePose file = rest.global(glb, glb.node(joint), 0);
+    EXPECT_LT((file.translation - eq5.translation).norm(), 0.01) << joint;
+    EXPECT_LT(test::angle_degrees(file.rotation, eq5.rotation), 0.001) << joint;
+  }
+}
+
 TEST(Gltf, the_written_file_reads_in_pythons_json_and_struct_and_nothing_else_is_left) {
   const Animation animation = segment_animation(example_trial(), "walking");
   ScratchDirectory scratch;

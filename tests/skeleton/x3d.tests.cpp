@@ -238,5 +238,27 @@ TEST(X3d, every_joint_of_the_example_trial_composes_to_eq5_computed_from_the_pgd
   EXPECT_LT(worst_degrees, 1e-5);
 }
 
+TEST(X3d, the_joints_rest_fields_without_the_interpolators_compose_to_eq5_at_frame_1) {
+  // What a viewer shows before the clock runs: each HAnimJoint's own
+  // rotation and translation fields.
+  if (!python_reads_xml()) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 is not installed (Debian python3)");
+  const Trial trial = example_trial();
+  nlohmann::json file = read_with_python(x3d_text(segment_animation(trial, "walking"), AnimationStyle::segments));
+  ASSERT_TRUE(file.contains("joints"));
+  file["interpolators"] = nlohmann::json::object();
+  const JointMotion rest{file};
+  for (const auto& [joint, segment] : test::joint_segments()) {
+    const UrpRecord* urp = find_urp(trial, segment);
+    const DofRecord* dof = find_dof(trial, segment);
+    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
+    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
+                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
+    const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data());
+    const test::ReferencePose x3d = rest.global(joint, 0);
+    EXPECT_LT((x3d.translation - eq5.translation).norm(), 4 * x3d_mm) << joint;
+    EXPECT_LT(test::angle_degrees(x3d.rotation, eq5.rotation), 1e-5) << joint;
+  }
+}
+
 }  // namespace
 }  // namespace vakhum
