@@ -155,15 +155,11 @@ TEST(Gltf, every_joint_of_the_example_trial_composes_to_eq5_computed_from_the_pg
   double worst_mm = 0.0;
   double worst_degrees = 0.0;
   for (const auto& [joint, segment] : test::joint_segments()) {
-    const UrpRecord* urp = find_urp(trial, segment);
-    const DofRecord* dof = find_dof(trial, segment);
-    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
-    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
-                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
     const std::size_t node = glb.node(joint);
-    ASSERT_EQ(motion.times.size(), dof->frame_count());
-    for (std::size_t n = 0; n < dof->frame_count(); ++n) {
-      const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data() + 6 * n);
+    ASSERT_NE(find_dof(trial, segment), nullptr) << segment;
+    ASSERT_EQ(motion.times.size(), find_dof(trial, segment)->frame_count());
+    for (std::size_t n = 0; n < motion.times.size(); ++n) {
+      const test::ReferencePose eq5 = test::trial_eq5_pose(trial, segment, n);
       const test::ReferencePose file = motion.global(glb, node, n);
       worst_mm = std::max(worst_mm, (file.translation - eq5.translation).norm());
       worst_degrees = std::max(worst_degrees, test::angle_degrees(file.rotation, eq5.rotation));
@@ -182,12 +178,7 @@ TEST(Gltf, the_nodes_rest_trs_without_the_animation_compose_to_eq5_at_frame_1) {
   for (auto& values : rest.rotations) values.clear();
   for (auto& values : rest.translations) values.clear();
   for (const auto& [joint, segment] : test::joint_segments()) {
-    const UrpRecord* urp = find_urp(trial, segment);
-    const DofRecord* dof = find_dof(trial, segment);
-    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
-    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
-                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
-    const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data());
+    const test::ReferencePose eq5 = test::trial_eq5_pose(trial, segment, 0);
     const test::ReferencePose file = rest.global(glb, glb.node(joint), 0);
     EXPECT_LT((file.translation - eq5.translation).norm(), 0.01) << joint;
     EXPECT_LT(test::angle_degrees(file.rotation, eq5.rotation), 0.001) << joint;

@@ -1,18 +1,21 @@
 #pragma once
 // What the writers' tests (glTF, X3D) share to check a file against values
 // computed in the test: the guide's §6.2-6.3 trial with the thigh's
-// landmarks, the PGD segment of each H-Anim joint, the angle between two
-// rotations (without the library's rotation code).
+// landmarks, the PGD segment of each H-Anim joint, Eq. 5 of a trial's
+// segment from its numbers, the angle between two rotations (without the
+// library's rotation code).
 
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "../kinematics/guide_example.h"
 #include "../landmarks/guide_tables.h"
+#include "../test_support/reference_kinematics.h"
 #include "vakhum/kinematics/pgd.h"
 
 namespace vakhum::test {
@@ -47,6 +50,19 @@ inline const std::map<std::string, std::string>& joint_segments() {
       {"HumanoidRoot", "IPE"}, {"sacroiliac", "IPE"}, {"r_hip", "RTH"},  {"r_knee", "RSH"},
       {"r_ankle", "RFO"},      {"l_hip", "LTH"},      {"l_knee", "LSH"}, {"l_ankle", "LFO"}};
   return segments;
+}
+
+/// Eq. 5 of `segment` at 0-based `frame`, from the URP and DOF numbers of
+/// `trial` (reference_kinematics.h); std::invalid_argument without them.
+inline ReferencePose trial_eq5_pose(const Trial& trial, const std::string& segment, std::size_t frame) {
+  const UrpRecord* urp = find_urp(trial, segment);
+  const DofRecord* dof = find_dof(trial, segment);
+  if (urp == nullptr || dof == nullptr || frame >= dof->frame_count()) {
+    throw std::invalid_argument("no URP and DOF numbers of " + segment + " at frame " + std::to_string(frame + 1));
+  }
+  const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
+                                 urp->position.x(),        urp->position.y(),        urp->position.z()};
+  return eq5_pose(urp_numbers, dof->rows.data() + 6 * frame);
 }
 
 /// Degrees between two rotations: acos((trace(aᵀ b) - 1) / 2).

@@ -221,13 +221,9 @@ TEST(X3d, every_joint_of_the_example_trial_composes_to_eq5_computed_from_the_pgd
   double worst_degrees = 0.0;
   for (const auto& [joint, segment] : test::joint_segments()) {
     ASSERT_TRUE(file["joints"].contains(joint)) << joint;
-    const UrpRecord* urp = find_urp(trial, segment);
-    const DofRecord* dof = find_dof(trial, segment);
-    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
-    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
-                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
-    for (std::size_t n = 0; n < dof->frame_count(); ++n) {
-      const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data() + 6 * n);
+    ASSERT_NE(find_dof(trial, segment), nullptr) << segment;
+    for (std::size_t n = 0; n < find_dof(trial, segment)->frame_count(); ++n) {
+      const test::ReferencePose eq5 = test::trial_eq5_pose(trial, segment, n);
       const test::ReferencePose x3d = motion.global(joint, n);
       worst_mm = std::max(worst_mm, (x3d.translation - eq5.translation).norm());
       worst_degrees = std::max(worst_degrees, test::angle_degrees(x3d.rotation, eq5.rotation));
@@ -248,12 +244,7 @@ TEST(X3d, the_joints_rest_fields_without_the_interpolators_compose_to_eq5_at_fra
   file["interpolators"] = nlohmann::json::object();
   const JointMotion rest{file};
   for (const auto& [joint, segment] : test::joint_segments()) {
-    const UrpRecord* urp = find_urp(trial, segment);
-    const DofRecord* dof = find_dof(trial, segment);
-    ASSERT_TRUE(urp != nullptr && dof != nullptr) << segment;
-    const double urp_numbers[6] = {urp->rotation_vector.x(), urp->rotation_vector.y(), urp->rotation_vector.z(),
-                                   urp->position.x(),        urp->position.y(),        urp->position.z()};
-    const test::ReferencePose eq5 = test::eq5_pose(urp_numbers, dof->rows.data());
+    const test::ReferencePose eq5 = test::trial_eq5_pose(trial, segment, 0);
     const test::ReferencePose x3d = rest.global(joint, 0);
     EXPECT_LT((x3d.translation - eq5.translation).norm(), 4 * x3d_mm) << joint;
     EXPECT_LT(test::angle_degrees(x3d.rotation, eq5.rotation), 1e-5) << joint;
