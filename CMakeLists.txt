@@ -118,6 +118,7 @@ add_library(vakhum
   src/io/sha256.cpp
   src/io/glb_writer.cpp
   src/io/progress_text.cpp
+  src/io/parallel.cpp
   src/kinematics/segment_codes.cpp
   src/kinematics/pgd_reader.cpp
   src/kinematics/pgd_writer.cpp
@@ -173,7 +174,6 @@ add_library(vakhum
   src/imaging/ct_dataset.cpp
   src/imaging/dicom_pixels.cpp
   src/imaging/dicom_series_writer.cpp
-  src/imaging/parallel_for.cpp
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp
   src/imaging/volume_resampling.cpp

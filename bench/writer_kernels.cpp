@@ -22,7 +22,7 @@
 #include <random>
 
 #include "vakhum/imaging/dicom_series_writer.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/zip_writer.h"
 
 namespace {

@@ -179,7 +179,7 @@ void bind_surface(py::module_& m) {
       "'medium' or 'small' resolution; InputError for an unknown bone or an NA entry.");
   m.def(
       "mesh_distance",
-      [](const TriMesh& a, const TriMesh& b, std::size_t samples, double spacing, unsigned threads) {
+      [](const TriMesh& a, const TriMesh& b, std::size_t samples, double spacing, std::size_t threads) {
         DistanceOptions options;
         options.samples = samples;
         options.spacing = spacing;
@@ -191,11 +191,12 @@ void bind_surface(py::module_& m) {
         }
         return to_python(surface_distance_json(d));
       },
-      py::arg("a"), py::arg("b"), py::arg("samples") = 800000, py::arg("spacing") = 0.0, py::arg("threads") = 2,
+      py::arg("a"), py::arg("b"), py::arg("samples") = 800000, py::arg("spacing") = 0.0, py::arg("threads") = 0,
       "The distance between two surfaces (guide chapter III), as Metro measures it (Cignoni et al. 1998)\n"
       "and `vakhum mesh distance --json` prints it: about `samples` points over each surface (or one per\n"
       "spacing^2 mm^2), exact point-to-surface distances. A dict: a_to_b and b_to_a {max_mm, mean_mm,\n"
-      "rms_mm (area-weighted), max_at, samples, area_mm2}, and the symmetric hausdorff_mm, mean_mm, rms_mm.");
+      "rms_mm (area-weighted), max_at, samples, area_mm2}, and the symmetric hausdorff_mm, mean_mm, rms_mm.\n"
+      "threads 0: $VAKHUM_THREADS, else one per core.");
 }
 
 }  // namespace vakhum::python

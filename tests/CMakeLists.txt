@@ -61,6 +61,7 @@ add_executable(vakhum_tests
   io/input_file.tests.cpp
   io/atomic_output.tests.cpp
   io/progress_text.tests.cpp
+  io/parallel.tests.cpp
   imaging/reader_limits.tests.cpp
   surface/vrml_limits.tests.cpp
   fe/element_geometry.tests.cpp

@@ -7,7 +7,7 @@
 #include <unordered_set>
 
 #include "vakhum/database/entry_content.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/sha256.h"

@@ -18,7 +18,7 @@
 #include <limits>
 
 #include "vakhum/fe/element_geometry.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/imaging/volume_sampler.h"
 #include "vakhum/io/parse_error.h"
 

@@ -19,7 +19,7 @@
 
 #include "vakhum/fe/element_quality.h"
 #include "vakhum/geometry/aabb_tree.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/inside_grid.h"
 #include "vakhum/surface/mesh_topology.h"

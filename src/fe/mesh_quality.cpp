@@ -12,7 +12,7 @@
 #include "vakhum/fe/element_quality.h"
 #include "vakhum/fe/fe_boundary_faces.h"
 #include "vakhum/geometry/aabb_tree.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 
 namespace vakhum {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 

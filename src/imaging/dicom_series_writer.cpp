@@ -18,7 +18,7 @@
 #include <cstring>
 #include <sstream>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"

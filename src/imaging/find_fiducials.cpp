@@ -8,7 +8,7 @@
 #include <tuple>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 

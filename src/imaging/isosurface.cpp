@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
 

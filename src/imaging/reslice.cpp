@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/imaging/volume_sampler.h"
 #include "vakhum/io/parse_error.h"
 

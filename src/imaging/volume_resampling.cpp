@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/imaging/volume_sampler.h"
 #include "vakhum/io/parse_error.h"
 

@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "vakhum/imaging/dicom_pixels.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {

@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <cstring>
 #include <map>
-#include <thread>
 #include <optional>
 
 #include "vakhum/io/gzip.h"
 #include "vakhum/io/mapped_file.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/kinematics/pgd.h"
@@ -160,13 +160,15 @@ class PgdParser {
     return true;
   }
 
-  // Large DOF blocks that are nothing but `count` plain rows are read on
-  // two threads: the bytes up to the next record are split at a line end
-  // and each half is read with scan_plain_row. Anything else (a blank line,
-  // a bad field, a wrong number of rows) leaves `rows` empty and returns
-  // false, and the sequential loop reads the block and names any problem.
+  // Large DOF blocks that are nothing but `count` plain rows are read in
+  // parallel (io/parallel.h): the bytes up to the next record are cut at
+  // line ends into one part per thread, each read with scan_plain_row.
+  // Anything else (a blank line, a bad field, a wrong number of rows) leaves
+  // `rows` empty and returns false, and the sequential loop reads the block
+  // and names any problem.
   bool read_plain_block_in_parallel(std::size_t& position, std::size_t count, std::vector<double>& rows) const {
-    if (count < 20000 || std::thread::hardware_concurrency() < 2) return false;
+    const std::size_t threads = count < 20000 ? 1 : default_thread_count();
+    if (threads < 2) return false;
     std::size_t end = position;  // where the next record ("!" at a line start) begins
     while (end < text_.size()) {
       const void* bang = std::memchr(text_.data() + end, '!', text_.size() - end);
@@ -181,10 +183,15 @@ class PgdParser {
       }
       end = at + 1;
     }
-    const std::size_t half = position + (end - position) / 2;
-    const void* newline = std::memchr(text_.data() + half, '\n', end - half);
-    if (newline == nullptr) return false;
-    const auto middle = static_cast<std::size_t>(static_cast<const char*>(newline) - text_.data()) + 1;
+    std::vector<std::size_t> cuts{position};  // part p: bytes [cuts[p], cuts[p + 1])
+    for (std::size_t p = 1; p < threads; ++p) {
+      const std::size_t at = std::max(cuts.back(), position + (end - position) * p / threads);
+      const void* newline = std::memchr(text_.data() + at, '\n', end - at);
+      if (newline == nullptr) break;
+      cuts.push_back(static_cast<std::size_t>(static_cast<const char*>(newline) - text_.data()) + 1);
+    }
+    cuts.push_back(end);
+    if (cuts.size() < 3) return false;
 
     const auto read_rows = [this](std::size_t from, std::size_t to, std::vector<double>& out) {
       double six[6];
@@ -194,17 +201,21 @@ class PgdParser {
       }
       return from == to;
     };
-    std::vector<double> second_half;
-    second_half.reserve(6 * ((end - middle) / 12 + 1));  // bytes, not the untrusted count
-    bool second_ok = false;
-    std::thread worker([&] { second_ok = read_rows(middle, end, second_half); });
-    const bool first_ok = read_rows(position, middle, rows);
-    worker.join();
-    if (!first_ok || !second_ok || rows.size() + second_half.size() != 6 * count) {
-      rows.clear();
-      return false;
+    const std::size_t parts = cuts.size() - 1;
+    std::vector<std::vector<double>> part_rows(parts);
+    std::vector<char> part_ok(parts, 0);
+    parallel_for(parts, parts, [&](std::size_t p, std::size_t) {
+      part_rows[p].reserve(6 * ((cuts[p + 1] - cuts[p]) / 12 + 1));  // bytes, not the untrusted count
+      part_ok[p] = read_rows(cuts[p], cuts[p + 1], part_rows[p]);
+    });
+    std::size_t values = 0;
+    for (std::size_t p = 0; p < parts; ++p) {
+      if (!part_ok[p]) return false;
+      values += part_rows[p].size();
     }
-    rows.insert(rows.end(), second_half.begin(), second_half.end());
+    if (values != 6 * count) return false;
+    rows.reserve(values);
+    for (const auto& part : part_rows) rows.insert(rows.end(), part.begin(), part.end());
     position = end;
     return true;
   }

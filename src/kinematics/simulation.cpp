@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <exception>
 #include <limits>
-#include <thread>
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/reference_posture.h"
 #include "vakhum/kinematics/segment_motion.h"
@@ -16,48 +15,27 @@ namespace vakhum {
 namespace {
 
 // Writes a CSV of `frames` frames: `format_block(begin, end, text)` appends
-// the rows of frames [begin, end). Each wave of blocks is formatted on every
-// core while the previous wave is written, and blocks are written in order,
-// so the output is the same as a sequential run.
+// the rows of frames [begin, end). Blocks are formatted on every thread and
+// written in order (parallel_ordered), so the output is the same as a
+// sequential run.
 void write_blocks(AtomicOutput& out, std::size_t frames,
                   const std::function<void(std::size_t, std::size_t, std::string&)>& format_block,
                   const ProgressCallback& progress) {
   constexpr std::size_t block_frames = 512;
-  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 8);
-  std::vector<std::string> formatting(threads), writing(threads);
-  std::thread writer;
-  std::exception_ptr write_error;
-  const auto finish_writing = [&] {
-    if (writer.joinable()) writer.join();
-    if (write_error) std::rethrow_exception(write_error);
-  };
-  try {
-    for (std::size_t wave = 0; wave < frames; wave += threads * block_frames) {
-      const auto run = [&](std::size_t t) {
-        formatting[t].clear();
-        const std::size_t begin = std::min(frames, wave + t * block_frames);
-        format_block(begin, std::min(frames, begin + block_frames), formatting[t]);
-      };
-      std::vector<std::thread> workers;
-      for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(run, t);
-      run(0);
-      for (auto& worker : workers) worker.join();
-      finish_writing();
-      std::swap(formatting, writing);
-      writer = std::thread([&] {
-        try {
-          for (const auto& buffer : writing) out.write(buffer);
-        } catch (...) {
-          write_error = std::current_exception();
-        }
+  const std::size_t blocks = (frames + block_frames - 1) / block_frames;
+  const std::size_t threads = default_thread_count();
+  std::vector<std::string> buffers(threads);
+  parallel_ordered(
+      blocks, threads,
+      [&](std::size_t block, std::size_t thread) {
+        buffers[thread].clear();
+        const std::size_t begin = block * block_frames;
+        format_block(begin, std::min(frames, begin + block_frames), buffers[thread]);
+      },
+      [&](std::size_t block, std::size_t thread) {
+        out.write(buffers[thread]);
+        if (progress) progress(std::min(frames, (block + 1) * block_frames), frames);
       });
-      if (progress) progress(std::min(frames, wave + threads * block_frames), frames);
-    }
-    finish_writing();
-  } catch (...) {
-    if (writer.joinable()) writer.join();
-    throw;
-  }
   if (progress) progress(frames, frames);
 }
 

@@ -8,17 +8,15 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <condition_variable>
 #include <cstring>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 #include <system_error>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
@@ -109,38 +107,22 @@ std::string_view as_bytes(const std::vector<T>& values, std::size_t count) {
   return {reinterpret_cast<const char*>(values.data()), count * sizeof(T)};
 }
 
-/// Runs compute(block, buffer) for each block of frames on two threads and
-/// write(block, buffer) for the blocks in order; a thread's buffer is
-/// reused for its next block once written. An exception in either stops both.
+/// Runs compute(block, buffer) for each block of frames in parallel and
+/// write(block, buffer) for the blocks in order (parallel_ordered,
+/// io/parallel.h); a thread's buffer is reused for its next block once
+/// written, so one block per thread is in memory. An exception in either
+/// stops both.
 template <typename T, typename Compute, typename Write>
 void stream_blocks(std::size_t blocks, std::size_t block_values, const Compute& compute, const Write& write) {
-  constexpr std::size_t threads = 2;
+  const std::size_t threads = default_thread_count();
   std::vector<std::vector<T>> buffers(threads);
-  std::mutex mutex;
-  std::condition_variable turn;
-  std::size_t next_to_write = 0;
-  bool failed = false;
-  parallel_for(blocks, threads, [&](std::size_t block, std::size_t thread) {
-    try {
-      std::vector<T>& buffer = buffers[thread];
-      buffer.resize(block_values);
-      compute(block, buffer);
-      std::unique_lock lock(mutex);
-      turn.wait(lock, [&] { return next_to_write == block || failed; });
-      if (failed) return;
-      write(block, buffer);  // in frame order; the other thread computes meanwhile
-      ++next_to_write;
-      lock.unlock();
-      turn.notify_all();
-    } catch (...) {
-      {
-        std::lock_guard lock(mutex);
-        failed = true;
-      }
-      turn.notify_all();
-      throw;
-    }
-  });
+  parallel_ordered(
+      blocks, threads,
+      [&](std::size_t block, std::size_t thread) {
+        buffers[thread].resize(block_values);
+        compute(block, buffers[thread]);
+      },
+      [&](std::size_t block, std::size_t thread) { write(block, buffers[thread]); });
 }
 
 std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& plan,

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 
 namespace vakhum {
 namespace {

@@ -4,18 +4,18 @@
 // of max, mean and RMS: mesh_distance.h.
 //
 // Stages: (1) the subdivision n_i of each facet, (2) the work cut into
-// blocks of facets (and of vertices), shared by the threads through an
-// atomic counter, (3) each block's sums kept apart and added in block
-// order, so that the result does not depend on the number of threads.
+// blocks of facets (and of vertices), shared by parallel_for's threads,
+// (3) each block's sums kept apart and added in block order, so that the
+// result does not depend on the number of threads.
 #include "vakhum/surface/mesh_distance.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <thread>
 
 #include "vakhum/geometry/aabb_tree.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -135,37 +135,31 @@ OneSidedDistance one_sided_distance(const TriMesh& from, const TriMesh& to, cons
   std::size_t total_samples = 0;
   for (const std::size_t n : block_samples) total_samples += n;
 
+  // 3. The blocks on parallel_for's threads. Each block starts a Prober of
+  // its own, so that its sums do not depend on which blocks a thread did before.
   const AabbTree tree(to.vertices, to.triangles);
-  std::atomic<std::size_t> next_block{0};
   std::atomic<std::size_t> samples_done{0};
-  const auto work = [&](bool report_progress) {
+  const auto work = [&](std::size_t block, std::size_t) {
     Prober prober(tree);
-    for (std::size_t block = next_block++; block < block_sums.size(); block = next_block++) {
-      Sums& sums = block_sums[block];
-      if (block < facet_blocks) {
-        const std::size_t end = std::min(areas.size(), (block + 1) * facets_per_block);
-        for (std::size_t i = block * facets_per_block; i < end; ++i) {
-          const auto& t = from.triangles[i];
-          const std::uint32_t n = subdivisions[i];
-          sample_facet(from.vertices[t[0]], from.vertices[t[1]], from.vertices[t[2]], n,
-                       areas[i] / (static_cast<double>(n) * n), prober, sums);
-        }
-      } else {
-        const std::size_t first = (block - facet_blocks) * facets_per_block;
-        const std::size_t end = std::min(vertices.size(), first + facets_per_block);
-        for (std::size_t v = first; v < end; ++v) prober.add(from.vertices[vertices[v]], 0.0, sums);
+    Sums& sums = block_sums[block];
+    if (block < facet_blocks) {
+      const std::size_t end = std::min(areas.size(), (block + 1) * facets_per_block);
+      for (std::size_t i = block * facets_per_block; i < end; ++i) {
+        const auto& t = from.triangles[i];
+        const std::uint32_t n = subdivisions[i];
+        sample_facet(from.vertices[t[0]], from.vertices[t[1]], from.vertices[t[2]], n,
+                     areas[i] / (static_cast<double>(n) * n), prober, sums);
       }
-      const std::size_t done = samples_done += block_samples[block];
-      if (report_progress && options.progress) options.progress(done, total_samples);
+    } else {
+      const std::size_t first = (block - facet_blocks) * facets_per_block;
+      const std::size_t end = std::min(vertices.size(), first + facets_per_block);
+      for (std::size_t v = first; v < end; ++v) prober.add(from.vertices[vertices[v]], 0.0, sums);
     }
+    samples_done += block_samples[block];
   };
-
-  // 3. The threads, the calling one included (it reports progress).
-  const unsigned threads = std::max(1u, options.threads > 0 ? options.threads : std::thread::hardware_concurrency());
-  std::vector<std::thread> helpers;
-  for (unsigned k = 1; k < threads && k < block_sums.size(); ++k) helpers.emplace_back(work, false);
-  work(true);
-  for (std::thread& helper : helpers) helper.join();
+  std::function<void(std::size_t, std::size_t)> progress;  // parallel_for calls it one thread at a time
+  if (options.progress) progress = [&](std::size_t, std::size_t) { options.progress(samples_done, total_samples); };
+  parallel_for(block_sums.size(), options.threads, work, progress);
   if (options.progress) options.progress(total_samples, total_samples);
 
   OneSidedDistance result;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/mesh_topology.h"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "vakhum/geometry/axis_rotation.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/synthetic/anatomy.h"
 #include "vakhum/synthetic/signed_distance.h"
 

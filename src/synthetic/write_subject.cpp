@@ -16,7 +16,7 @@
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/imaging/dicom_series_writer.h"
 #include "vakhum/imaging/isosurface.h"
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/zip_writer.h"
 #include "vakhum/kinematics/pgd.h"

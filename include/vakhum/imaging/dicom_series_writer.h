@@ -30,7 +30,7 @@
 // patient, study and series, never random.
 //
 // Speed: each file is built in memory (about 45 elements, then the pixels);
-// the slices are made in parallel (imaging/parallel_for.h). The bytes can go
+// the slices are made in parallel (io/parallel.h). The bytes can go
 // straight into a zip archive (io/zip_writer.h) with no temporary files.
 
 #include <cstddef>

@@ -53,7 +53,7 @@ struct FiducialSearch {
   double ball_hu = 2500.0;  ///< the balls' HU (aluminium): a weak prior of the fit
   double min_radius = 1.0;  ///< a fitted radius outside [min_radius, max_radius] mm is not a ball
   double max_radius = 5.0;
-  std::size_t threads = 0;  ///< for the scan and the fits (imaging/parallel_for.h; 0: all cores)
+  std::size_t threads = 0;  ///< for the scan and the fits (io/parallel.h; 0: all cores)
 };
 
 /// A component at or above min_hu that is not taken as a ball, and why.

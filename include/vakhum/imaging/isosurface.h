@@ -38,7 +38,7 @@
 // on a mirrored grid (direction of determinant -1) too.
 //
 // Speed. One pass over the slices, in slabs of 16 cell layers run in
-// parallel (imaging/parallel_for.h); per slice a row of inside flags with
+// parallel (io/parallel.h); per slice a row of inside flags with
 // the first and last inside voxel of each row, so that rows far from the
 // surface are skipped (the row trimming of Schroeder, Maynard & Geveci
 // 2015, "Flying edges: a high-performance scalable isocontouring

@@ -16,7 +16,7 @@
 // them where they are), then written with write_file_atomically: a failure
 // leaves no file, and any path an OutputSet hands out can be written.
 // One archive is deflated on one thread (libzip compresses at zip_close);
-// write several archives on parallel_for's threads (imaging/parallel_for.h).
+// write several archives on parallel_for's threads (io/parallel.h).
 
 #include <cstdint>
 #include <filesystem>

@@ -9,8 +9,9 @@
 //
 // The output is streamed: a block of frames is computed, written and its
 // buffer reused, so memory stays at the posed meshes plus a few frames,
-// whatever the number of frames. Two threads compute alternate blocks and
-// write them in frame order. Layouts: docs/bake-format.md.
+// whatever the number of frames. The blocks are computed in parallel, one
+// per thread (io/parallel.h: --threads, VAKHUM_THREADS), and written in
+// frame order. Layouts: docs/bake-format.md.
 
 #include <cstddef>
 #include <cstdint>

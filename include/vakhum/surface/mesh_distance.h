@@ -35,10 +35,11 @@ struct DistanceOptions {
   std::size_t samples = 800000;
   /// If > 0: one sample per spacing^2 mm^2 of area, instead of `samples`.
   double spacing = 0.0;
-  /// Worker threads over the samples; 0: std::thread::hardware_concurrency.
-  unsigned threads = 2;
+  /// Worker threads over the samples (parallel_for); 0: the default,
+  /// default_thread_count() (io/parallel.h: --threads, VAKHUM_THREADS, cores).
+  std::size_t threads = 0;
   /// Called now and then with (samples done, samples in all), both
-  /// directions together; from the calling thread only.
+  /// directions together; from one thread at a time.
   std::function<void(std::size_t, std::size_t)> progress;
 };
 
