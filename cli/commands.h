@@ -24,6 +24,9 @@ enum ExitCode : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_bad_fi
 /// Options every command shares.
 struct Globals {
   bool quiet = false;  ///< no progress or notes on stderr
+  /// --threads: the library's default thread count (io/parallel.h,
+  /// set_default_thread_count); 0: VAKHUM_THREADS, else one per core.
+  std::size_t threads = 0;
 };
 
 /// Registers a command group; `run` is set to the chosen command's action.
@@ -63,13 +66,13 @@ void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);     
 void add_ct_surface_command(CLI::App& ct, const Globals& globals, Action& run);  // ct surface
 
 /// The input options of a `ct` command: the DICOM folder, --dataset (unless
-/// `dataset` is null) and --threads (cli/ct_command.cpp).
-void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads);
+/// `dataset` is null) (cli/ct_command.cpp). Threads: the global --threads.
+void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset);
 
 /// Scans `folder` for DICOM and loads dataset `choice` (from 1, as `vakhum ct
 /// info` lists them) stacked in the CT frame, with progress and notes on
 /// stderr (cli/ct_command.cpp): the CT of `ct` and `fe map`.
-Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads);
+Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice);
 
 /// Checks of input arguments, which may pass through a zip archive
 /// (vakhum/io/input_file.h): DATA/vakhum_stl/x.zip/femur_r.stl.

@@ -24,8 +24,8 @@
 namespace vakhum::cli {
 namespace {
 
-std::vector<CtDataset> scan_datasets(const Globals& globals, const std::string& folder, std::size_t threads) {
-  const DicomScan scan = scan_dicom(folder, threads, progress_reporter(globals, "scanning " + folder));
+std::vector<CtDataset> scan_datasets(const Globals& globals, const std::string& folder) {
+  const DicomScan scan = scan_dicom(folder, 0, progress_reporter(globals, "scanning " + folder));
   for (const auto& problem : scan.problems) note(globals, "note: " + problem);
   auto datasets = group_ct_datasets(scan.slices);
   if (datasets.empty()) {
@@ -62,8 +62,8 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
-void print_info(const Globals& globals, const std::string& folder, bool json, std::size_t threads) {
-  const DicomScan scan = scan_dicom(folder, threads, progress_reporter(globals, "scanning " + folder));
+void print_info(const Globals& globals, const std::string& folder, bool json) {
+  const DicomScan scan = scan_dicom(folder, 0, progress_reporter(globals, "scanning " + folder));
   const auto datasets = group_ct_datasets(scan.slices);
   if (json) {
     nlohmann::json out = {{"folder", folder}, {"files", scan.files}, {"images", scan.slices.size()},
@@ -131,7 +131,7 @@ struct SliceOptions {
   std::vector<std::string> overlays;
   double at = 0, pixel = 0, slab = 0;
   bool at_given = false;
-  std::size_t dataset = 1, threads = 0;
+  std::size_t dataset = 1;
 };
 
 // The plane the options ask for; a bad plane is a command-line error.
@@ -170,7 +170,7 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
                                                   : add_output(outputs, o.svg, {.extensions = {".svg"}});
   const std::filesystem::path csv = o.csv.empty() ? std::filesystem::path() : add_output(outputs, o.csv);
   const SlabMode mode = o.slab_mode == "mean" ? SlabMode::mean : SlabMode::mip;
-  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
+  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset);
   const SlicePlane plane = slice_plane(o, volume);
   const SliceImage image = reslice(volume, plane, {o.pixel, o.slab, mode});
   const auto grey = apply_window(image.hu, window);
@@ -202,7 +202,7 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
 
 struct ExportOptions {
   std::string folder, output, spacing;
-  std::size_t dataset = 1, threads = 0;
+  std::size_t dataset = 1;
 };
 
 void run_export(const Globals& globals, const ExportOptions& o) {
@@ -220,7 +220,7 @@ void run_export(const Globals& globals, const ExportOptions& o) {
     else throw CLI::ValidationError("--spacing", "'" + o.spacing + "': expected MM or X,Y,Z");
     if (!(spacing.minCoeff() > 0)) throw CLI::ValidationError("--spacing", "spacing must be positive");
   }
-  Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
+  Volume volume = load_ct_dataset(globals, o.folder, o.dataset);
   if (o.spacing.empty() && volume.slices > 1 && uniform_slice_spacing(volume) == 0.0) {
     double finest = volume.slice_offsets.back();
     for (std::size_t k = 1; k < volume.slices; ++k) finest = std::min(finest, volume.slice_offsets[k] - volume.slice_offsets[k - 1]);
@@ -240,8 +240,8 @@ void run_export(const Globals& globals, const ExportOptions& o) {
 
 }  // namespace
 
-Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads) {
-  const auto datasets = scan_datasets(globals, folder, threads);
+Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice) {
+  const auto datasets = scan_datasets(globals, folder);
   if (choice < 1 || choice > datasets.size()) {
     throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
                                                 " (see `vakhum ct info`)");
@@ -253,12 +253,12 @@ Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::s
   const CtDataset& dataset = datasets[choice - 1];
   note_problems(globals, dataset);
   std::vector<std::string> problems;
-  Volume volume = load_volume(dataset, problems, threads, progress_reporter(globals, "loading " + folder));
+  Volume volume = load_volume(dataset, problems, 0, progress_reporter(globals, "loading " + folder));
   for (const auto& problem : problems) note(globals, "note: " + problem);
   return volume;
 }
 
-void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
+void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset) {
   command.add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
                                        "the Part-10 header)")
       ->required()
@@ -267,21 +267,15 @@ void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* d
     command.add_option("--dataset", *dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
         ->check(positive_number);
   }
-  command.add_option("--threads", threads, "Threads for reading files (default: all cores)");
 }
 
 void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM: sequences stacked in the CT frame (guide chapter II)");
   ct->require_subcommand(1);
   ct->fallthrough();
-  const auto add_common = [](CLI::App* command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
-    add_ct_input_options(*command, folder, dataset, threads);
-  };
-
   struct InfoOptions {
     std::string folder;
     bool json = false;
-    std::size_t threads = 0;
   };
   auto info_options = std::make_shared<InfoOptions>();
   CLI::App* info = ct->add_subcommand(
@@ -289,10 +283,10 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
               "coverage (guide Table 1), with every problem found: files that are not images, duplicate\n"
               "positions, gaps, mixed orientations or grids, gantry tilt, coverage beyond 1000 mm.\n"
               "Example: vakhum ct info subject006/dicom --json");
-  add_common(info, info_options->folder, nullptr, info_options->threads);
+  add_ct_input_options(*info, info_options->folder, nullptr);
   info->add_flag("--json", info_options->json, "Machine-readable output");
   info->callback([info_options, &globals, &run] {
-    run = [info_options, &globals] { print_info(globals, info_options->folder, info_options->json, info_options->threads); };
+    run = [info_options, &globals] { print_info(globals, info_options->folder, info_options->json); };
   });
 
   auto s = std::make_shared<SliceOptions>();
@@ -302,7 +296,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
                "Frontal: head up, patient's right on the left; sagittal: head up, anterior on the left.\n"
                "Example: vakhum ct slice dicom/ --plane frontal --at -120 --window bone --pixel 0.5 \\\n"
                "           --overlay femur_r.stl --svg femur.svg -o frontal.png");
-  add_common(slice, s->folder, &s->dataset, s->threads);
+  add_ct_input_options(*slice, s->folder, &s->dataset);
   slice->add_option("--plane", s->plane,
                     "axial, frontal (coronal), sagittal, a point and normal px,py,pz,nx,ny,nz, or three points "
                     "ax,ay,az,bx,by,bz,cx,cy,cz (mm, CT frame); default frontal");
@@ -332,7 +326,7 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
                 "Unevenly spaced slices (1 mm and 3 mm sequences) are resampled along the normal at the finest\n"
                 "step unless --spacing says otherwise.\n"
                 "Example: vakhum ct export dicom/ -o subject006.nrrd --spacing 1");
-  add_common(export_command, e->folder, &e->dataset, e->threads);
+  add_ct_input_options(*export_command, e->folder, &e->dataset);
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
   export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });

@@ -15,7 +15,7 @@ struct FiducialOptions {
   std::string folder, output;
   double min_hu = 2000;
   bool json = false;
-  std::size_t dataset = 1, threads = 0;
+  std::size_t dataset = 1;
 };
 
 nlohmann::ordered_json point_json(const Eigen::Vector3d& p) {
@@ -29,10 +29,9 @@ std::string point_text(const Eigen::Vector3d& p) {
 
 void run_fiducials(const Globals& globals, const FiducialOptions& o) {
   if (!o.output.empty()) check_output(o.output);  // before any input is read
-  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
+  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset);
   FiducialSearch search;
   search.min_hu = o.min_hu;
-  search.threads = o.threads;
   const FiducialScan scan =
       find_fiducials(volume, search, progress_reporter(globals, "fitting the balls of " + o.folder));
   for (const auto& r : scan.rejected) {
@@ -93,7 +92,6 @@ void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run)
       ->check(existing_input);
   command->add_option("--dataset", o->dataset, "Which dataset, from 1 as `vakhum ct info` lists them (default 1)")
       ->check(positive_number);
-  command->add_option("--threads", o->threads, "Threads (default: all cores)");
   command->add_option(
       "--min-hu", o->min_hu,
       "Detection threshold, HU (default 2000: above cortical bone, 1200-1900, below aluminium, about 2500)");

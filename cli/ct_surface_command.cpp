@@ -23,17 +23,17 @@ struct SurfaceOptions {
   std::string folder, output;
   double threshold = 0;
   std::vector<double> seed;
-  std::size_t largest = 0, smooth = 0, dataset = 1, threads = 0;
+  std::size_t largest = 0, smooth = 0, dataset = 1;
   double lambda = TaubinOptions{}.lambda, mu = TaubinOptions{}.mu;
   bool json = false, ascii = false;
 };
 
 void run_surface(const Globals& globals, const SurfaceOptions& o) {
   check_output(o.output, {.extensions = surface_extensions});  // a format and a folder, before reading
-  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
+  const Volume volume = load_ct_dataset(globals, o.folder, o.dataset);
   const auto start = std::chrono::steady_clock::now();
   TriMesh mesh = option_value("--threshold", [&] {
-    return isosurface(volume, o.threshold, {.threads = o.threads, .progress = progress_reporter(globals, "isosurface")});
+    return isosurface(volume, o.threshold, {.progress = progress_reporter(globals, "isosurface")});
   });
   const double extract_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::size_t found = connected_components(mesh).count;
@@ -49,7 +49,7 @@ void run_surface(const Globals& globals, const SurfaceOptions& o) {
   }
   if (o.smooth > 0) {
     mesh = option_value("", [&] {
-      return taubin_smoothing(mesh, {.iterations = o.smooth, .lambda = o.lambda, .mu = o.mu, .threads = o.threads});
+      return taubin_smoothing(mesh, {.iterations = o.smooth, .lambda = o.lambda, .mu = o.mu});
     });
   }
   write_mesh(mesh, o.output, MeshWriteOptions{o.ascii});
@@ -92,7 +92,7 @@ void add_ct_surface_command(CLI::App& ct, const Globals& globals, Action& run) {
       "the largest ones by enclosed volume (cavities, such as marrow below the threshold, are then\n"
       "dropped), and Taubin smoothing, which keeps the volume. See docs/ct-surface.md.\n"
       "Example: vakhum ct surface dicom/ --threshold 200 --largest 1 --smooth 10 -o femur_r.stl");
-  add_ct_input_options(*surface, o->folder, &o->dataset, o->threads);
+  add_ct_input_options(*surface, o->folder, &o->dataset);
   surface->add_option("--threshold", o->threshold, "HU: voxels at or above it are inside (bone: 150 to 400)")
       ->required();
   CLI::Option* seed = surface->add_option("--seed", o->seed,

@@ -17,7 +17,6 @@ namespace {
 
 struct Options {
   std::string root, catalog, path, output;
-  std::size_t threads = 0;
   bool json = false;
   EntryFilter filter;
 };
@@ -29,7 +28,7 @@ std::string catalog_location(const Options& o) {
 }
 
 IndexOptions index_options(const Options& o, const Globals& globals, const char* label) {
-  return {catalog_location(o), o.threads, progress_reporter(globals, label)};
+  return {catalog_location(o), 0, progress_reporter(globals, label)};
 }
 
 // The catalog file that ls, show, get and check read: a missing one is a
@@ -188,7 +187,6 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
       "that cannot be read is recorded as a problem; the command still succeeds.\n"
       "Example: vakhum db index vakhum/");
   add_root(index);
-  index->add_option("--threads", o->threads, "Threads for reading files (default: all cores)");
   index->add_flag("--json", o->json, "Print the summary as JSON");
   index->callback([o, &globals, &run] { run = [o, &globals] { print_index(*o, globals); }; });
 
@@ -238,7 +236,6 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
       "the index, not indexed, name not understood) and exits 4 if there is any.\n"
       "Example: vakhum db check vakhum/");
   add_root(check);
-  check->add_option("--threads", o->threads, "Threads for reading files (default: all cores)");
   check->add_flag("--json", o->json, "Print the problems as a JSON array");
   check->callback([o, &globals, &run] { run = [o, &globals] { run_check(*o, globals); }; });
 }

@@ -22,7 +22,6 @@ struct MapOptions {
   std::optional<std::size_t> materials, steps;
   std::vector<double> calibration, correction, correction_thresholds, elasticity, elasticity_thresholds;
   std::size_t dataset = 1;
-  std::size_t threads = 0;
   bool json = false;
 };
 
@@ -78,7 +77,6 @@ BonematParameterFile options_of(const MapOptions& o) {
   if (o.min_modulus) b.min_modulus = *o.min_modulus;
   if (o.materials) b.max_materials = *o.materials;
   if (o.steps) b.steps = *o.steps;
-  if (o.threads) b.threads = o.threads;
   if (!o.calibration.empty()) {
     if (o.calibration.size() != 2) throw CLI::ValidationError("--calibration", "expected two numbers A,B");
     b.relations.calibration = {o.calibration[0], o.calibration[1]};
@@ -108,7 +106,7 @@ void run_map(const Globals& globals, const MapOptions& o) {
       o.frequency.empty() ? std::filesystem::path() : add_output(outputs, o.frequency);
 
   const FeMesh mesh = read_fe_mesh(o.mesh);
-  const Volume ct = load_ct_dataset(globals, o.ct, o.dataset, o.threads);
+  const Volume ct = load_ct_dataset(globals, o.ct, o.dataset);
   const auto start = std::chrono::steady_clock::now();
   const BonematResult result = map_materials(mesh, ct, parameters.options, progress_reporter(globals, "fe map"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -200,7 +198,6 @@ void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run) {
       ->delimiter(',');
   map->add_option("--dataset", o->dataset, "Which CT dataset, from 1 as `vakhum ct info` lists them (default 1)")
       ->check(positive_number);
-  map->add_option("--threads", o->threads, "Threads (default: all cores)");
   map->add_flag("--json", o->json, "Machine-readable summary (materials, outside_fraction, seconds)");
   map->callback([o, &globals, &run] { run = [o, &globals] { run_map(globals, *o); }; });
 }

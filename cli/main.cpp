@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/progress_text.h"
 #include "vakhum/io/zip_archive.h"
@@ -200,6 +201,8 @@ int main(int argc, char** argv) {
   app.fallthrough();  // --quiet is accepted after the command too
   Globals globals;
   app.add_flag("-q,--quiet", globals.quiet, "No progress or notes on stderr");
+  app.add_option("--threads", globals.threads,
+                 "Threads for the parallel work of every command (default 0: $VAKHUM_THREADS, else one per core)");
   app.set_version_flag("--version", "vakhum 0.1.0");
 
   Action run;
@@ -224,6 +227,7 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);
     return code == 0 ? exit_ok : exit_usage;
   }
+  vakhum::set_default_thread_count(globals.threads);  // io/parallel.h: the library default
   try {
     run();
     return exit_ok;

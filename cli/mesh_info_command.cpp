@@ -155,7 +155,6 @@ void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& r
   distance->add_option("--spacing", o->distance.spacing, "Instead of --samples: one sample per MM^2 of area")
       ->check(positive_number)
       ->excludes(samples);
-  distance->add_option("--threads", o->distance.threads, "Worker threads; 0: one per core")->capture_default_str();
   distance->callback([o, &globals, &run] {
     run = [o, &globals] {
       DistanceOptions options = o->distance;

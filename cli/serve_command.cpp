@@ -1,12 +1,11 @@
 // vakhum serve: the repository website of a VAKHUM tree (guide chapter I),
 // a thin layer over server/ (docs/api.md).
 #include <cstdio>
-#include <algorithm>
 #include <filesystem>
-#include <thread>
 
 #include "commands.h"
 #include "vakhum/database/index_repository.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/server/http_server.h"
 #include "vakhum/server/routes.h"
 #include "vakhum/server/site.h"
@@ -26,6 +25,7 @@ struct Options {
 
 void serve(Options o, const Globals& globals) {
   o.server.limits.request_timeout = std::chrono::milliseconds(static_cast<long>(o.request_timeout_s * 1000.0));
+  o.server.threads = default_thread_count();  // the global --threads, VAKHUM_THREADS or one per core
   const fs::path root = o.root.empty() ? default_synthetic_subject(globals) : fs::path(o.root);
   // The catalog is brought up to date first (incremental: only files that
   // changed since the last index are read again).
@@ -39,8 +39,7 @@ void serve(Options o, const Globals& globals) {
   server::SiteOptions site_options;
   site_options.root = root;
   site_options.catalog = o.catalog;
-  site_options.preview_slots =
-      o.server.threads > 0 ? o.server.threads : std::max(1u, std::thread::hardware_concurrency());
+  site_options.preview_slots = o.server.threads;
   server::Site site(site_options);
   server::run_http_server(
       o.server, [&site](const server::Request& request) { return server::handle_request(site, request); },
@@ -70,7 +69,6 @@ void add_serve_command(CLI::App& app, const Globals& globals, Action& run) {
                         "The catalog: an SQLite file (default ROOT/.vakhum/catalog.sqlite), or a PostgreSQL URL\n"
                         "(postgresql://user@host/db) or libpq connection string, which several `vakhum serve`\n"
                         "processes may share (docs/deployment.md)");
-  serve_app->add_option("--threads", o->server.threads, "Threads serving requests (default: all cores)");
   serve_app->add_option("--request-timeout", o->request_timeout_s,
                         "Seconds a client has to send a whole request head, and a keep-alive connection may idle "
                         "(default 10)")

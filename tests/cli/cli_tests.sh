@@ -660,6 +660,18 @@ if command -v script >/dev/null; then
   fi
 fi
 
+# 11b. threads: one global --threads (before or after the command) and VAKHUM_THREADS (io/parallel.h)
+spheres "$p3/apart.obj" 0,0,0,10,24,48 1200,40,-30,8,20,40  # two balls 1.2 m apart: more than one block of work
+one=$("$VAKHUM" --quiet --threads 1 mesh distance "$work/octahedron.obj" "$p3/apart.obj" --json)
+three=$("$VAKHUM" --quiet mesh distance "$work/octahedron.obj" "$p3/apart.obj" --json --threads 3)
+from_environment=$(VAKHUM_THREADS=2 "$VAKHUM" --quiet mesh distance "$work/octahedron.obj" "$p3/apart.obj" --json)
+check "--threads 1, --threads 3 after the command and VAKHUM_THREADS=2 give the same distances" \
+  test -n "$one" -a "$one" = "$three" -a "$one" = "$from_environment"
+message=$(VAKHUM_THREADS=many "$VAKHUM" --quiet mesh distance "$work/octahedron.obj" "$p3/apart.obj" 2>&1)
+check "VAKHUM_THREADS=many: exit 4" test $? -eq 4
+check "VAKHUM_THREADS=many: the variable named" contains "$message" "vakhum: error: VAKHUM_THREADS='many'"
+check "--threads x: a command-line error" exits 2 "$VAKHUM" --threads x mesh distance "$work/octahedron.obj" "$p3/apart.obj"
+
 # 12. ct slice: a plane through mesh vertices gives each vertex once, no consecutive duplicates
 spheres "$p3/ball.obj" 0,0,2,3,8,16  # its equator ring lies in the axial plane z = 2
 "$VAKHUM" --quiet ct slice "$zipdir/loose/ct" --plane axial --at 2 --overlay "$p3/ball.obj" --csv "$p3/contour.csv" \
