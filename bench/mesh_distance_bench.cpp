@@ -8,7 +8,10 @@
 //   aabb_closest_point      one closest-point query, at the vertices moved 1 mm out
 //   check_mesh_femur        the whole report: edges, components, and the
 //                           self-intersection search (tree, candidate pairs, exact tests)
-//   surface_distance_femur  femur vs itself moved 0.5 mm, default options (2 threads)
+//   surface_distance_femur  femur vs itself moved 0.5 mm, default options (all cores)
+//   surface_distance_femur_far/0, /1, /2  femur vs itself moved 1200 mm along x, y or z
+//                           (issue 14: within 2x of the overlapping case; the ratio
+//                           far/overlap is what to compare, docs/threads.md)
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -77,5 +80,14 @@ void surface_distance_femur(benchmark::State& state) {
   state.counters["samples"] = static_cast<double>(samples);
 }
 BENCHMARK(surface_distance_femur)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void surface_distance_femur_far(benchmark::State& state) {
+  const TriMesh* mesh = femur();
+  if (!mesh) return state.SkipWithError("no femur STL");
+  TriMesh moved = *mesh;
+  for (auto& v : moved.vertices) v[state.range(0)] += 1200.0;
+  for (auto _ : state) benchmark::DoNotOptimize(surface_distance(*mesh, moved).hausdorff);
+}
+BENCHMARK(surface_distance_femur_far)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

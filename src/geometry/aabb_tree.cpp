@@ -3,7 +3,8 @@
 // their centroids along the longest axis of the centroids' box, down to
 // leaves of at most leaf_size triangles. Closest point (§6.5.1 idea, as a
 // best-first stack): children are entered nearest box first and skipped
-// when their box is farther than the best triangle so far. Overlapping
+// when their box is farther than the best triangle so far; in a leaf, a
+// triangle whose own box is farther is skipped without the exact test. Overlapping
 // pairs (§6.3.2): simultaneous descent of two subtrees, splitting the
 // larger one, pruned where their boxes are disjoint.
 #include "vakhum/geometry/aabb_tree.h"
@@ -97,6 +98,9 @@ AabbTree::Closest AabbTree::closest_point(const Eigen::Vector3d& query, double m
     const Node& node = nodes_[top.node];
     if (node.count > 0) {
       for (std::uint32_t slot = node.first; slot < node.first + node.count; ++slot) {
+        // The triangle's own box first: a far query sees many leaves at
+        // nearly the best distance, and most of their triangles are pruned here.
+        if (slot_boxes_[slot].squaredExteriorDistance(query) >= best.squared_distance) continue;
         const auto& [a, b, c] = corners_[slot];
         const Eigen::Vector3d point = closest_point_on_triangle(query, a, b, c);
         const double d2 = (point - query).squaredNorm();

@@ -61,6 +61,24 @@ TEST(AabbTree, closest_point_agrees_with_brute_force_on_random_queries) {
   }
 }
 
+TEST(AabbTree, closest_point_agrees_with_brute_force_for_queries_a_metre_away) {
+  // Far queries see every box at nearly the same distance: the case where
+  // pruning is weakest.
+  const Soup soup = random_soup(2000, 11);
+  const AabbTree tree(soup.vertices, soup.triangles);
+  std::mt19937 random(5);
+  std::normal_distribution<double> direction(0.0, 1.0);
+  for (int query = 0; query < 300; ++query) {
+    const Eigen::Vector3d p =
+        Eigen::Vector3d(5, 5, 5) + 1200.0 * Eigen::Vector3d(direction(random), direction(random), direction(random)).normalized();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b, c] : soup.triangles) {
+      best = std::min(best, squared_distance_to_triangle(p, soup.vertices[a], soup.vertices[b], soup.vertices[c]));
+    }
+    ASSERT_DOUBLE_EQ(tree.closest_point(p).squared_distance, best) << "query " << query;
+  }
+}
+
 TEST(AabbTree, closest_point_within_a_bound_finds_nothing_farther) {
   const Soup soup = random_soup(100, 3);
   const AabbTree tree(soup.vertices, soup.triangles);

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "test_meshes.h"
+#include "vakhum/geometry/point_triangle_distance.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -109,6 +112,74 @@ TEST(SurfaceDistance, the_result_does_not_depend_on_the_number_of_threads) {
   EXPECT_EQ(x.mean, y.mean);
   EXPECT_EQ(x.rms, y.rms);
   EXPECT_EQ(x.a_to_b.sample_count, y.a_to_b.sample_count);
+}
+
+// A sphere with a deterministic bumpy radius: facets of many sizes and
+// orientations, so that no distance is the same by symmetry.
+TriMesh bumpy_sphere(int levels, double radius, const Eigen::Vector3d& centre) {
+  TriMesh mesh = icosphere(levels, 1.0);
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    mesh.vertices[i] = centre + radius * (1.0 + 0.15 * std::sin(7.0 * static_cast<double>(i))) * mesh.vertices[i];
+  }
+  return mesh;
+}
+
+// The oracle: with samples = 1 every facet has one sample, its centroid,
+// of weight its area, and the vertices have weight 0 (mesh_distance.h);
+// each distance by brute force over all facets of `to`.
+OneSidedDistance brute_force_one_sample_per_facet(const TriMesh& from, const TriMesh& to) {
+  const auto distance = [&](const Eigen::Vector3d& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b, c] : to.triangles) {
+      best = std::min(best, squared_distance_to_triangle(p, to.vertices[a], to.vertices[b], to.vertices[c]));
+    }
+    return std::sqrt(best);
+  };
+  OneSidedDistance result;
+  double weighted = 0.0, squares = 0.0;
+  for (const auto& [a, b, c] : from.triangles) {
+    const Eigen::Vector3d &pa = from.vertices[a], &pb = from.vertices[b], &pc = from.vertices[c];
+    const double area = 0.5 * (pb - pa).cross(pc - pa).norm();
+    const double d = distance((pa + pb + pc) / 3.0);
+    result.area += area;
+    weighted += area * d;
+    squares += area * d * d;
+    result.max = std::max(result.max, d);
+  }
+  for (const Eigen::Vector3d& v : from.vertices) result.max = std::max(result.max, distance(v));
+  result.mean = weighted / result.area;
+  result.rms = std::sqrt(squares / result.area);
+  result.sample_count = from.triangles.size() + from.vertices.size();
+  return result;
+}
+
+TEST(SurfaceDistance, meshes_far_apart_or_overlapping_agree_with_a_brute_force_oracle) {
+  const TriMesh a = bumpy_sphere(3, 20.0, Eigen::Vector3d::Zero());
+  for (const Eigen::Vector3d& centre : {Eigen::Vector3d(3, -2, 1), Eigen::Vector3d(1200, 0, 0),
+                                        Eigen::Vector3d(-700, 500, 800)}) {
+    const TriMesh b = bumpy_sphere(2, 17.0, centre);
+    for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+      const OneSidedDistance expected = brute_force_one_sample_per_facet(*from, *to);
+      const OneSidedDistance found = one_sided_distance(*from, *to, few_samples(1));
+      EXPECT_EQ(found.sample_count, expected.sample_count);
+      const double tolerance = 1e-9 * (1.0 + expected.max);
+      EXPECT_NEAR(found.max, expected.max, tolerance) << centre.transpose();
+      EXPECT_NEAR(found.mean, expected.mean, tolerance) << centre.transpose();
+      EXPECT_NEAR(found.rms, expected.rms, tolerance) << centre.transpose();
+      EXPECT_NEAR(found.area, expected.area, 1e-9 * expected.area);
+    }
+  }
+}
+
+TEST(SurfaceDistance, an_exception_in_the_progress_callback_reaches_the_caller) {
+  const TriMesh sphere = icosphere(3, 10.0);
+  DistanceOptions options = few_samples(200000);
+  options.threads = 4;
+  options.progress = [](std::size_t done, std::size_t) {
+    if (done > 0) throw std::runtime_error("cancelled");
+  };
+  EXPECT_THROW(surface_distance(sphere, test::translated(sphere, Eigen::Vector3d(0.5, 0, 0)), options),
+               std::runtime_error);
 }
 
 TEST(SurfaceDistance, samples_follow_the_area_with_at_least_one_per_facet) {
