@@ -23,7 +23,7 @@ TEST(NumberFormat, append_fixed_matches_correctly_rounded_to_chars) {
   std::uniform_int_distribution<int> exponent(-12, 14);
   for (int i = 0; i < 200000; ++i) {
     const double value = unit(random) * std::pow(10.0, exponent(random));
-    for (int decimals : {1, 3, 6, 9}) {
+    for (int decimals = 1; decimals <= 9; ++decimals) {
       std::string text;
       append_fixed(text, value, decimals);
       ASSERT_EQ(text, reference_fixed(value, decimals)) << value << " " << decimals;
@@ -43,6 +43,24 @@ TEST(NumberFormat, append_fixed_rounds_ties_and_edges_like_to_chars) {
   std::string negative_zero;
   append_fixed(negative_zero, -1e-9, 6);
   EXPECT_EQ(negative_zero, "0.000000");
+}
+
+TEST(NumberFormat, append_fixed_matches_to_chars_at_every_digit_count) {
+  // Around each power of ten the integer part gains a digit and the
+  // fraction may carry into it (9.9999999995 -> "10.000000000").
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> near(-1e-6, 1e-6);
+  for (int power = 0; power <= 16; ++power) {
+    const double edge = std::pow(10.0, power);
+    for (int i = 0; i < 2000; ++i) {
+      const double value = edge * (1.0 + near(random)) * (i % 2 ? -1.0 : 1.0);
+      for (int decimals = 1; decimals <= 9; ++decimals) {
+        std::string text;
+        append_fixed(text, value, decimals);
+        ASSERT_EQ(text, reference_fixed(value, decimals)) << value << " " << decimals;
+      }
+    }
+  }
 }
 
 TEST(NumberFormat, format_exact_and_rounded) {
