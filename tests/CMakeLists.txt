@@ -5,6 +5,7 @@ add_executable(vakhum_tests
   geometry/rotation_vector.tests.cpp
   geometry/rigid_transform.tests.cpp
   io/number_format.tests.cpp
+  io/text_scanner.tests.cpp
   geometry/point_triangle_distance.tests.cpp
   geometry/triangle_intersection.tests.cpp
   geometry/aabb_tree.tests.cpp

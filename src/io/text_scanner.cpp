@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 
 namespace vakhum {
 
@@ -45,12 +46,34 @@ std::size_t split_fields(std::string_view line, std::string_view* fields, std::s
   return count;
 }
 
+std::from_chars_result scan_double(const char* first, const char* last, double& value) {
+  static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  const char* p = first;
+  const bool negative = p != last && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;  // wraps past 19 digits, which then go to from_chars
+  int digits = 0;
+  for (; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++digits) mantissa = 10 * mantissa + (*p - '0');
+  int decimals = 0;
+  if (p != last && *p == '.') {
+    for (++p; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++decimals) mantissa = 10 * mantissa + (*p - '0');
+  }
+  digits += decimals;
+  if (digits == 0 || digits > 19 || mantissa > (std::uint64_t{1} << 53) || (p != last && (*p == 'e' || *p == 'E'))) {
+    return std::from_chars(first, last, value, std::chars_format::general);
+  }
+  const double magnitude = static_cast<double>(mantissa) / powers_of_ten[decimals];  // decimals <= 19
+  value = negative ? -magnitude : magnitude;
+  return {p, std::errc()};
+}
+
 bool parse_number(std::string_view token, double& value) {
   const char* first = token.data();
   const char* last = first + token.size();
   if (first != last && *first == '+') ++first;
   if (first == last) return false;
-  const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
+  const auto [end, error] = scan_double(first, last, value);
   return error == std::errc() && end == last && std::isfinite(value);
 }
 

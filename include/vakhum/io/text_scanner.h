@@ -4,6 +4,7 @@
 // Accepts LF, CRLF and lone CR line endings; fields are separated by runs
 // of spaces and/or tabs.
 
+#include <charconv>
 #include <cstddef>
 #include <string_view>
 
@@ -42,6 +43,15 @@ std::size_t split_fields(std::string_view line, std::string_view* fields, std::s
 /// Parses a whole token as a finite decimal number ("12", "-3.5", "1e-3",
 /// "+2.0"). False for anything else, NaN and infinities included.
 bool parse_number(std::string_view token, double& value);
+
+/// std::from_chars for a double (chars_format::general), with a fast path
+/// for the plain decimals that make up most of a text file ("-12.345678":
+/// optional '-', at most 19 digits, no exponent). Their digits as an
+/// integer m < 2^53 divided by 10^k, k <= 22, is one correctly rounded IEEE
+/// division of two exact doubles (Clinger 1990, "How to read floating point
+/// numbers accurately"): the same value from_chars gives. Anything else
+/// goes to from_chars.
+std::from_chars_result scan_double(const char* first, const char* last, double& value);
 
 /// Parses a whole token as a non-negative integer.
 bool parse_count(std::string_view token, std::size_t& value);

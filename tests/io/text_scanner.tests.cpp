@@ -1,0 +1,51 @@
+#include "vakhum/io/text_scanner.h"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <cstring>
+#include <random>
+#include <string>
+
+namespace vakhum {
+namespace {
+
+// scan_double against libstdc++'s std::from_chars: the same value (bit for
+// bit, signed zeros included), the same end and the same error.
+void expect_like_from_chars(const std::string& text) {
+  double expected = -123.0, got = -123.0;
+  const auto want = std::from_chars(text.data(), text.data() + text.size(), expected, std::chars_format::general);
+  const auto have = scan_double(text.data(), text.data() + text.size(), got);
+  ASSERT_EQ(have.ec, want.ec) << "'" << text << "'";
+  ASSERT_EQ(have.ptr, want.ptr) << "'" << text << "'";
+  if (want.ec == std::errc()) {
+    ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << "'" << text << "': " << got << " vs " << expected;
+  }
+}
+
+TEST(ScanDouble, plain_decimals_read_as_from_chars_reads_them) {
+  std::mt19937_64 random(2026);
+  std::uniform_int_distribution<int> length(0, 21), digit(0, 9), coin(0, 3);
+  for (int i = 0; i < 300000; ++i) {
+    std::string text = coin(random) == 0 ? "-" : "";
+    const int whole = length(random), fraction = length(random);
+    for (int k = 0; k < whole; ++k) text += static_cast<char>('0' + digit(random));
+    if (coin(random) != 0) text += '.';
+    for (int k = 0; k < fraction; ++k) text += static_cast<char>('0' + digit(random));
+    text += " 7";  // what follows a field in a row
+    expect_like_from_chars(text);
+  }
+}
+
+TEST(ScanDouble, everything_else_goes_to_from_chars) {
+  for (const char* text : {"", "-", ".", "-.", ".5", "-.5", "5.", "-0", "0", "+1", "1e5", "1.5e", "1.5E-3", ".e1",
+                           "0x10", "inf", "-nan", "1e400", "1e-400", "00012.50", "9007199254740993",
+                           "9007199254740992.5", "1234567890123456789012", "0.30000000000000004441",
+                           "4.9406564584124654e-324", "1.7976931348623157e308", "12.5x", "3\n", "-0.000000",
+                           "1821.2029245", "0.0000005"}) {
+    expect_like_from_chars(text);
+  }
+}
+
+}  // namespace
+}  // namespace vakhum
