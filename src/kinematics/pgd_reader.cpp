@@ -140,7 +140,7 @@ class PgdParser {
     skip_blanks();
     for (int i = 0; i < 6; ++i) {
       if (p != end && *p == '+') ++p;
-      const auto [next, error] = std::from_chars(p, end, six[i]);
+      const auto [next, error] = scan_double(p, end, six[i]);
       if (error != std::errc() || !std::isfinite(six[i])) return false;
       p = next;
       if (p != end && *p != ' ' && *p != '\t' && *p != '\n' && *p != '\r') return false;
