@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -42,6 +43,38 @@ void parallel_for(std::size_t count, std::size_t threads, const std::function<vo
   body(0);
   for (auto& worker : workers) worker.join();
   if (first_error) std::rethrow_exception(first_error);
+}
+
+void parallel_ordered(std::size_t count, std::size_t threads,
+                      const std::function<void(std::size_t, std::size_t)>& compute,
+                      const std::function<void(std::size_t, std::size_t)>& consume) {
+  std::mutex mutex;
+  std::condition_variable turn;
+  std::size_t next_to_consume = 0;
+  bool failed = false;
+  // parallel_for takes the indices in increasing order, so the one whose
+  // turn it is has been taken by a thread that is not waiting: no deadlock.
+  parallel_for(count, threads, [&](std::size_t index, std::size_t thread) {
+    try {
+      compute(index, thread);
+      std::unique_lock lock(mutex);
+      turn.wait(lock, [&] { return next_to_consume == index || failed; });
+      if (failed) return;
+      lock.unlock();
+      consume(index, thread);
+      lock.lock();
+      ++next_to_consume;
+      lock.unlock();
+      turn.notify_all();
+    } catch (...) {
+      {
+        const std::lock_guard lock(mutex);
+        failed = true;
+      }
+      turn.notify_all();
+      throw;
+    }
+  });
 }
 
 }  // namespace vakhum

@@ -19,4 +19,16 @@ std::size_t default_thread_count();
 void parallel_for(std::size_t count, std::size_t threads, const std::function<void(std::size_t, std::size_t)>& work,
                   const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// Compute in parallel, consume in order: parallel_for over [0, count) where
+/// each index runs compute(index, thread) and then, once consume(index - 1, .)
+/// has returned, consume(index, thread) on the same thread. Consumes never
+/// overlap and run in index order, so a writer sees the blocks as a
+/// sequential loop would; a thread takes its next index only after its
+/// consume, so per-thread buffers (indexed by `thread`) can be reused and at
+/// most min(threads, count) items are in flight. An exception in either
+/// function stops both and reaches the caller as in parallel_for.
+void parallel_ordered(std::size_t count, std::size_t threads,
+                      const std::function<void(std::size_t, std::size_t)>& compute,
+                      const std::function<void(std::size_t, std::size_t)>& consume);
+
 }  // namespace vakhum
