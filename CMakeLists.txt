@@ -127,6 +127,7 @@ add_library(vakhum
   src/kinematics/segment_motion.cpp
   src/kinematics/example_trial.cpp
   src/kinematics/simulation.cpp
+  src/kinematics/pose_table.cpp
   src/kinematics/missing_motion.cpp
   src/kinematics/smoothing.cpp
   src/kinematics/jcs_angles.cpp

@@ -2,6 +2,7 @@
 // chapter VI from the command line.
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -10,6 +11,7 @@
 #include "vakhum/kinematics/anatomical_segment.h"
 #include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/pose_table.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/segment_motion.h"
 #include "vakhum/kinematics/simulation.h"
@@ -90,25 +92,15 @@ void print_info(const std::string& file, const LandmarkAssignment& overrides, bo
   }
 }
 
-std::vector<std::string> split_segments(const std::vector<std::string>& options) {
-  std::vector<std::string> result;
-  for (const auto& option : options) {
-    std::size_t begin = 0;
-    while (begin <= option.size()) {
-      const std::size_t comma = std::min(option.find(',', begin), option.size());
-      if (comma > begin) result.push_back(option.substr(begin, comma - begin));
-      begin = comma + 1;
-    }
-  }
-  return result;
-}
-
 // The --segment codes, or every segment with a DOF record. A code that is
 // neither one of the seven nor a segment of the trial is a typing mistake
 // (exit 2); one of the seven that the trial lacks is unusable input (exit 4,
 // from segment_dof).
 std::vector<std::string> chosen_segments(const Trial& trial, const std::vector<std::string>& options) {
-  std::vector<std::string> segments = split_segments(options);
+  std::vector<std::string> segments;
+  std::copy_if(options.begin(), options.end(), std::back_inserter(segments), [](const std::string& code) {
+    return !code.empty();  // "RTH,,LTH"
+  });
   const std::vector<std::string> in_trial = trial_segments(trial);
   for (const std::string& code : segments) {
     const bool standard = std::find(segment_codes.begin(), segment_codes.end(), code) != segment_codes.end();
@@ -178,82 +170,124 @@ void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, 
                      "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
 }
 
-void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
-  CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
-  pgd->require_subcommand(1);
-  pgd->fallthrough();
+namespace {
 
+void add_pgd_info_command(CLI::App& pgd, Action& run) {
   struct Options {
     std::string file;
-    std::string output;
-    std::vector<std::string> segments;
-    std::size_t frame = 0;
-    std::string landmarks = "all";
     std::string assign;
     bool json = false;
-    bool allow_missing = false;
   };
   auto o = std::make_shared<Options>();
-  const auto add_assign = [o](CLI::App* command) {
-    command->add_option("--assign", o->assign,
-                        "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
-  };
-
-  CLI::App* info = pgd->add_subcommand(
+  CLI::App* info = pgd.add_subcommand(
       "info", "Segments, frame count, sampling interval, duration and the landmarks of each segment.\n"
               "Example: vakhum pgd info vakhum_example-walking.pgd --json");
   info->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output");
-  add_assign(info);
+  info->add_option("--assign", o->assign,
+                   "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
   info->callback([o, &run] {
     run = [o] {
       const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o->assign); });
       print_info(o->file, overrides, o->json);
     };
   });
+}
 
-  CLI::App* pose_command = pgd->add_subcommand(
+struct PoseOptions {
+  std::string file;
+  std::string output;
+  std::vector<std::string> segments;
+  std::size_t frame = 0;
+  bool json = false;
+};
+
+// pgd pose --frame N: R_n and d_n printed, as text or JSON.
+void print_poses(const PoseOptions& o) {
+  const Trial trial = read_pgd(o.file);
+  const std::vector<std::string> segments = chosen_segments(trial, o.segments);
+  if (segments.empty()) throw InputError(o.file + ": no segment has a DOF record");
+  std::vector<RigidTransform> poses;
+  for (const auto& segment : segments) poses.push_back(segment_motion(trial, segment, o.frame - 1));
+  if (o.json) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < segments.size(); ++i) out.push_back(pose_json(segments[i], o.frame, poses[i]));
+    std::cout << (o.segments.size() == 1 ? out[0] : out).dump() << '\n';
+    return;
+  }
+  for (std::size_t i = 0; i < segments.size(); ++i) print_pose(segments[i], o.frame, poses[i]);
+}
+
+// pgd pose -o: every frame into a CSV, .npy or .bin (kinematics/pose_table.h).
+void write_poses(const Globals& globals, const PoseOptions& o) {
+  OutputSet outputs;
+  const std::filesystem::path table = add_output(outputs, o.output, {.extensions = pose_table_extensions});
+  const PoseTableFormat format = pose_table_format(o.output);
+  if (format == PoseTableFormat::npy) {
+    for (auto it = o.segments.begin(); it != o.segments.end(); ++it) {
+      if (!it->empty() && std::find(o.segments.begin(), it, *it) != it) {
+        throw CLI::ValidationError("--segment", *it + " is given twice: the fields of a .npy are named by segment");
+      }
+    }
+  }
+  const Trial trial = read_pgd(o.file);
+  const std::vector<std::string> segments = chosen_segments(trial, o.segments);
+  write_pose_table(trial, segments, table, format, progress_reporter(globals, "pgd pose"));
+  outputs.commit();
+  if (o.json) {
+    std::cout << nlohmann::json{{"output", o.output}, {"segments", segments}}.dump() << '\n';
+  }
+}
+
+void add_pgd_pose_command(CLI::App& pgd, const Globals& globals, Action& run) {
+  auto o = std::make_shared<PoseOptions>();
+  CLI::App* pose = pgd.add_subcommand(
       "pose",
       "R_n and d_n of Eq. 5 (reference posture -> frame n) of a segment at a frame, or of every frame\n"
-      "of the selected segments into a CSV (columns frame,time,segment,r11..r33,dx,dy,dz).\n"
+      "of the selected segments into a file: .csv (columns frame,time,segment,r11..r33,dx,dy,dz),\n"
+      ".npy (numpy's format: np.load gives one field of 12 float64 per segment, docs/poses-npy.md)\n"
+      "or .bin (the .npy's numbers alone: frames x segments x 12 little-endian float64).\n"
       "Examples: vakhum pgd pose trial.pgd --segment RTH --frame 174 --json\n"
-      "          vakhum pgd pose trial.pgd --segment RTH,LTH -o poses.csv");
-  pose_command->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
-  pose_command->add_option("-s,--segment", o->segments,
-                           "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all with a DOF record)");
-  pose_command->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(frame_number);
-  pose_command->add_option("-o,--output", o->output, "CSV of every frame (when --frame is not given)");
-  pose_command->add_flag("--json", o->json,
+      "          vakhum pgd pose trial.pgd --segment RTH,LTH -o poses.csv\n"
+      "          vakhum pgd pose trial.pgd -o poses.npy");
+  pose->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
+  pose->add_option("-s,--segment", o->segments,
+                   "Segment code(s): IPE RTH RSH RFO LTH LSH LFO (default: all with a DOF record)")
+      ->delimiter(',');
+  pose->add_option("-f,--frame", o->frame, "Frame number, from 1 as in the guide")->check(frame_number);
+  pose->add_option("-o,--output", o->output,
+                   "Every frame (when --frame is not given) into a .csv, .npy or .bin file");
+  pose->add_flag("--json", o->json,
                  R"(With --frame and one --segment: {"segment":...,"frame":...,"rotation":[[..],[..],[..]],)"
                  "\n"
-                 R"("translation":[..]}; with several segments or none, an array of such objects)");
-  pose_command->callback([o, &globals, &run] {
+                 R"("translation":[..]}; with several segments or none, an array of such objects;)"
+                 "\n"
+                 R"(with -o: {"output":...,"segments":[...]}, the segments in the file's order)");
+  pose->callback([o, &globals, &run] {
     run = [o, &globals] {
-      if (o->frame == 0 && o->output.empty()) throw CLI::ValidationError("give --frame N, or -o OUT.csv for every frame");
-      if (o->frame == 0) check_output(o->output);
-      const Trial trial = read_pgd(o->file);
-      const std::vector<std::string> segments = chosen_segments(trial, o->segments);
-      if (o->frame > 0) {
-        if (segments.empty()) throw InputError(o->file + ": no segment has a DOF record");
-        std::vector<RigidTransform> poses;
-        for (const auto& segment : segments) poses.push_back(segment_motion(trial, segment, o->frame - 1));
-        if (o->json) {
-          nlohmann::ordered_json out = nlohmann::ordered_json::array();
-          for (std::size_t i = 0; i < segments.size(); ++i) out.push_back(pose_json(segments[i], o->frame, poses[i]));
-          std::cout << (split_segments(o->segments).size() == 1 ? out[0] : out).dump() << '\n';
-          return;
-        }
-        for (std::size_t i = 0; i < segments.size(); ++i) print_pose(segments[i], o->frame, poses[i]);
-        return;
+      if (o->frame == 0 && o->output.empty()) {
+        throw CLI::ValidationError("give --frame N, or -o OUT.csv (or .npy, .bin) for every frame");
       }
-      write_pose_table_csv(trial, segments, o->output, progress_reporter(globals, "pgd pose"));
-      if (o->json) {
-        std::cout << nlohmann::json{{"output", o->output}, {"segments", segments}}.dump() << '\n';
+      if (o->frame > 0) {
+        print_poses(*o);
+      } else {
+        write_poses(globals, *o);
       }
     };
   });
+}
 
-  CLI::App* simulate = pgd->add_subcommand(
+void add_pgd_simulate_command(CLI::App& pgd, const Globals& globals, Action& run) {
+  struct Options {
+    std::string file;
+    std::string output;
+    std::string landmarks = "all";
+    std::string assign;
+    bool json = false;
+    bool allow_missing = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* simulate = pgd.add_subcommand(
       "simulate",
       "Every landmark of every segment at every frame (Eq. 1 then Eq. 4), as a CSV with the columns\n"
       "frame,time,segment,landmark,x,y,z (mm, global frame).\n"
@@ -290,8 +324,15 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       }
     };
   });
+}
 
-  CLI::App* format = pgd->add_subcommand(
+void add_pgd_format_command(CLI::App& pgd, Action& run) {
+  struct Options {
+    std::string file;
+    std::string output;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* format = pgd.add_subcommand(
       "format", "Reads a PGD file and writes it back in canonical form (every unknown record kept).\n"
                 "Example: vakhum pgd format raw.pgd -o clean.pgd");
   format->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
@@ -302,6 +343,18 @@ void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
       write_pgd(read_pgd(o->file), o->output);
     };
   });
+}
+
+}  // namespace
+
+void add_pgd_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* pgd = app.add_subcommand("pgd", "PGD kinematics files (guide chapter VI)");
+  pgd->require_subcommand(1);
+  pgd->fallthrough();
+  add_pgd_info_command(*pgd, run);
+  add_pgd_pose_command(*pgd, globals, run);
+  add_pgd_simulate_command(*pgd, globals, run);
+  add_pgd_format_command(*pgd, run);
   add_pgd_angles_command(*pgd, globals, run);
   add_pgd_export_command(*pgd, globals, run);
 }

@@ -198,7 +198,7 @@ endforeach()
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
 # python3-dev) one test says so: a skip, a failure when CI=true.
 if(VAKHUM_PYTHON)
-  foreach(name errors geometry pgd ct skeleton landmarks catalog gil stubs docs mesh fe)
+  foreach(name errors geometry pgd pose_table ct skeleton landmarks catalog gil stubs docs mesh fe)
     add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data

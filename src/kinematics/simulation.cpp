@@ -90,36 +90,6 @@ LandmarkSet landmarks_at_frame(const Trial& trial, std::string_view segment, std
   return set;
 }
 
-void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& segments,
-                          const std::filesystem::path& path, const ProgressCallback& progress) {
-  std::vector<MovingSegmentLandmarks> moving;  // without their landmarks: the poses alone
-  std::size_t frames = 0;
-  for (const auto& segment : segments) {
-    moving.push_back({segment, &segment_dof(trial, segment), reference_pose(trial, segment), {}});
-    frames = std::max(frames, moving.back().dof->frame_count());
-  }
-  AtomicOutput out(path);
-  out.write("frame,time,segment,r11,r12,r13,r21,r22,r23,r31,r32,r33,dx,dy,dz\n");
-  write_blocks(out, frames, [&](std::size_t begin, std::size_t end, std::string& text) {
-    for (std::size_t n = begin; n < end; ++n) {
-      for (const MovingSegmentLandmarks& segment : moving) {
-        if (n >= segment.dof->frame_count()) continue;
-        const RigidTransform pose = segment.reference_to_frame(n);
-        static constexpr int decimals[12] = {9, 9, 9, 9, 9, 9, 9, 9, 9, 6, 6, 6};  // r: 9, d (mm): 6
-        const double values[12] = {pose.rotation(0, 0), pose.rotation(0, 1), pose.rotation(0, 2),
-                                   pose.rotation(1, 0), pose.rotation(1, 1), pose.rotation(1, 2),
-                                   pose.rotation(2, 0), pose.rotation(2, 1), pose.rotation(2, 2),
-                                   pose.translation.x(), pose.translation.y(), pose.translation.z()};
-        append_frame_time(text, n, segment.dof->interval);
-        text += ',';
-        text += segment.segment;
-        append_numbers(text, values, decimals, 12);
-      }
-    }
-  }, progress);
-  out.commit();
-}
-
 RigidTransform MovingSegmentLandmarks::reference_to_frame(std::size_t n) const {
   return relative_motion(technical_to_global(dof->rows.data() + 6 * n), technical_to_global_reference);  // Eq. 5
 }

@@ -28,6 +28,7 @@
 #include "vakhum/kinematics/joint_angles.h"
 #include "vakhum/kinematics/joint_angles_csv.h"
 #include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/pose_table.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/simulation.h"
 #include "vakhum/kinematics/smoothing.h"

@@ -85,6 +85,17 @@ check "pose csv frame 174 R_rthigh174" matches R_rthigh174 0 $(cut -d, -f4-12 --
 # shellcheck disable=SC2046
 check "pose csv frame 174 d_rthigh174" matches d_rthigh174 0 $(cut -d, -f13-15 --output-delimiter=' ' <<<"$row")
 
+# pgd pose -o .npy / .bin (docs/poses-npy.md; tests/python/test_pose_table.py reads them with numpy)
+"$VAKHUM" pgd pose "$work/guide.pgd" -o "$work/poses.npy" --quiet
+check "pose npy: numpy's magic, version 1.0" test "$(head -c 8 "$work/poses.npy" | od -An -c | tr -d ' ')" = '223NUMPY001\0'
+check "pose npy: one field per segment" grep -q "{'descr': \[('RTH', '<f8', (12,))\], 'fortran_order': False, 'shape': (174,), }" "$work/poses.npy"
+check "pose npy: 64-byte header, 174 x 12 float64" test "$(wc -c <"$work/poses.npy")" -eq $((128 + 174 * 12 * 8))
+"$VAKHUM" pgd pose "$work/guide.pgd" -o "$work/poses.bin" --quiet
+check "pose bin: the npy's data alone" cmp -s "$work/poses.bin" <(tail -c +129 "$work/poses.npy")
+message=$("$VAKHUM" pgd pose "$work/guide.pgd" -o "$work/poses.txt" 2>&1)
+check "pose -o .txt: exit 2, nothing written" test $? -eq 2 -a ! -e "$work/poses.txt"
+check "pose -o .txt: says what is expected" contains "$message" "expected .csv, .npy, .bin"
+
 # pgd simulate
 "$VAKHUM" pgd simulate "$work/guide.pgd" -o "$work/sim.csv" --quiet
 check "simulate header" test "$(head -1 "$work/sim.csv")" = "frame,time,segment,landmark,x,y,z"

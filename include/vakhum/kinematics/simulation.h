@@ -1,8 +1,9 @@
 #pragma once
-// §6.3 put together: poses and landmark trajectories of a whole trial, their
-// CSV tables, and the trajectories as TRC markers (kinematics/trc.h). Frames
-// are numbered from 1 in every output, as in the guide; time is
-// (frame - 1) * interval, in seconds from the first frame.
+// §6.3 put together: landmark trajectories of a whole trial, their CSV
+// table, and the trajectories as TRC markers (kinematics/trc.h); the poses'
+// table is kinematics/pose_table.h. Frames are numbered from 1 in every
+// output, as in the guide; time is (frame - 1) * interval, in seconds from
+// the first frame.
 
 #include <cstddef>
 #include <filesystem>
@@ -25,12 +26,6 @@ using ProgressCallback = std::function<void(std::size_t done, std::size_t total)
 /// A_ref,n = R_n A_ref + d_n with A_ref from Eq. 1.
 LandmarkSet landmarks_at_frame(const Trial& trial, std::string_view segment, std::size_t frame,
                                SegmentLandmarks option, const LandmarkAssignment& overrides = {});
-
-/// Writes R_n and d_n (Eq. 5) of every frame of every listed segment:
-///   frame,time,segment,r11,r12,r13,r21,r22,r23,r31,r32,r33,dx,dy,dz
-/// rows ordered by frame, then segment in the given order. Atomic.
-void write_pose_table_csv(const Trial& trial, const std::vector<std::string>& segments,
-                          const std::filesystem::path& path, const ProgressCallback& progress = {});
 
 /// What a landmark simulation moves and leaves out.
 struct SimulationSummary {
