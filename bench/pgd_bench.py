@@ -2,11 +2,15 @@
 """Side-by-side benchmark of the PGD kinematics (bench/README.md).
 
 1. writes a synthetic trial (make_synthetic_pgd.py, 100,000 frames);
-2. times `vakhum pgd pose -o` and `vakhum pgd simulate --landmarks all`
-   against pgd_numpy.py, best of N wall times each, end to end (process
-   start, parse, Eq. 1-8, CSV written);
-3. checks the two CSVs agree: same rows, same text columns, max |difference|
-   of every numeric column (expected <= 1e-6, the output rounding);
+2. times `vakhum pgd pose -o poses.csv`, `-o poses.npy` and `vakhum pgd
+   simulate --landmarks all` against pgd_numpy.py (the same CSV, or np.save
+   of the same array), best of N wall times each, end to end (process
+   start, parse, Eq. 1-8, file written);
+3. checks the two outputs agree: for a CSV the same rows, same text columns,
+   max |difference| of every numeric column (expected <= 1e-6, the output
+   rounding); for the .npy both read by np.load, the same fields and shape,
+   max |difference| per segment (expected <= 1e-9: last bits of scipy vs vakhum); and whether the files
+   are byte-identical;
 4. runs the Google Benchmark kernels (vakhum_bench) on the same trial and
    prints the parse_pgd / std::from_chars throughput ratio.
 
@@ -71,6 +75,14 @@ def compare_csv(a, b, text_columns):
     return sa.shape[0], diffs, bool(np.array_equal(sa, sb))
 
 
+def compare_npy(a, b):
+    """Both read by np.load -> (frames, {segment: max abs diff}, same fields and shape)."""
+    x, y = np.load(a), np.load(b)
+    if x.dtype != y.dtype or x.shape != y.shape:
+        return x.shape[0], {"all": float("inf")}, False
+    return x.shape[0], {s: float(np.max(np.abs(x[s] - y[s]))) if x.size else 0.0 for s in x.dtype.names}, True
+
+
 def same_bytes(a, b):
     with open(a, "rb") as fa, open(b, "rb") as fb:
         while True:
@@ -107,6 +119,7 @@ def main(argv=None):
     parser.add_argument("--workdir", help="where the trial and CSVs go (default: a temporary directory)")
     parser.add_argument("--keep", action="store_true", help="keep the work directory")
     parser.add_argument("--no-kernels", action="store_true", help="skip the Google Benchmark kernels")
+    parser.add_argument("--no-simulate", action="store_true", help="time pgd pose only (.csv and .npy)")
     parser.add_argument("--min-time", default="0.5", help="--benchmark_min_time of the kernels, s (default 0.5)")
     parser.add_argument("--repetitions", type=int, default=3, help="kernel repetitions, the best is kept (default 3)")
     args = parser.parse_args(argv)
@@ -127,17 +140,24 @@ def main(argv=None):
               f"written in {time.perf_counter() - start:.2f} s)")
 
         peer = [args.python, str(HERE / "pgd_numpy.py")]
-        cases = [
-            ("pose", ["pgd", "pose", str(trial)], ["pose", str(trial)], POSE_TEXT),
+        cases = [  # name, vakhum arguments, peer arguments, output extension, text columns of the CSV
+            ("pose", ["pgd", "pose", str(trial)], ["pose", str(trial)], ".csv", POSE_TEXT),
+            ("pose .npy", ["pgd", "pose", str(trial)], ["pose", str(trial)], ".npy", None),
             ("simulate", ["pgd", "simulate", str(trial), "--landmarks", "all"],
-             ["simulate", str(trial), "--landmarks", "all"], SIM_TEXT),
+             ["simulate", str(trial), "--landmarks", "all"], ".csv", SIM_TEXT),
         ]
+        if args.no_simulate:
+            cases = [case for case in cases if case[0] != "simulate"]
         results = []
-        for name, vk_args, np_args, text_columns in cases:
-            out_vk, out_np = workdir / f"{name}_vakhum.csv", workdir / f"{name}_numpy.csv"
+        for name, vk_args, np_args, extension, text_columns in cases:
+            stem = name.replace(" .", "_")
+            out_vk, out_np = workdir / f"{stem}_vakhum{extension}", workdir / f"{stem}_numpy{extension}"
             t_vk, c_vk, all_vk = best_of([str(vakhum), "--quiet", *vk_args, "-o", str(out_vk)], args.repeat)
             t_np, c_np, all_np = best_of([*peer, *np_args, "-o", str(out_np)], args.repeat, env=peer_env())
-            rows, diffs, text_equal = compare_csv(out_vk, out_np, text_columns)
+            if extension == ".npy":
+                rows, diffs, text_equal = compare_npy(out_vk, out_np)
+            else:
+                rows, diffs, text_equal = compare_csv(out_vk, out_np, text_columns)
             identical = same_bytes(out_vk, out_np)
             results.append((name, t_vk, t_np, c_vk, c_np, rows, out_vk.stat().st_size, diffs, text_equal, identical))
             print(f"{name}: vakhum {', '.join(f'{t:.3f}' for t in all_vk)} s; "
@@ -149,22 +169,28 @@ def main(argv=None):
         load = os.getloadavg()[0]
         print(f"End to end, best of {args.repeat} ({args.frames} frames, {size / 1e6:.1f} MB PGD in; "
               f"load average {load:.1f} on {os.cpu_count()} CPUs)")
-        print(f"{'command':<28} {'rows':>8} {'CSV MB':>7} | {'wall: vakhum':>12} {'numpy':>7} {'speed-up':>8} "
+        print(f"{'command':<28} {'rows':>8} {'MB out':>7} | {'wall: vakhum':>12} {'numpy':>7} {'speed-up':>8} "
               f"| {'CPU: vakhum':>11} {'numpy':>7} {'speed-up':>8} | goal 20x (wall)")
         ok = True
         for name, t_vk, t_np, c_vk, c_np, rows, csv_size, diffs, text_equal, identical in results:
             ratio = t_np / t_vk
-            print(f"{'pgd ' + name + (' --landmarks all' if name == 'simulate' else ''):<28} {rows:>8} "
+            label = {"simulate": "pgd simulate --landmarks all", "pose .npy": "pgd pose -o .npy (np.save)"}
+            print(f"{label.get(name, 'pgd ' + name):<28} {rows:>8} "
                   f"{csv_size / 1e6:>7.1f} | {t_vk:>11.3f}s {t_np:>6.3f}s {ratio:>7.1f}x "
                   f"| {c_vk:>10.3f}s {c_np:>6.3f}s {c_np / c_vk:>7.1f}x | {'met' if ratio >= 20 else 'MISSED'}")
+        times = {r[0]: r[1] for r in results}
+        print(f"pgd pose -o .npy takes {times['pose .npy'] / times['pose']:.2f} of the time of -o .csv "
+              f"({times['pose'] / times['pose .npy']:.1f}x faster)")
         print()
-        print("Agreement (max |vakhum - numpy| per numeric column; text columns compared exactly)")
+        print("Agreement (max |vakhum - numpy| per numeric column, or per segment of the .npy; "
+              "text columns compared exactly)")
         for name, _, _, _, _, rows, _, diffs, text_equal, identical in results:
             worst = max(diffs.values())
-            good = worst <= 1e-6 and text_equal
+            good = worst <= (1e-9 if name.endswith(".npy") else 1e-6) and text_equal
             ok = ok and good
             print(f"  {name}: " + " ".join(f"{c}={d:.1e}" for c, d in diffs.items()))
-            print(f"  {name}: max {worst:.1e}, text columns {'equal' if text_equal else 'DIFFER'}, "
+            what = "fields and shape" if name.endswith(".npy") else "text columns"
+            print(f"  {name}: max {worst:.1e}, {what} {'equal' if text_equal else 'DIFFER'}, "
                   f"files {'byte-identical' if identical else 'not byte-identical'} -> {'OK' if good else 'FAIL'}")
 
         if not args.no_kernels:

@@ -12,6 +12,7 @@
 //   rotation_matrix_from_vector (d) Eq. 2 on a ring of 4096 vectors
 //   write_pose_table_csv / write_landmark_trajectories_csv: the CSV stages of
 //   `vakhum pgd pose -o` and `vakhum pgd simulate` on a parsed trial (no parse).
+//   write_pose_table_npy: the same poses into a .npy (pgd pose -o poses.npy).
 //   append_fixed/6, /9   the CSV number formatter alone (6 and 9 decimals)
 #include <benchmark/benchmark.h>
 
@@ -33,6 +34,7 @@
 #include "vakhum/io/number_format.h"
 #include "vakhum/kinematics/anatomical_segment.h"
 #include "vakhum/kinematics/pgd.h"
+#include "vakhum/kinematics/pose_table.h"
 #include "vakhum/kinematics/segment_codes.h"
 #include "vakhum/kinematics/segment_motion.h"
 #include "vakhum/kinematics/simulation.h"
@@ -199,6 +201,17 @@ void write_pose_table_csv(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(bytes));
 }
 BENCHMARK(write_pose_table_csv)->Unit(benchmark::kMillisecond);
+
+void write_pose_table_npy(benchmark::State& state) {
+  const vakhum::Trial& t = trial();
+  const std::vector<std::string> segments(vakhum::segment_codes.begin(), vakhum::segment_codes.end());
+  const auto path = scratch_dir() / "vakhum_bench_pose.npy";
+  for (auto _ : state) vakhum::write_pose_table(t, segments, path, vakhum::PoseTableFormat::npy);
+  const auto bytes = std::filesystem::file_size(path);
+  std::filesystem::remove(path);
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(bytes));
+}
+BENCHMARK(write_pose_table_npy)->Unit(benchmark::kMillisecond);
 
 void write_landmark_trajectories_csv(benchmark::State& state) {
   const vakhum::Trial& t = trial();

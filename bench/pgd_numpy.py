@@ -10,9 +10,11 @@ The same computation the way a numpy user would write it, vectorised:
   - CSV: one printf-style format for a whole frame (segment and landmark
     names baked in), applied to blocks of frames in a single C call: the
     vectorised equivalent of np.savetxt, several times faster than it.
-Output is the same table as vakhum's (columns, order, 9 / 6 decimals).
+Output is the same table as vakhum's (columns, order, 9 / 6 decimals), or
+for OUT.npy the same array as vakhum's .npy (docs/poses-npy.md) by np.save.
 
     pgd_numpy.py pose FILE -o OUT.csv
+    pgd_numpy.py pose FILE -o OUT.npy      (the same poses unrounded, np.save)
     pgd_numpy.py simulate FILE -o OUT.csv [--landmarks all|subset]
 """
 import argparse
@@ -140,10 +142,23 @@ def check_same_frames(dof, segments):
     return counts.pop()
 
 
+def pose_npy(output, urp, dof, segments, frames):
+    """The array of `vakhum pgd pose -o poses.npy` (docs/poses-npy.md): one field of
+    12 float64 per segment (r11..r33, dx, dy, dz), written by np.save."""
+    poses = np.empty(frames, dtype=[(s, "<f8", (12,)) for s in segments])
+    for s in segments:
+        r_n, d_n = motions(urp[s], dof[s][0])
+        poses[s][:, :9] = r_n.reshape(frames, 9)
+        poses[s][:, 9:] = d_n
+    np.save(output, poses)
+
+
 def pose(path, output):
     cal, urp, dof = parse_pgd(path)
     segments = [s for s in ordered_segments(urp, dof) if s in dof]
     frames = check_same_frames(dof, segments)
+    if output.endswith(".npy"):
+        return pose_npy(output, urp, dof, segments, frames)
     frame_index = np.arange(frames, dtype=np.float64)
     cols = []  # per segment: frame, time, r11..r33, dx dy dz
     fmt = ""
