@@ -92,12 +92,11 @@ char* write_fixed_with(char* destination, double value) {
     return u;
   }();
   const double scaled = std::fabs(value) * static_cast<double>(unit);
-  const double whole = std::floor(scaled);
-  const double fraction = scaled - whole;
-  if (!(scaled < 1e15) || std::fabs(fraction - 0.5) <= scaled * 1e-15) {
-    return write_fixed_exact(destination, value, decimals);
-  }
-  const std::uint64_t units = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
+  if (!(scaled < 1e15)) return write_fixed_exact(destination, value, decimals);  // NaN too
+  const auto whole = static_cast<std::int64_t>(scaled);  // floor: scaled >= 0, one instruction
+  const double fraction = scaled - static_cast<double>(whole);
+  if (std::fabs(fraction - 0.5) <= scaled * 1e-15) return write_fixed_exact(destination, value, decimals);
+  const auto units = static_cast<std::uint64_t>(whole) + (fraction > 0.5 ? 1 : 0);
   char* p = destination;
   if (value < 0 && units != 0) *p++ = '-';
   p = write_integer(p, units / unit);
