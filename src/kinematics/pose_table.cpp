@@ -90,16 +90,24 @@ std::size_t fill_csv(const std::vector<MovingSegmentLandmarks>& segments, std::s
   const std::size_t row_limit = max_csv_row(segments);
   std::size_t used = 0;
   char* p = buffer.reserve(0, (end - begin) * segments.size() * 192 + row_limit);
+  char frame_time[24 + max_fixed_chars];  // "frame,time," of frame n, kept while the interval is the same
+  std::size_t frame_time_size = 0;
   for (std::size_t n = begin; n < end; ++n) {
+    double frame_time_interval = std::numeric_limits<double>::quiet_NaN();
     for (const MovingSegmentLandmarks& segment : segments) {
       if (n >= segment.dof->frame_count()) continue;
       used = static_cast<std::size_t>(p - buffer.view(0).data());
       p = buffer.reserve(used, row_limit);
       const RigidTransform pose = segment.reference_to_frame(n);
-      p = std::to_chars(p, p + 20, n + 1).ptr;
-      *p++ = ',';
-      p = write_fixed(p, static_cast<double>(n) * segment.dof->interval, 6);
-      *p++ = ',';
+      if (!(segment.dof->interval == frame_time_interval)) {
+        char* q = std::to_chars(frame_time, frame_time + 20, n + 1).ptr;
+        *q++ = ',';
+        q = write_fixed(q, static_cast<double>(n) * segment.dof->interval, 6);
+        *q++ = ',';
+        frame_time_size = static_cast<std::size_t>(q - frame_time);
+        frame_time_interval = segment.dof->interval;
+      }
+      p = std::copy(frame_time, frame_time + frame_time_size, p);
       p = std::copy(segment.segment.begin(), segment.segment.end(), p);
       for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j) {
