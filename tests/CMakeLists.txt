@@ -6,6 +6,7 @@ add_executable(vakhum_tests
   geometry/rigid_transform.tests.cpp
   io/ascii_case.tests.cpp
   io/number_format.tests.cpp
+  io/text_scanner.tests.cpp
   geometry/point_triangle_distance.tests.cpp
   geometry/triangle_intersection.tests.cpp
   geometry/aabb_tree.tests.cpp
@@ -200,7 +201,7 @@ endforeach()
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
 # python3-dev) one test says so: a skip, a failure when CI=true.
 if(VAKHUM_PYTHON)
-  foreach(name errors geometry pgd ct skeleton landmarks catalog gil stubs docs mesh fe)
+  foreach(name errors geometry pgd pose_table ct skeleton landmarks catalog gil stubs docs mesh fe)
     add_test(NAME python_${name}
              COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                      VAKHUM=$<TARGET_FILE:vakhum_cli> VAKHUM_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
