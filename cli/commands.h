@@ -50,7 +50,8 @@ std::filesystem::path default_synthetic_subject(const Globals& globals);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh distance
-void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run);  // mesh convert, decimate
+void add_mesh_convert_command(CLI::App& mesh, const Globals& globals, Action& run);   // mesh convert
+void add_mesh_decimate_command(CLI::App& mesh, const Globals& globals, Action& run);  // mesh decimate
 // The commands of the `pgd` group in their own files.
 void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd angles
 void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run);  // pgd export

@@ -10,7 +10,8 @@ void add_mesh_commands(CLI::App& app, const Globals& globals, Action& run) {
   mesh->fallthrough();
   add_mesh_info_command(*mesh, globals, run);
   add_mesh_distance_command(*mesh, globals, run);
-  add_mesh_convert_commands(*mesh, globals, run);
+  add_mesh_convert_command(*mesh, globals, run);
+  add_mesh_decimate_command(*mesh, globals, run);
 }
 
 }  // namespace vakhum::cli

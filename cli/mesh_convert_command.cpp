@@ -190,38 +190,39 @@ CLI::App* add_command(CLI::App& mesh, const std::string& name, const std::string
 
 }  // namespace
 
-void add_mesh_convert_commands(CLI::App& mesh, const Globals& globals, Action& run) {
-  auto convert_options = std::make_shared<Options>();
-  CLI::App* convert_command = add_command(
+void add_mesh_convert_command(CLI::App& mesh, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* command = add_command(
       mesh, "convert",
       "Converts a surface model between STL, SURF, VRML (.wrl, .wrl.gz), OBJ and PLY, the output format\n"
       "taken from its extension; optionally decimates it on the way (as `mesh decimate`).\n"
       "Examples: vakhum mesh convert femur_r.stl femur_r.wrl\n"
       "          vakhum mesh convert femur_r.stl femur_r_small.surf --resolution small --bone femur",
-      "output", *convert_options);
-  convert_command->callback([convert_options, &globals, &run] {
-    run = [convert_options, &globals] { convert(*convert_options, globals); };
-  });
+      "output", *o);
+  command->callback([o, &globals, &run] { run = [o, &globals] { convert(*o, globals); }; });
+}
 
-  auto decimate_options = std::make_shared<Options>();
-  CLI::App* decimate_command = add_command(
+void add_mesh_decimate_command(CLI::App& mesh, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* command = add_command(
       mesh, "decimate",
       "Reduces a surface model to fewer facets (guide §3.3: the medium and small resolutions of Table 2)\n"
       "by quadric error metric edge collapse (Garland & Heckbert 1997). A closed manifold stays closed\n"
-      "and manifold, with no flipped or degenerate facet; a closed mesh ends at the target or one below\n"
-      "(each collapse removes two facets). A target at or above the facet count copies the mesh; one the\n"
-      "topology cannot reach (below 4 facets for a closed surface) gives the closest possible, with a note.\n"
+      "and manifold, with no flipped or degenerate facet and no facet crossing another; a closed mesh ends\n"
+      "at the target or one below (each collapse removes two facets). A target at or above the facet count\n"
+      "copies the mesh; one the topology cannot reach (below 4 facets for a closed surface) gives the closest\n"
+      "possible, with a note.\n"
       "With --resolution, a file of several shells (a tibia and its fibula in one STL) is decimated shell by\n"
       "shell: a shell whose patch names a bone (a SURF patch, an STL solid, an OBJ group: Fibula) gets that\n"
       "bone's Table 2 count, any other shell its share of the file's count by facets; --facets N is the whole\n"
       "file's count. See docs/surface-formats.md, decimation of multi-shell files.\n"
       "Examples: vakhum mesh decimate femur_r.stl -o femur_r_medium.stl --resolution medium\n"
       "          vakhum mesh decimate tibia_r.stl -o tibia_r_20k.stl --facets 20000 --json",
-      "-o,--output", *decimate_options);
-  decimate_command->callback([decimate_options, &globals, &run] {
-    if (!decimate_options->facets && decimate_options->resolution.empty())
+      "-o,--output", *o);
+  command->callback([o, &globals, &run] {
+    if (!o->facets && o->resolution.empty())
       throw CLI::ValidationError("mesh decimate needs --facets N or --resolution medium|small");
-    run = [decimate_options, &globals] { convert(*decimate_options, globals); };
+    run = [o, &globals] { convert(*o, globals); };
   });
 }
 
