@@ -103,6 +103,7 @@ add_library(vakhum
   src/geometry/aabb_tree.cpp
   src/surface/mesh_topology.cpp
   src/surface/mesh_checks.cpp
+  src/surface/mesh_summary.cpp
   src/surface/mesh_json.cpp
   src/surface/mesh_distance.cpp
   src/io/parse_error.cpp

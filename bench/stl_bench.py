@@ -8,11 +8,15 @@ synthetic closed torus of 2,000,000 facets, in binary and ASCII:
            vs meshio (in-process) vs `cat FILE > /dev/null` (whole process);
   * write: vakhum write_stl vs vtkSTLWriter vs meshio.write;
   * peak RSS of our read (VmHWM, whole process) vs the in-memory
-    mesh (24 B a vertex + 12 B a triangle).
-Best of --repeat runs each. Goals (not tests): read >= 3x VTK, binary read
-within 2x of cat, peak memory <= 2.5x the mesh.
+    mesh (24 B a vertex + 12 B a triangle);
+  * with --vakhum: the whole process `vakhum mesh info --quick FILE` (read,
+    weld, counts, box, area, volume) vs `cat FILE > /dev/null`, interleaved,
+    and its peak RSS by /usr/bin/time -v.
+Best of --repeat runs each. Goals (issue 14, not tests): ASCII read >= 3x
+VTK, binary `mesh info --quick` within 3x of cat, peak memory <= 2.5x the
+mesh.
 
-    /usr/bin/python3 bench/stl_bench.py --bench build-bench/bench/stl_read_bench
+    /usr/bin/python3 bench/stl_bench.py --bench build/bench/stl_read_bench --vakhum build/vakhum
 """
 import argparse
 import json
@@ -97,9 +101,20 @@ def cat(path):
     return [time.perf_counter() - start]
 
 
+def quick_info(vakhum, path):
+    """`vakhum mesh info --quick`, the whole process: [seconds, peak RSS bytes]."""
+    start = time.perf_counter()
+    done = subprocess.run(["/usr/bin/time", "-v", vakhum, "mesh", "info", "--quick", str(path)],
+                          check=True, capture_output=True, text=True)
+    seconds = time.perf_counter() - start
+    rss = next(int(line.split(":")[1]) for line in done.stderr.splitlines() if "Maximum resident" in line)
+    return [seconds, rss * 1024]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--bench", required=True, help="path of the stl_read_bench executable")
+    parser.add_argument("--vakhum", help="path of the vakhum executable: times `mesh info --quick` against cat")
     parser.add_argument("--facets", type=int, default=2_000_000, help="facets of the synthetic torus")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--no-meshio-ascii", action="store_true", help="skip meshio on the big ASCII file (slow)")
@@ -115,6 +130,7 @@ def main():
         synthetic.write_bytes(torus(args.facets))
         inputs.append((f"torus {args.facets // 1000}k", synthetic))
         rows = []
+        quick_rows = []
         for label, binary in inputs:
             ascii_path = tmp / (binary.stem + "_ascii.stl")
             ours(args.bench, "write", binary, ascii_path, "ascii")  # the ASCII input, written by us
@@ -132,6 +148,10 @@ def main():
                 w_vtk = best(lambda: run_py(VTK_WRITE, binary, out, encoding), args.repeat)[0]
                 w_meshio = None if skip_meshio else best(lambda: run_py(MESHIO_WRITE, binary, out, encoding), 1)[0]
                 rows.append((label, encoding, size, info, t_cat, t_us, t_vtk, t_meshio, w_us, w_vtk, w_meshio))
+                if args.vakhum:
+                    runs = [(cat(path)[0], *quick_info(args.vakhum, path)) for _ in range(args.repeat)]  # interleaved
+                    quick_rows.append((label, encoding, min(r[0] for r in runs), min(r[1] for r in runs),
+                                       min(r[2] for r in runs), info["mesh_bytes"]))
 
     def ms(t):
         return "-" if t is None else f"{1000 * t:9.1f}"
@@ -151,6 +171,13 @@ def main():
     for label, enc, _, _, _, _, _, _, w_us, w_vtk, w_meshio in rows:
         print(f"{label:<14}{enc:<7}{ms(w_us):>10}{ms(w_vtk):>10}{ms(w_meshio):>10}{ratio(w_vtk, w_us):>9}"
               f"{ratio(w_meshio, w_us):>10}")
+    if quick_rows:
+        print(f"\n`vakhum mesh info --quick`, whole process (ms, best of {args.repeat}, interleaved with cat)")
+        print(f"{'file':<14}{'enc':<7}{'cat':>10}{'--quick':>10}{'quick/cat':>10}{'peakRSS/mesh':>14}")
+        for label, enc, t_cat, t_quick, rss, mesh_bytes in quick_rows:
+            print(f"{label:<14}{enc:<7}{ms(t_cat):>10}{ms(t_quick):>10}{ratio(t_quick, t_cat):>10}"
+                  f"{rss / mesh_bytes:13.2f}x")
+    print(f"\nload average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end")
     print("\nmesh: 24 B a vertex + 12 B a triangle; peak RSS: VmHWM of the whole reading process (/proc/self/status)")
 
 

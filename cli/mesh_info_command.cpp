@@ -3,48 +3,70 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "commands.h"
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
 #include "vakhum/surface/mesh_io.h"
 #include "vakhum/surface/mesh_json.h"
+#include "vakhum/surface/mesh_summary.h"
 
 namespace vakhum::cli {
 namespace {
 
 const char* yes_no(bool value) { return value ? "yes" : "no"; }
 
+// The lines of the measures that need no topology; `closed` is unknown (nullopt) with --quick.
+void print_measures(const std::string& file, const MeshSummary& s, std::size_t unused_vertices,
+                    std::optional<bool> closed) {
+  std::printf("%s\n", file.c_str());
+  std::printf("  %zu vertices, %zu facets", s.vertex_count, s.triangle_count);
+  if (unused_vertices > 0) std::printf(" (%zu vertices used by no facet)", unused_vertices);
+  std::printf("\n");
+  if (!s.bounding_box.isEmpty()) {
+    const Eigen::Vector3d lo = s.bounding_box.min();
+    const Eigen::Vector3d hi = s.bounding_box.max();
+    const Eigen::Vector3d size = s.bounding_box.sizes();
+    std::printf("  bounding box     x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f mm\n", lo.x(), hi.x(), lo.y(),
+                hi.y(), lo.z(), hi.z());
+    std::printf("                   size %.3f x %.3f x %.3f mm\n", size.x(), size.y(), size.z());
+  }
+  std::printf("  area             %.3f mm^2\n", s.area);
+  std::printf("  volume           %.3f mm^3", std::abs(s.signed_volume));
+  if (!closed) {
+    std::printf(" (signed %.3f; meaningful only if the surface is closed, which --quick does not check)\n",
+                s.signed_volume);
+  } else if (!*closed) {
+    std::printf(" (the surface is not closed: no volume is enclosed, this number is not meaningful)\n");
+  } else if (s.signed_volume >= 0.0) {
+    std::printf(" (signed volume positive: normals point outward)\n");
+  } else {
+    std::printf(" (signed volume negative: normals point inward, the facets are wound inside out)\n");
+  }
+}
+
+void print_quick_info(const std::string& file, bool json) {
+  const MeshSummary s = mesh_summary(read_mesh(file));
+  if (json) {
+    nlohmann::json out = mesh_summary_json(s);
+    out["file"] = file;
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  print_measures(file, s, 0, std::nullopt);
+}
+
 void print_info(const std::string& file, const MeshCheckOptions& options, bool json) {
   const MeshReport r = check_mesh(read_mesh(file), options);
-  const bool has_box = !r.bounding_box.isEmpty();
   if (json) {
     nlohmann::json out = mesh_report_json(r, options);
     out["file"] = file;
     std::cout << out.dump(2) << '\n';
     return;
   }
-  std::printf("%s\n", file.c_str());
-  std::printf("  %zu vertices, %zu facets", r.vertex_count, r.triangle_count);
-  if (r.unused_vertex_count > 0) std::printf(" (%zu vertices used by no facet)", r.unused_vertex_count);
-  std::printf("\n");
-  if (has_box) {
-    const Eigen::Vector3d lo = r.bounding_box.min();
-    const Eigen::Vector3d hi = r.bounding_box.max();
-    const Eigen::Vector3d size = r.bounding_box.sizes();
-    std::printf("  bounding box     x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f mm\n", lo.x(), hi.x(), lo.y(),
-                hi.y(), lo.z(), hi.z());
-    std::printf("                   size %.3f x %.3f x %.3f mm\n", size.x(), size.y(), size.z());
-  }
-  std::printf("  area             %.3f mm^2\n", r.area);
-  std::printf("  volume           %.3f mm^3", std::abs(r.signed_volume));
-  if (!r.closed()) {
-    std::printf(" (the surface is not closed: no volume is enclosed, this number is not meaningful)\n");
-  } else if (r.signed_volume >= 0.0) {
-    std::printf(" (signed volume positive: normals point outward)\n");
-  } else {
-    std::printf(" (signed volume negative: normals point inward, the facets are wound inside out)\n");
-  }
+  print_measures(file, MeshSummary{r.vertex_count, r.triangle_count, r.bounding_box, r.area, r.signed_volume},
+                 r.unused_vertex_count, r.closed());
   std::printf("  components       %zu (connected through shared vertices)\n", r.component_count);
   std::printf("  closed           %s: %zu boundary edges (edges of one facet only)\n", yes_no(r.closed()),
               r.boundary_edge_count);
@@ -102,6 +124,7 @@ void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run) 
   struct Options {
     std::string file;
     bool json = false;
+    bool quick = false;
     MeshCheckOptions check;
   };
   auto o = std::make_shared<Options>();
@@ -112,20 +135,30 @@ void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run) 
       "and the defects that stop it from bounding a solid: boundary edges (holes), non-manifold edges and\n"
       "vertices, degenerate and duplicate facets, flipped facets (an edge traversed the same way by both of\n"
       "its facets), and self-intersections (pairs of facets that are not neighbours and meet).\n"
-      "Example: vakhum mesh info femur_r.stl --json");
+      "With --quick: the counts, bounding box, area and volume only (no topology, no defect search).\n"
+      "Examples: vakhum mesh info femur_r.stl --json\n"
+      "          vakhum mesh info femur_r.stl --quick");
   info->add_option("file", o->file, "Surface file: STL, SURF, VRML (.wrl, .wrl.gz), OBJ, PLY")
       ->required()
       ->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output (keys: vertices, facets, volume_mm3, closed, ...)");
+  CLI::Option* quick = info->add_flag(
+      "--quick", o->quick,
+      "Read and weld only: vertex and facet counts, bounding box, area, signed volume (JSON keys: vertices, "
+      "facets, bounding_box, area_mm2, volume_mm3, signed_volume_mm3); no topology or self-intersection checks");
   info->add_option("--max-intersections", o->check.max_self_intersections,
                    "Stop the self-intersection search after this many pairs and report \"at least N\"; 0: no limit")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(quick);
   info->add_option("--degenerate-ratio", o->check.degenerate_ratio,
                    "A facet whose height is below this fraction of its longest edge is degenerate")
       ->capture_default_str()
-      ->check(non_negative_number);
+      ->check(non_negative_number)
+      ->excludes(quick);
   (void)globals;
-  info->callback([o, &run] { run = [o] { print_info(o->file, o->check, o->json); }; });
+  info->callback([o, &run] {
+    run = [o] { o->quick ? print_quick_info(o->file, o->json) : print_info(o->file, o->check, o->json); };
+  });
 }
 
 void add_mesh_distance_command(CLI::App& mesh, const Globals& globals, Action& run) {

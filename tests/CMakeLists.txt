@@ -158,6 +158,9 @@ set_tests_properties(cli_serve_postgres PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)
+add_test(NAME cli_mesh_info_quick COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_info_quick_cli_tests.sh)
+set_tests_properties(cli_mesh_info_quick PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_fe COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_EXAMPLE=${CMAKE_SOURCE_DIR}/data/example/vakhum_example-hexa.bdf
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fe_cli_tests.sh)

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "vakhum/io/parse_error.h"
+#include "vakhum/surface/mesh_checks.h"
 
 namespace vakhum {
 namespace {
@@ -137,12 +138,17 @@ double facet_quality(const Vector3d& a, const Vector3d& b, const Vector3d& c, co
 
 class Decimation {
  public:
-  Decimation(const TriMesh& mesh, const DecimateOptions& options) : options_(options) {
+  /// `frozen`: empty, or one flag per vertex; a flagged vertex never moves.
+  Decimation(const TriMesh& mesh, const DecimateOptions& options, const std::vector<std::uint8_t>& frozen)
+      : options_(options) {
     cos_max_turn_ = std::cos(options.max_normal_turn_degrees * std::numbers::pi / 180.0);
     position_ = mesh.vertices;
     facet_ = mesh.triangles;
     build_facet_lists();
     build_quadrics_and_locks();
+    for (std::size_t v = 0; v < frozen.size(); ++v) locked_[v] = locked_[v] | frozen[v];
+    merged_into_.resize(position_.size());
+    for (Index v = 0; v < position_.size(); ++v) merged_into_[v] = v;
     alive_facets_ = facet_.size();
     heap_.reserve(2 * facet_.size());  // 1.5 per facet at first, and the pushes
   }
@@ -179,20 +185,27 @@ class Decimation {
 
   std::size_t alive_facets() const { return alive_facets_; }
 
+  /// For each input vertex, the vertex of result() it was merged into
+  /// (every input vertex of a live facet has one).
+  std::vector<Index> result_vertex_of_input() const {
+    const std::vector<Index> renumber = result_numbering();
+    std::vector<Index> out(position_.size());
+    for (Index v = 0; v < position_.size(); ++v) {
+      Index root = v;
+      while (merged_into_[root] != root) root = merged_into_[root];
+      out[v] = renumber[root];
+    }
+    return out;
+  }
+
   // Live vertices renumbered in input order; live facets in input order.
   TriMesh result(const TriMesh& input) const {
     TriMesh out;
     out.patches = input.patches;
     out.amira_parameters = input.amira_parameters;
-    std::vector<Index> renumber(position_.size(), no_index);
-    for (Index f = 0; f < facet_.size(); ++f) {
-      if (!facet_alive_[f]) continue;
-      for (const Index v : facet_[f]) renumber[v] = 0;
-    }
+    const std::vector<Index> renumber = result_numbering();
     for (Index v = 0; v < position_.size(); ++v) {
-      if (renumber[v] == no_index) continue;
-      renumber[v] = static_cast<Index>(out.vertices.size());
-      out.vertices.push_back(position_[v]);
+      if (renumber[v] != no_index) out.vertices.push_back(position_[v]);
     }
     out.triangles.reserve(alive_facets_);
     for (Index f = 0; f < facet_.size(); ++f) {
@@ -204,6 +217,20 @@ class Decimation {
   }
 
  private:
+  // The index in result() of each vertex of a live facet, no_index for the others.
+  std::vector<Index> result_numbering() const {
+    std::vector<Index> renumber(position_.size(), no_index);
+    for (Index f = 0; f < facet_.size(); ++f) {
+      if (!facet_alive_[f]) continue;
+      for (const Index v : facet_[f]) renumber[v] = 0;
+    }
+    Index next = 0;
+    for (Index& r : renumber) {
+      if (r != no_index) r = next++;
+    }
+    return renumber;
+  }
+
   // Stage 1: the facets around each vertex, as CSR.
   void build_facet_lists() {
     const std::size_t n = position_.size();
@@ -433,6 +460,7 @@ class Decimation {
     store_list(u, merged_);
     list_size_[v] = 0;
     vertex_alive_[v] = 0;
+    merged_into_[v] = u;
     boundary_[u] = boundary_[u] | boundary_[v];
     position_[u] = p;
     quadric_[u] += quadric_[v];
@@ -521,6 +549,7 @@ class Decimation {
   std::vector<Index> lists_;
   std::size_t compact_size_ = 0;
   std::vector<Index> merged_;
+  std::vector<Index> merged_into_;  // the vertex each collapsed one went into (itself while alive)
   CandidateHeap heap_;
 };
 
@@ -538,10 +567,37 @@ DecimateResult decimate(const TriMesh& mesh, const DecimateOptions& options) {
     throw InputError("decimate: " + std::to_string(mesh.triangles.size()) + " facets and " +
                      std::to_string(mesh.vertices.size()) + " vertices; at most 2^32 - 2 of each are supported");
   check_tri_mesh(mesh, "decimate");
-  Decimation decimation(mesh, options);
-  decimation.run();
-  result.target_reached = decimation.alive_facets() <= options.target_facets;
-  result.mesh = decimation.result(mesh);
+  // The final check and repair: when the result has facets that cross
+  // (self_intersecting_pairs, mesh_checks.h), the input vertices merged into
+  // their corners, and their neighbours, are frozen and the decimation is run
+  // again from the input; a few rounds at most, each freezing more.
+  constexpr int max_repairs = 4;
+  std::vector<std::uint8_t> frozen;
+  for (int repair = 0;; ++repair) {
+    Decimation decimation(mesh, options, frozen);
+    decimation.run();
+    result.target_reached = decimation.alive_facets() <= options.target_facets;
+    result.mesh = decimation.result(mesh);
+    MeshCheckOptions all;
+    all.max_self_intersections = 0;
+    const std::vector<FacetPair> crossing = self_intersecting_pairs(result.mesh, all);
+    if (crossing.empty() || repair == max_repairs) break;
+    std::vector<std::uint8_t> bad_vertex(result.mesh.vertices.size(), 0);
+    for (const auto& [i, j] : crossing) {
+      for (const Index v : result.mesh.triangles[i]) bad_vertex[v] = 1;
+      for (const Index v : result.mesh.triangles[j]) bad_vertex[v] = 1;
+    }
+    const std::vector<Index> merged = decimation.result_vertex_of_input();
+    frozen.resize(mesh.vertices.size(), 0);
+    for (const auto& t : mesh.triangles) {
+      const bool touches = std::any_of(t.begin(), t.end(), [&](Index v) {
+        return merged[v] != no_index && bad_vertex[merged[v]];
+      });
+      if (touches) {
+        for (const Index v : t) frozen[v] = 1;
+      }
+    }
+  }
   return result;
 }
 

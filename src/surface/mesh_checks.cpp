@@ -10,6 +10,7 @@
 
 #include "vakhum/geometry/aabb_tree.h"
 #include "vakhum/geometry/triangle_intersection.h"
+#include "vakhum/surface/mesh_summary.h"
 #include "vakhum/surface/mesh_topology.h"
 
 namespace vakhum {
@@ -54,33 +55,54 @@ std::size_t shared_corner_count(const std::array<std::uint32_t, 3>& a, const std
   return shared;
 }
 
+// Candidate pairs whose boxes overlap, then the exact test; neighbours
+// through an edge and degenerate facets are skipped.
+std::vector<FacetPair> self_intersecting_pairs(const TriMesh& mesh, const std::vector<bool>& degenerate,
+                                               std::size_t max_pairs) {
+  std::vector<FacetPair> pairs;
+  const AabbTree tree(mesh.vertices, mesh.triangles);
+  tree.for_each_overlapping_pair([&](std::uint32_t i, std::uint32_t j) {
+    if (degenerate[i] || degenerate[j]) return true;
+    const auto& ti = mesh.triangles[i];
+    const auto& tj = mesh.triangles[j];
+    if (shared_corner_count(ti, tj) >= 2) return true;
+    if (!facets_intersect(mesh, ti, tj)) return true;
+    pairs.emplace_back(std::min(i, j), std::max(i, j));
+    return max_pairs == 0 || pairs.size() < max_pairs;
+  });
+  return pairs;
+}
+
+std::vector<bool> degenerate_facets(const TriMesh& mesh, double ratio) {
+  std::vector<bool> degenerate(mesh.triangles.size(), false);
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) degenerate[i] = is_degenerate(mesh, mesh.triangles[i], ratio);
+  return degenerate;
+}
+
 }  // namespace
 
-MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
-  check_tri_mesh(mesh, "check_mesh");
-  MeshReport report;
-  report.vertex_count = mesh.vertices.size();
-  report.triangle_count = mesh.triangles.size();
+std::vector<FacetPair> self_intersecting_pairs(const TriMesh& mesh, const MeshCheckOptions& options) {
+  check_tri_mesh(mesh, "self_intersecting_pairs");
+  return self_intersecting_pairs(mesh, degenerate_facets(mesh, options.degenerate_ratio),
+                                 options.max_self_intersections);
+}
 
-  // 1. Box, unused vertices.
-  for (const Eigen::Vector3d& p : mesh.vertices) report.bounding_box.extend(p);
+MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
+  check_tri_mesh(mesh, "check_mesh");  // before mesh_summary, so that the message names check_mesh
+  MeshReport report;
+  // 1. Counts, box, area, volume (about the box centre).
+  const MeshSummary summary = mesh_summary(mesh);
+  report.vertex_count = summary.vertex_count;
+  report.triangle_count = summary.triangle_count;
+  report.bounding_box = summary.bounding_box;
+  report.area = summary.area;
+  report.signed_volume = summary.signed_volume;
+
+  // 2. Unused vertices, degenerate facets.
   std::vector<bool> used(mesh.vertices.size(), false);
   for (const auto& t : mesh.triangles) used[t[0]] = used[t[1]] = used[t[2]] = true;
   report.unused_vertex_count = static_cast<std::size_t>(std::count(used.begin(), used.end(), false));
-
-  // 2. Area, volume (about the box centre), degenerate facets.
-  const Eigen::Vector3d origin =
-      mesh.vertices.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(report.bounding_box.center());
-  std::vector<bool> degenerate(mesh.triangles.size(), false);
-  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
-    const auto& t = mesh.triangles[i];
-    const Eigen::Vector3d a = mesh.vertices[t[0]] - origin;
-    const Eigen::Vector3d b = mesh.vertices[t[1]] - origin;
-    const Eigen::Vector3d c = mesh.vertices[t[2]] - origin;
-    report.area += 0.5 * (b - a).cross(c - a).norm();
-    report.signed_volume += a.dot(b.cross(c)) / 6.0;
-    degenerate[i] = is_degenerate(mesh, t, options.degenerate_ratio);
-  }
+  const std::vector<bool> degenerate = degenerate_facets(mesh, options.degenerate_ratio);
   report.degenerate_triangle_count = static_cast<std::size_t>(std::count(degenerate.begin(), degenerate.end(), true));
   report.duplicate_triangle_count = duplicate_count(mesh);
 
@@ -96,22 +118,11 @@ MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
   report.non_manifold_vertex_count = non_manifold_vertex_count(mesh, edges);
   report.component_count = connected_components(mesh).count;
 
-  // 4. Self-intersections: candidate pairs whose boxes overlap, then the
-  // exact test; neighbours through an edge and degenerate facets are skipped.
-  const AabbTree tree(mesh.vertices, mesh.triangles);
-  tree.for_each_overlapping_pair([&](std::uint32_t i, std::uint32_t j) {
-    if (degenerate[i] || degenerate[j]) return true;
-    const auto& ti = mesh.triangles[i];
-    const auto& tj = mesh.triangles[j];
-    if (shared_corner_count(ti, tj) >= 2) return true;
-    if (!facets_intersect(mesh, ti, tj)) return true;
-    ++report.self_intersection_count;
-    if (options.max_self_intersections > 0 && report.self_intersection_count >= options.max_self_intersections) {
-      report.self_intersections_capped = true;
-      return false;
-    }
-    return true;
-  });
+  // 4. Self-intersections.
+  const std::vector<FacetPair> pairs = self_intersecting_pairs(mesh, degenerate, options.max_self_intersections);
+  report.self_intersection_count = pairs.size();
+  report.self_intersections_capped =
+      options.max_self_intersections > 0 && pairs.size() >= options.max_self_intersections;
   return report;
 }
 

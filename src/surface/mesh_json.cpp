@@ -21,32 +21,38 @@ const char* normals_direction(const MeshReport& report) {
 
 }  // namespace
 
-nlohmann::json mesh_report_json(const MeshReport& r, const MeshCheckOptions& options) {
-  nlohmann::json out = {{"vertices", r.vertex_count},
-                        {"facets", r.triangle_count},
-                        {"unused_vertices", r.unused_vertex_count},
+nlohmann::json mesh_summary_json(const MeshSummary& s) {
+  nlohmann::json out = {{"vertices", s.vertex_count},
+                        {"facets", s.triangle_count},
                         {"bounding_box", nullptr},
-                        {"area_mm2", r.area},
-                        {"volume_mm3", std::abs(r.signed_volume)},
-                        {"signed_volume_mm3", r.signed_volume},
-                        {"normals", normals_direction(r)},
-                        {"components", r.component_count},
-                        {"boundary_edges", r.boundary_edge_count},
-                        {"non_manifold_edges", r.non_manifold_edge_count},
-                        {"non_manifold_vertices", r.non_manifold_vertex_count},
-                        {"degenerate_facets", r.degenerate_triangle_count},
-                        {"degenerate_ratio", options.degenerate_ratio},
-                        {"duplicate_facets", r.duplicate_triangle_count},
-                        {"misoriented_edges", r.misoriented_edge_count},
-                        {"self_intersections", r.self_intersection_count},
-                        {"self_intersections_capped", r.self_intersections_capped},
-                        {"closed", r.closed()},
-                        {"manifold", r.manifold()},
-                        {"consistently_oriented", r.consistently_oriented()},
-                        {"watertight", r.watertight()}};
-  if (!r.bounding_box.isEmpty()) {
-    out["bounding_box"] = {{"min", xyz(r.bounding_box.min())}, {"max", xyz(r.bounding_box.max())}};
+                        {"area_mm2", s.area},
+                        {"volume_mm3", std::abs(s.signed_volume)},
+                        {"signed_volume_mm3", s.signed_volume}};
+  if (!s.bounding_box.isEmpty()) {
+    out["bounding_box"] = {{"min", xyz(s.bounding_box.min())}, {"max", xyz(s.bounding_box.max())}};
   }
+  return out;
+}
+
+nlohmann::json mesh_report_json(const MeshReport& r, const MeshCheckOptions& options) {
+  nlohmann::json out = mesh_summary_json(
+      MeshSummary{r.vertex_count, r.triangle_count, r.bounding_box, r.area, r.signed_volume});
+  out.update({{"unused_vertices", r.unused_vertex_count},
+              {"normals", normals_direction(r)},
+              {"components", r.component_count},
+              {"boundary_edges", r.boundary_edge_count},
+              {"non_manifold_edges", r.non_manifold_edge_count},
+              {"non_manifold_vertices", r.non_manifold_vertex_count},
+              {"degenerate_facets", r.degenerate_triangle_count},
+              {"degenerate_ratio", options.degenerate_ratio},
+              {"duplicate_facets", r.duplicate_triangle_count},
+              {"misoriented_edges", r.misoriented_edge_count},
+              {"self_intersections", r.self_intersection_count},
+              {"self_intersections_capped", r.self_intersections_capped},
+              {"closed", r.closed()},
+              {"manifold", r.manifold()},
+              {"consistently_oriented", r.consistently_oriented()},
+              {"watertight", r.watertight()}});
   return out;
 }
 

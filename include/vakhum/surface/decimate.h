@@ -65,6 +65,12 @@ struct DecimateResult {
 ///     `max_normal_turn_degrees`, becomes degenerate or too thin.
 /// Vertices on non-manifold edges (more than two facets) or on degenerate
 /// facets are never moved. Facets keep their patch labels and their winding.
+/// The result is then searched for facets that cross or touch without being
+/// neighbours (self_intersecting_pairs, mesh_checks.h); if there are any, the
+/// input vertices merged into their corners and the vertices next to them
+/// are frozen and the decimation is run again from the input, up to 4 times
+/// (docs/surface-formats.md, decimation). A mesh whose input already crosses
+/// itself may keep crossings.
 ///
 /// Throws InputError (check_tri_mesh, tri_mesh.h) when a facet
 /// refers to a vertex that does not exist, a coordinate is not finite or the

@@ -10,6 +10,9 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "vakhum/surface/tri_mesh.h"
 
@@ -74,5 +77,14 @@ struct MeshReport {
 /// Throws InputError (check_tri_mesh, tri_mesh.h) if a facet
 /// refers to a vertex out of range or a coordinate is not finite.
 MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options = {});
+
+/// Two facet indices, the smaller first.
+using FacetPair = std::pair<std::uint32_t, std::uint32_t>;
+
+/// The self-intersecting pairs of facets that check_mesh counts
+/// (MeshReport::self_intersection_count), in the order the AabbTree finds
+/// them; at most options.max_self_intersections of them (0: all). Throws as
+/// check_mesh does.
+std::vector<FacetPair> self_intersecting_pairs(const TriMesh& mesh, const MeshCheckOptions& options = {});
 
 }  // namespace vakhum

@@ -4,9 +4,11 @@
 // the Python module returns them (vakhum.mesh_info, vakhum.mesh_distance):
 // one list of keys for both.
 //
-// mesh_report_json (check_mesh, mesh_checks.h): vertices, facets,
-//   unused_vertices, bounding_box {min, max} (mm; null for an empty mesh),
-//   area_mm2, volume_mm3 (|signed|), signed_volume_mm3, normals ("outward",
+// mesh_summary_json (mesh_summary, mesh_summary.h; `mesh info --quick`):
+//   vertices, facets, bounding_box {min, max} (mm; null for an empty mesh),
+//   area_mm2, volume_mm3 (|signed|), signed_volume_mm3.
+// mesh_report_json (check_mesh, mesh_checks.h): the keys of
+//   mesh_summary_json and unused_vertices, normals ("outward",
 //   "inward", or "undefined" for an open surface or a zero volume),
 //   components, boundary_edges, non_manifold_edges, non_manifold_vertices,
 //   degenerate_facets, degenerate_ratio, duplicate_facets, misoriented_edges,
@@ -19,8 +21,11 @@
 
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
+#include "vakhum/surface/mesh_summary.h"
 
 namespace vakhum {
+
+nlohmann::json mesh_summary_json(const MeshSummary& summary);
 
 nlohmann::json mesh_report_json(const MeshReport& report, const MeshCheckOptions& options);
 
