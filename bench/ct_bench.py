@@ -12,10 +12,17 @@
      VTK      vtkDICOMImageReader on the folder (python3-vtk9)
 3. a 512 x 512 frontal reslice through the middle: vakhum reslice()
    (kernel ct_frontal_reslice) against scipy.ndimage.map_coordinates
-   (order 1) on the same volume.
+   (order 1) on the same volume;
+4. with --vakhum: `vakhum ct export` of a 300-slice series of the same kind
+   to NRRD in --export-dir (default /dev/shm), the whole process, against
+   bench/ct_export_numpy.py (pydicom + numpy, the same NRRD), run
+   alternately, best of N by wall time; user and system time and peak RSS
+   from wait4(); the two files' voxel bytes must be equal.
 
-    /usr/bin/python3 bench/ct_bench.py --bench build-bench/bench/vakhum_bench
-Goals (issue): load >= 3x pydicom, >= 2x VTK; reslice >= 3x scipy.
+    /usr/bin/python3 bench/ct_bench.py --bench build-bench/bench/vakhum_bench --vakhum build-bench/vakhum
+Goals (issue): load >= 3x pydicom, >= 2x VTK; reslice >= 3x scipy;
+export >= 3x pydicom + numpy (>= 5x better), touching each page once.
+Either of --bench and --vakhum may be left out, and its sections with it.
 """
 import argparse
 import json
@@ -34,15 +41,16 @@ from pydicom.dataset import Dataset, FileMetaDataset
 from pydicom.uid import ExplicitVRLittleEndian, generate_uid
 
 SLICES, SIZE, PIXEL, STEP = 500, 512, 1.0, 1.0241
+EXPORT_SLICES = 300
 
 
-def write_series(folder):
+def write_series(folder, slices=SLICES):
     folder.mkdir(parents=True, exist_ok=True)
     study, series, frame = generate_uid(), generate_uid(), generate_uid()
     y, x = np.mgrid[0:SIZE, 0:SIZE]
     r = np.hypot(x - SIZE / 2, y - SIZE / 2)
     rng = np.random.default_rng(1)
-    order = list(range(SLICES))
+    order = list(range(slices))
     random.Random(1).shuffle(order)
     for index, k in enumerate(order):
         z = k * STEP
@@ -118,15 +126,73 @@ def kernels(bench, folder, repeat):
     return best
 
 
+def timed_process(command):
+    """Wall, user and system seconds and peak RSS (bytes) of one process, by
+    /usr/bin/time: wait4() here would report this script's own peak, which a
+    forked child inherits through exec."""
+    process = subprocess.run(["/usr/bin/time", "-f", "TIME %e %U %S %M"] + command, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+    if process.returncode != 0:
+        sys.exit(f"failed ({process.returncode}): {' '.join(command)}\n{process.stderr}")
+    fields = [line for line in process.stderr.splitlines() if line.startswith("TIME ")][-1].split()
+    return {"wall": float(fields[1]), "user": float(fields[2]), "sys": float(fields[3]), "rss": int(fields[4]) * 1024}
+
+
+def nrrd_data(path):
+    data = Path(path).read_bytes()
+    return data[data.index(b"\n\n") + 2:]
+
+
+def export_section(vakhum, folder, out_dir, repeat):
+    ours_out, peer_out = os.path.join(out_dir, "vakhum-bench-ours.nrrd"), os.path.join(out_dir, "vakhum-bench-numpy.nrrd")
+    peer = [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "ct_export_numpy.py")]
+    runs = {"vakhum": [], "numpy": []}
+    try:
+        for _ in range(repeat):  # alternately, so that the load falls on both
+            for name, command, out in (("vakhum", [vakhum, "--quiet", "ct", "export", str(folder), "-o", ours_out], ours_out),
+                                       ("numpy", peer + [str(folder), peer_out], peer_out)):
+                if os.path.exists(out):
+                    os.remove(out)  # each run writes a new file, as a user's first export does
+                runs[name].append(timed_process(command))
+        same = nrrd_data(ours_out) == nrrd_data(peer_out)
+        volume_mb = os.path.getsize(ours_out) / 1e6
+    finally:
+        for out in (ours_out, peer_out):
+            if os.path.exists(out):
+                os.remove(out)
+    best = {name: min(r, key=lambda x: x["wall"]) for name, r in runs.items()}
+    print(f"ct export: {EXPORT_SLICES} slices {SIZE}x{SIZE} -> NRRD in {out_dir} ({volume_mb:.0f} MB), whole process, "
+          f"best of {repeat}, load average {os.getloadavg()[0]:.1f}")
+    for name in ("vakhum", "numpy"):
+        b = best[name]
+        print(f"  {name:7s} wall {b['wall'] * 1000:7.0f} ms  user {b['user'] * 1000:6.0f} ms  sys {b['sys'] * 1000:6.0f} ms"
+              f"  peak RSS {b['rss'] / 1e6:6.0f} MB")
+    ratio = best["numpy"]["wall"] / best["vakhum"]["wall"]
+    print(f"  ratio {ratio:5.2f}x (goal >= 3x, >= 5x better); voxel data {'identical' if same else 'DIFFER'}")
+    if not same:
+        sys.exit("the exported voxels differ")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--bench", required=True, help="vakhum_bench executable (-DVAKHUM_BUILD_BENCH=ON)")
+    parser.add_argument("--bench", help="vakhum_bench executable (-DVAKHUM_BUILD_BENCH=ON): load and reslice")
+    parser.add_argument("--vakhum", help="vakhum executable: ct export")
+    parser.add_argument("--export-dir", default="/dev/shm", help="where ct export writes (default /dev/shm)")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--keep", help="write the series here and keep it")
     args = parser.parse_args()
     work = Path(args.keep) if args.keep else Path(tempfile.mkdtemp(prefix="vakhum-ct-bench-"))
     folder = work / "series"
     try:
+        if args.vakhum:
+            export_folder = work / "export-series"
+            if not export_folder.exists():
+                print(f"writing {EXPORT_SLICES} slices of {SIZE}x{SIZE} into {export_folder} ...", file=sys.stderr)
+                write_series(export_folder, EXPORT_SLICES)
+            load_pydicom(export_folder)  # warm the page cache for both
+            export_section(args.vakhum, export_folder, args.export_dir, args.repeat)
+        if not args.bench:
+            return
         if not folder.exists():
             print(f"writing {SLICES} slices of {SIZE}x{SIZE} into {folder} ...", file=sys.stderr)
             write_series(folder)

@@ -218,6 +218,8 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
                                   std::to_string(slice.bits_allocated) +
                                   ": expected 1 <= BitsStored <= BitsAllocated and BitsStored - 1 <= HighBit < BitsAllocated");
   }
+  slice.bits_stored = static_cast<std::uint16_t>(bits_stored);
+  slice.high_bit = static_cast<std::uint16_t>(high_bit);
 
   // Native pixel data must all be there (the screen checked that the value
   // fits in the file); encapsulated data are checked when decoded. A

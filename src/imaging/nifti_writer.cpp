@@ -1,5 +1,6 @@
 // NIfTI-1 writer (nifti1.h; qform quaternion as in nifti1_io.c mat44_to_quatern).
 #include <Eigen/Geometry>
+#include <bit>
 #include <cstring>
 
 #include "vakhum/io/gzip.h"
@@ -22,6 +23,9 @@ void put32(std::string& h, std::size_t offset, std::int32_t value) {
 void put_float(std::string& h, std::size_t offset, double value) {
   store_le_float(reinterpret_cast<unsigned char*>(h.data() + offset), static_cast<float>(value));
 }
+
+static_assert(std::endian::native == std::endian::little,
+              "NIfTI is written little-endian straight from the volume's memory");
 
 }  // namespace
 
@@ -78,11 +82,20 @@ void write_nifti(const Volume& volume, const std::filesystem::path& path) {
   }
   std::memcpy(header.data() + 344, "n+1", 4);
 
-  std::string file = std::move(header);
-  file.resize(352 + volume.voxels.size() * 2);
-  for (std::size_t i = 0; i < volume.voxels.size(); ++i) put16(file, 352 + 2 * i, volume.voxels[i]);
-  if (path.extension() == ".gz") file = gzip_compress(file, 1);
-  write_file_atomically(path, file);
+  // The voxels as they are in memory, int16 little-endian: written without a
+  // copy; gzip compresses one buffer, header and voxels.
+  const std::string_view voxels(reinterpret_cast<const char*>(volume.voxels.data()),
+                                volume.voxels.size() * sizeof(std::int16_t));
+  if (path.extension() == ".gz") {
+    std::string file = std::move(header);
+    file.append(voxels);
+    write_file_atomically(path, gzip_compress(file, 1));
+    return;
+  }
+  AtomicOutput out(path);
+  out.write(header);
+  out.write(voxels);
+  out.commit();
 }
 
 }  // namespace vakhum

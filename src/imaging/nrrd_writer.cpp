@@ -1,5 +1,5 @@
 // NRRD0004 writer (teem format specification, "space directions" form).
-#include <cstring>
+#include <bit>
 
 #include "vakhum/imaging/nrrd.h"
 #include "vakhum/io/atomic_output.h"
@@ -7,6 +7,9 @@
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
+
+static_assert(std::endian::native == std::endian::little,
+              "NRRD is written \"endian: little\" straight from the volume's memory");
 
 void write_nrrd(const Volume& volume, const std::filesystem::path& path) {
   check_volume(volume, path.string());
@@ -32,13 +35,8 @@ void write_nrrd(const Volume& volume, const std::filesystem::path& path) {
             "space origin: " + vector_text(volume.origin) + "\n\n";
   AtomicOutput out(path);
   out.write(header);
-  std::string data(volume.voxels.size() * 2, '\0');
-  for (std::size_t i = 0; i < volume.voxels.size(); ++i) {
-    const auto value = static_cast<std::uint16_t>(volume.voxels[i]);
-    data[2 * i] = static_cast<char>(value & 0xff);
-    data[2 * i + 1] = static_cast<char>(value >> 8);
-  }
-  out.write(data);
+  // The voxels as they are in memory, int16 little-endian: one write, no copy.
+  out.write({reinterpret_cast<const char*>(volume.voxels.data()), volume.voxels.size() * sizeof(std::int16_t)});
   out.commit();
 }
 

@@ -28,6 +28,8 @@ struct DicomSlice {
   std::uint32_t columns = 0;           ///< (0028,0011)
   std::uint32_t rows = 0;              ///< (0028,0010)
   std::uint16_t bits_allocated = 0;    ///< (0028,0100)
+  std::uint16_t bits_stored = 0;       ///< (0028,0101), BitsAllocated when absent
+  std::uint16_t high_bit = 0;          ///< (0028,0102), BitsStored - 1 when absent
   std::uint16_t pixel_representation = 0;  ///< (0028,0103): 0 unsigned, 1 signed
   Eigen::Vector3d position = Eigen::Vector3d::Zero();       ///< ImagePositionPatient, mm
   Eigen::Vector3d row_direction = Eigen::Vector3d::UnitX();  ///< ImageOrientationPatient[0..2]
