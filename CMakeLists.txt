@@ -177,6 +177,7 @@ add_library(vakhum
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp
   src/imaging/volume_resampling.cpp
+  src/imaging/volume_file.cpp
   src/imaging/reslice.cpp
   src/imaging/window_level.cpp
   src/imaging/png_writer.cpp

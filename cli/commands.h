@@ -62,13 +62,14 @@ void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);     
 // The commands of the `ct` group in files of their own.
 void add_ct_surface_command(CLI::App& ct, const Globals& globals, Action& run);  // ct surface
 
-/// The input options of a `ct` command: the DICOM folder, --dataset (unless
-/// `dataset` is null) and --threads (cli/ct_command.cpp).
+/// The input options of a `ct` command: the DICOM folder (or one NRRD or
+/// NIfTI file), --dataset (unless `dataset` is null) and --threads (cli/ct_command.cpp).
 void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads);
 
 /// Scans `folder` for DICOM and loads dataset `choice` (from 1, as `vakhum ct
 /// info` lists them) stacked in the CT frame, with progress and notes on
-/// stderr (cli/ct_command.cpp): the CT of `ct` and `fe map`.
+/// stderr, or reads a NRRD or NIfTI file as the one dataset
+/// (imaging/volume_file.h; cli/ct_command.cpp): the CT of `ct` and `fe map`.
 Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads);
 
 /// Checks of input arguments, which may pass through a zip archive

@@ -1,6 +1,8 @@
 // vakhum ct info|slice|export: the CT datasets of guide chapter II from the
 // command line ("no software for visualising medical imaging datasets is
-// available from the VAKHUM database"). ct fiducials: ct_fiducials_command.cpp.
+// available from the VAKHUM database"), from a DICOM folder or from one
+// NRRD or NIfTI volume file (imaging/volume_file.h). ct fiducials:
+// ct_fiducials_command.cpp; ct surface: ct_surface_command.cpp.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "vakhum/imaging/png_writer.h"
 #include "vakhum/imaging/reslice.h"
 #include "vakhum/imaging/slice_overlay.h"
+#include "vakhum/imaging/volume_file.h"
 #include "vakhum/imaging/volume_resampling.h"
 #include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/imaging/window_level.h"
@@ -62,7 +65,39 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
+// ct info of a NRRD or NIfTI file: its grid in the CT frame.
+void print_volume_info(const std::string& file, VolumeFileFormat format, bool json) {
+  const Volume v = read_volume_file(file);
+  const double step = v.slices > 1 ? uniform_slice_spacing(v) : 0.0;
+  const Eigen::Vector3d last = voxel_position(v, static_cast<double>(v.columns - 1), static_cast<double>(v.rows - 1), v.slices - 1);
+  if (json) {
+    nlohmann::json direction = nlohmann::json::array();
+    for (int c = 0; c < 3; ++c) direction.push_back({v.direction(0, c), v.direction(1, c), v.direction(2, c)});
+    nlohmann::json out = {{"file", file},
+                          {"format", format == VolumeFileFormat::nrrd ? "nrrd" : "nifti"},
+                          {"frame_of_reference_uid", v.frame_of_reference_uid},
+                          {"size", {v.columns, v.rows, v.slices}},
+                          {"spacing", {v.column_spacing, v.row_spacing, step}},
+                          {"origin", {v.origin.x(), v.origin.y(), v.origin.z()}},
+                          {"last_voxel", {last.x(), last.y(), last.z()}},
+                          {"direction", direction},
+                          {"coverage", v.slice_offsets.back()}};
+    std::cout << out.dump(2) << '\n';
+    return;
+  }
+  std::printf("%s: %s volume of %zu x %zu x %zu voxels, %s x %s x %s mm\n", file.c_str(), format == VolumeFileFormat::nrrd ? "NRRD" : "NIfTI-1",
+              v.columns, v.rows, v.slices, fixed(v.column_spacing, 3).c_str(), fixed(v.row_spacing, 3).c_str(), fixed(step, 3).c_str());
+  std::printf("  voxel (0,0,0) at (%s, %s, %s) mm, the last at (%s, %s, %s) mm; coverage %s mm along the normal\n",
+              fixed(v.origin.x(), 2).c_str(), fixed(v.origin.y(), 2).c_str(), fixed(v.origin.z(), 2).c_str(),
+              fixed(last.x(), 2).c_str(), fixed(last.y(), 2).c_str(), fixed(last.z(), 2).c_str(),
+              fixed(v.slice_offsets.back(), 2).c_str());
+}
+
 void print_info(const Globals& globals, const std::string& folder, bool json, std::size_t threads) {
+  if (const auto format = volume_file_format(folder)) {
+    print_volume_info(folder, *format, json);
+    return;
+  }
   const DicomScan scan = scan_dicom(folder, threads, progress_reporter(globals, "scanning " + folder));
   const auto datasets = group_ct_datasets(scan.slices);
   if (json) {
@@ -221,12 +256,12 @@ void run_export(const Globals& globals, const ExportOptions& o) {
     if (!(spacing.minCoeff() > 0)) throw CLI::ValidationError("--spacing", "spacing must be positive");
   }
   Volume volume = load_ct_dataset(globals, o.folder, o.dataset, o.threads);
-  if (o.spacing.empty() && volume.slices > 1 && uniform_slice_spacing(volume) == 0.0) {
-    double finest = volume.slice_offsets.back();
-    for (std::size_t k = 1; k < volume.slices; ++k) finest = std::min(finest, volume.slice_offsets[k] - volume.slice_offsets[k - 1]);
-    spacing = Eigen::Vector3d(volume.column_spacing, volume.row_spacing, finest);
-    note(globals, "note: the slices are not evenly spaced; resampled along the normal every " + fixed(finest, 3) +
-                      " mm (set --spacing to choose)");
+  if (o.spacing.empty()) {
+    if (const auto finest = finest_uniform_spacing(volume)) {
+      spacing = *finest;
+      note(globals, "note: the slices are not evenly spaced; resampled along the normal every " + fixed(spacing.z(), 3) +
+                        " mm (set --spacing to choose)");
+    }
   }
   if (spacing.minCoeff() > 0) volume = resample_volume(volume, spacing);
   if (nifti) {
@@ -241,6 +276,12 @@ void run_export(const Globals& globals, const ExportOptions& o) {
 }  // namespace
 
 Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice, std::size_t threads) {
+  if (volume_file_format(folder)) {  // one file, one dataset
+    if (choice != 1) {
+      throw CLI::ValidationError("--dataset", folder + " is one volume: there is only dataset 1");
+    }
+    return read_volume_file(folder);
+  }
   const auto datasets = scan_datasets(globals, folder, threads);
   if (choice < 1 || choice > datasets.size()) {
     throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
@@ -259,8 +300,8 @@ Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::s
 }
 
 void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
-  command.add_option("folder", folder, "Folder searched recursively for DICOM files (any name, with or without "
-                                       "the Part-10 header)")
+  command.add_option("folder", folder, "Folder (or zip archive) searched recursively for DICOM files (any name, "
+                                       "with or without the Part-10 header), or one volume file: .nrrd, .nii, .nii.gz")
       ->required()
       ->check(existing_input);
   if (dataset != nullptr) {
@@ -270,39 +311,35 @@ void add_ct_input_options(CLI::App& command, std::string& folder, std::size_t* d
   command.add_option("--threads", threads, "Threads for reading files (default: all cores)");
 }
 
-void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
-  CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM: sequences stacked in the CT frame (guide chapter II)");
-  ct->require_subcommand(1);
-  ct->fallthrough();
-  const auto add_common = [](CLI::App* command, std::string& folder, std::size_t* dataset, std::size_t& threads) {
-    add_ct_input_options(*command, folder, dataset, threads);
-  };
+namespace {
 
+void add_ct_info_command(CLI::App& ct, const Globals& globals, Action& run) {
   struct InfoOptions {
     std::string folder;
     bool json = false;
     std::size_t threads = 0;
   };
-  auto info_options = std::make_shared<InfoOptions>();
-  CLI::App* info = ct->add_subcommand(
+  auto o = std::make_shared<InfoOptions>();
+  CLI::App* info = ct.add_subcommand(
       "info", "Datasets, sequences (series) and their slice count, thickness, step, pixel spacing, z range and\n"
               "coverage (guide Table 1), with every problem found: files that are not images, duplicate\n"
               "positions, gaps, mixed orientations or grids, gantry tilt, coverage beyond 1000 mm.\n"
+              "For a NRRD or NIfTI file: its grid (size, spacing, origin, axes) in the CT frame.\n"
               "Example: vakhum ct info subject006/dicom --json");
-  add_common(info, info_options->folder, nullptr, info_options->threads);
-  info->add_flag("--json", info_options->json, "Machine-readable output");
-  info->callback([info_options, &globals, &run] {
-    run = [info_options, &globals] { print_info(globals, info_options->folder, info_options->json, info_options->threads); };
-  });
+  add_ct_input_options(*info, o->folder, nullptr, o->threads);
+  info->add_flag("--json", o->json, "Machine-readable output");
+  info->callback([o, &globals, &run] { run = [o, &globals] { print_info(globals, o->folder, o->json, o->threads); }; });
+}
 
+void add_ct_slice_command(CLI::App& ct, const Globals& globals, Action& run) {
   auto s = std::make_shared<SliceOptions>();
-  CLI::App* slice = ct->add_subcommand(
+  CLI::App* slice = ct.add_subcommand(
       "slice", "A slice of the stacked dataset as a PNG, interpolated trilinearly across the true slice\n"
                "positions (guide Figure 1), with bone contours overlaid: the models are in the CT frame (§3.2).\n"
                "Frontal: head up, patient's right on the left; sagittal: head up, anterior on the left.\n"
                "Example: vakhum ct slice dicom/ --plane frontal --at -120 --window bone --pixel 0.5 \\\n"
                "           --overlay femur_r.stl --svg femur.svg -o frontal.png");
-  add_common(slice, s->folder, &s->dataset, s->threads);
+  add_ct_input_options(*slice, s->folder, &s->dataset, s->threads);
   slice->add_option("--plane", s->plane,
                     "axial, frontal (coronal), sagittal, a point and normal px,py,pz,nx,ny,nz, or three points "
                     "ax,ay,az,bx,by,bz,cx,cy,cz (mm, CT frame); default frontal");
@@ -325,18 +362,31 @@ void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
   slice->add_option("--svg", s->svg, "Also the contours as SVG over the PNG (pixel coordinates)");
   slice->add_option("--csv", s->csv, "Also the contours as CSV: mesh,contour,closed,point,x,y,z,column,row");
   slice->callback([s, &globals, &run] { run = [s, &globals] { run_slice(globals, *s); }; });
+}
 
+void add_ct_export_command(CLI::App& ct, const Globals& globals, Action& run) {
   auto e = std::make_shared<ExportOptions>();
-  CLI::App* export_command = ct->add_subcommand(
+  CLI::App* export_command = ct.add_subcommand(
       "export", "The stacked dataset as NRRD (3D Slicer) or NIfTI-1 (.nii, .nii.gz), geometry in the CT frame.\n"
                 "Unevenly spaced slices (1 mm and 3 mm sequences) are resampled along the normal at the finest\n"
-                "step unless --spacing says otherwise.\n"
+                "step unless --spacing says otherwise. A NRRD or NIfTI input is converted (or resampled).\n"
                 "Example: vakhum ct export dicom/ -o subject006.nrrd --spacing 1");
-  add_common(export_command, e->folder, &e->dataset, e->threads);
+  add_ct_input_options(*export_command, e->folder, &e->dataset, e->threads);
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
   export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
+}
 
+}  // namespace
+
+void add_ct_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* ct = app.add_subcommand("ct", "CT datasets in DICOM (or NRRD, NIfTI): sequences stacked in the CT frame "
+                                          "(guide chapter II)");
+  ct->require_subcommand(1);
+  ct->fallthrough();
+  add_ct_info_command(*ct, globals, run);
+  add_ct_slice_command(*ct, globals, run);
+  add_ct_export_command(*ct, globals, run);
   add_ct_surface_command(*ct, globals, run);
   add_ct_fiducials_command(*ct, globals, run);
 }

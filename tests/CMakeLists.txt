@@ -171,6 +171,8 @@ add_test(NAME cli_opensim COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:v
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/opensim_cli_tests.sh)
 add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
+add_test(NAME cli_ct_volume COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_volume_cli_tests.sh)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
 

@@ -1,5 +1,6 @@
 #include "vakhum/imaging/volume_resampling.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -44,6 +45,15 @@ Volume resample_volume(const Volume& volume, const Eigen::Vector3d& spacing) {
     }
   });
   return result;
+}
+
+std::optional<Eigen::Vector3d> finest_uniform_spacing(const Volume& volume) {
+  if (volume.slices < 2 || uniform_slice_spacing(volume) != 0.0) return std::nullopt;
+  double finest = volume.slice_offsets.back();
+  for (std::size_t k = 1; k < volume.slices; ++k) {
+    finest = std::min(finest, volume.slice_offsets[k] - volume.slice_offsets[k - 1]);
+  }
+  return Eigen::Vector3d(volume.column_spacing, volume.row_spacing, finest);
 }
 
 }  // namespace vakhum

@@ -5,6 +5,7 @@
 // across the true slice positions, rounded to the nearest HU.
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "vakhum/imaging/volume.h"
 
@@ -15,5 +16,13 @@ namespace vakhum {
 /// the extent holds. Throws InputError (io/parse_error.h) for a non-positive spacing and
 /// InputError if the result would exceed 2^31 voxels.
 Volume resample_volume(const Volume& volume, const Eigen::Vector3d& spacing);
+
+/// The grid an unevenly stacked volume (1 mm and 3 mm sequences, guide
+/// Table 1) is resampled onto when no spacing is chosen, as `ct export`
+/// does for the formats that need a uniform grid: the in-plane spacings
+/// kept, and along the normal the finest step between two slices, so that
+/// the thin sequences lose nothing. nullopt when the slices are evenly
+/// spaced already (uniform_slice_spacing) or there is only one.
+std::optional<Eigen::Vector3d> finest_uniform_spacing(const Volume& volume);
 
 }  // namespace vakhum
