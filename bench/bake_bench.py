@@ -13,11 +13,18 @@ Eq. 9 uses Table 3 subject006 (the S6 subject) for every bone: pelvis row
 for the pelvis, thigh/patella rows for femur/patella, shank/foot rows for
 tibia/talus. Trial: bench/make_synthetic_pgd.py --frames 1000 (100 Hz).
 
-Both write float32 LE (8.1 MB a frame, 8.1 GB for 1,000 frames) into --dir;
-the outputs are then compared value by value and deleted. Peak RSS of each
-program comes from wait4(). Needs ../shared/reference.
+Both write float32 LE (8.1 MB a frame, 8.1 GB for 1,000 frames) into --dir,
+one after the other; 21 frames of each output are kept and compared value by
+value, and the output deleted before the next run (two would not fit in
+/dev/shm). Times and peak RSS of each process come from /usr/bin/time.
+With --disk, `dd if=/dev/zero bs=1M conv=fdatasync` of the same size runs
+after each bake, and the bake is timed with an fdatasync at the end (the
+same work dd's conv=fdatasync does). Needs ../shared/reference.
 
-    bench/bake_bench.py --driver build-bake/bench/bake_driver [--frames 1000] [--dir /var/tmp]
+    bench/bake_bench.py --driver build/bench/bake_driver --dir /dev/shm            # in memory
+    bench/bake_bench.py --driver build/bench/bake_driver --dir /var/tmp --disk     # on disk
+Goals (issue 14): in memory >= 5x numpy; on disk >= 80 % of dd's rate; peak
+RSS <= the static meshes + 4 frames.
 """
 import argparse
 import json
@@ -101,42 +108,73 @@ def prepare(work):
 
 
 def timed(command):
+    """Wall time, user and system time, peak RSS and stdout of one process,
+    by /usr/bin/time (wait4() here would report this script's own peak,
+    which a forked child inherits through exec)."""
     start = time.perf_counter()
-    process = subprocess.Popen(command, stdout=subprocess.PIPE)
-    _, status, usage = os.wait4(process.pid, 0)
+    process = subprocess.run(["/usr/bin/time", "-f", "TIME %U %S %M"] + command, stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE, text=True)
     seconds = time.perf_counter() - start
-    out = process.stdout.read().decode()
-    if status != 0:
-        sys.exit("failed: %s\n%s" % (" ".join(command[:3]), out))
-    return seconds, usage.ru_maxrss * 1024, out
+    if process.returncode != 0:
+        sys.exit("failed: %s\n%s" % (" ".join(command[:3]), process.stderr))
+    fields = [line for line in process.stderr.splitlines() if line.startswith("TIME ")][-1].split()
+    return {"wall": seconds, "user": float(fields[1]), "sys": float(fields[2]), "rss": int(fields[3]) * 1024,
+            "out": process.stdout}
 
 
-def compare(ours, peer, dtype):
-    with open(ours, "rb") as a, open(peer, "rb") as b:
-        header_a, header_b = a.readline(), b.readline()
-        if header_a != header_b:
-            return {"header_equal": False}
-        header = json.loads(header_a)
-        tri_bytes = 12 * sum(bone["triangles"] for bone in header["bones"])
-        same_triangles = a.read(tri_bytes) == b.read(tri_bytes)
+def dd(path, megabytes):
+    """Seconds for `dd if=/dev/zero of=path bs=1M count=megabytes conv=fdatasync`."""
+    start = time.perf_counter()
+    subprocess.run(["dd", "if=/dev/zero", "of=" + path, "bs=1M", "count=%d" % megabytes, "conv=fdatasync"],
+                   check=True, capture_output=True)
+    seconds = time.perf_counter() - start
+    os.remove(path)
+    return seconds
+
+
+def read_frames(path, frames):
+    """The header line, the triangle bytes and the positions of the given frames."""
+    with open(path, "rb") as f:
+        header_line = f.readline()
+        header = json.loads(header_line)
+        triangles = f.read(12 * sum(bone["triangles"] for bone in header["bones"]))
+        start = f.tell()
+        dtype = np.dtype("<f4" if header["dtype"] == "float32le" else "<f8")
         frame = 3 * sum(bone["vertices"] for bone in header["bones"])
-        worst, differing = 0.0, 0
-        for _ in range(header["frames"]):
-            x = np.frombuffer(a.read(frame * dtype.itemsize), dtype).astype(np.float64)
-            y = np.frombuffer(b.read(frame * dtype.itemsize), dtype).astype(np.float64)
-            diff = np.abs(x - y)
-            worst = max(worst, float(diff.max()))
-            differing += int(np.count_nonzero(diff))
-    return {"header_equal": True, "triangles_equal": same_triangles, "max_abs_diff_mm": worst,
-            "values_differing": differing, "values": frame * header["frames"]}
+        picked = {}
+        for n in frames:
+            f.seek(start + n * frame * dtype.itemsize)
+            picked[n] = np.frombuffer(f.read(frame * dtype.itemsize), dtype).astype(np.float64)
+    return header_line, triangles, picked
+
+
+def compare(ours, peer):
+    header_a, triangles_a, a = ours
+    header_b, triangles_b, b = peer
+    if header_a != header_b:
+        return {"header_equal": False}
+    diff = [np.abs(a[n] - b[n]) for n in a]
+    return {"header_equal": True, "triangles_equal": triangles_a == triangles_b, "frames_compared": len(a),
+            "max_abs_diff_mm": max(float(d.max()) for d in diff),
+            "values_differing": sum(int(np.count_nonzero(d)) for d in diff), "values": sum(d.size for d in diff)}
+
+
+def show(name, run):
+    return "%-8s wall %7.2f s  user %6.2f s  sys %6.2f s  peak RSS %7.1f MB" % (
+        name, run["wall"], run["user"], run["sys"], run["rss"] / 1e6)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--driver", required=True, help="path of the built bench/bake_driver")
     parser.add_argument("--frames", type=int, default=1000, help="frames of the synthetic trial (default 1000)")
-    parser.add_argument("--dtype", choices=["float32", "float64"], default="float32")
+    parser.add_argument("--dtype", choices=["float32", "float64", "int16"], default="float32",
+                        help="int16: ours only (the numpy peer writes floats)")
     parser.add_argument("--dir", default="/var/tmp", help="where the work folder goes (default /var/tmp)")
+    parser.add_argument("--repeat", type=int, default=1, help="runs of each, alternately; the best counts (default 1)")
+    parser.add_argument("--disk", action="store_true",
+                        help="the disk comparison: dd conv=fdatasync against the bake with an fdatasync at the end")
+    parser.add_argument("--no-numpy", action="store_true", help="leave the numpy peer out")
     args = parser.parse_args()
     if not os.path.isdir(REFERENCE):
         sys.exit("no ../shared/reference/bones: nothing to bench")
@@ -145,21 +183,55 @@ def main():
         trial = os.path.join(work, "trial.pgd")
         subprocess.run([sys.executable, os.path.join(HERE, "make_synthetic_pgd.py"), "--frames", str(args.frames),
                         "-o", trial], check=True)
-        print("skeleton: %d bones, %d vertices, %d triangles; %d frames" % (len(BONES), vertices, triangles, args.frames))
-        ours_out, peer_out = os.path.join(work, "ours.bake"), os.path.join(work, "numpy.bake")
-        ours_s, ours_rss, ours_json = timed([args.driver, trial, ours_out, args.dtype] + bones)
-        peer_s, peer_rss, _ = timed([sys.executable, os.path.join(HERE, "bake_numpy.py"), trial, peer_out, args.dtype] + bones)
-        ours = json.loads(ours_json)
-        result = compare(ours_out, peer_out, np.dtype("<f4" if args.dtype == "float32" else "<f8"))
-        frame_bytes = 3 * vertices * (4 if args.dtype == "float32" else 8)
-        print("%-28s %10s %10s %8s" % ("", "ours", "numpy", "ratio"))
-        print("%-28s %10.2f %10.2f %7.1fx" % ("total wall time (s)", ours_s, peer_s, peer_s / ours_s))
-        print("%-28s %10.2f" % ("  of which bake (s)", ours["bake_seconds"]))
-        print("%-28s %10.1f %10.1f" % ("peak RSS (MB)", ours_rss / 1e6, peer_rss / 1e6))
-        print("%-28s %10.1f" % ("static meshes (MB)", ours["mesh_bytes"] / 1e6))
-        print("%-28s %10.1f" % ("one frame of output (MB)", frame_bytes / 1e6))
-        print("%-28s %10.2f" % ("output (GB)", ours["bytes"] / 1e9))
-        print("comparison:", json.dumps(result))
+        print("skeleton: %d bones, %d vertices, %d triangles; %d frames; output in %s" % (
+            len(BONES), vertices, triangles, args.frames, args.dir))
+        out = os.path.join(work, "out.bake")
+        sync = ["--fdatasync"] if args.disk else []
+        ours_command = [args.driver] + sync + [trial, out, args.dtype] + bones
+        peer_command = [sys.executable, os.path.join(HERE, "bake_numpy.py")] + sync + [trial, out, args.dtype] + bones
+        # Frames compared value by value: one output at a time is kept (two
+        # would not fit in /dev/shm beside the rest).
+        sample = sorted(set(range(0, args.frames, max(1, args.frames // 20))) | {args.frames - 1})
+        runs = {"ours": [], "numpy": [], "dd": []}
+        values = {}
+        for _ in range(args.repeat):
+            for name, command in (("ours", ours_command), ("numpy", peer_command)):
+                if name == "numpy" and (args.no_numpy or args.dtype == "int16"):
+                    continue
+                subprocess.run(["sync"], check=True)
+                runs[name].append(timed(command))
+                if args.dtype != "int16":
+                    values[name] = read_frames(out, sample)
+                size = os.path.getsize(out)
+                os.remove(out)
+                if args.disk and name == "ours":
+                    subprocess.run(["sync"], check=True)
+                    runs["dd"].append(dd(os.path.join(work, "dd.bin"), (size + (1 << 20) - 1) >> 20))
+        best = {name: min(r, key=lambda x: x["wall"]) for name, r in runs.items() if r and name != "dd"}
+        ours = json.loads(best["ours"]["out"])
+        frame_bytes = {"float32": 12 * vertices, "float64": 24 * vertices, "int16": 24 * len(BONES) + 6 * vertices}[args.dtype]
+        print("best of %d, load average %.1f" % (args.repeat, os.getloadavg()[0]))
+        for name in best:
+            print(show(name, best[name]))
+        if "numpy" in best:
+            print("ratio numpy / ours, wall: %.2fx (goal in /dev/shm >= 5x); user + sys: %.2fx" % (
+                best["numpy"]["wall"] / best["ours"]["wall"],
+                (best["numpy"]["user"] + best["numpy"]["sys"]) / (best["ours"]["user"] + best["ours"]["sys"])))
+        print("ours: read %.2f s, bake %.2f s, fdatasync %.2f s; %.2f GB written, %.0f MB/s" % (
+            ours["read_seconds"], ours["bake_seconds"], ours["sync_seconds"], ours["bytes"] / 1e9,
+            ours["bytes"] / 1e6 / (ours["bake_seconds"] + ours["sync_seconds"])))
+        if runs["dd"]:
+            dd_rate = ours["bytes"] / 1e6 / min(runs["dd"])
+            ours_rate = ours["bytes"] / 1e6 / min(json.loads(r["out"])["bake_seconds"] + json.loads(r["out"])["sync_seconds"]
+                                                  for r in runs["ours"])
+            print("disk: dd conv=fdatasync %.0f MB/s; bake + fdatasync %.0f MB/s = %.0f%% of dd (goal >= 80%%)" % (
+                dd_rate, ours_rate, 100 * ours_rate / dd_rate))
+        print("peak RSS: process %.1f MB, of which reading the meshes %.1f MB and the bake %.1f MB; static meshes "
+              "%.1f MB + 4 frames %.1f MB = %.1f MB (goal: the bake at most that)" % (
+                  best["ours"]["rss"] / 1e6, ours["read_peak_rss"] / 1e6, ours["bake_peak_rss"] / 1e6,
+                  ours["mesh_bytes"] / 1e6, 4 * frame_bytes / 1e6, (ours["mesh_bytes"] + 4 * frame_bytes) / 1e6))
+        if "numpy" in values:
+            print("comparison (%d frames):" % len(sample), json.dumps(compare(values["ours"], values["numpy"])))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """numpy peer of bake_driver (bench/bake_bench.py): the same bake, same bytes.
 
-    bake_numpy.py TRIAL.pgd OUT float32|float64 (MESH SEGMENT tx ty tz dx dy dz)...
+    bake_numpy.py [--fdatasync] TRIAL.pgd OUT float32|float64 (MESH SEGMENT tx ty tz dx dy dz)...
 
 Each mesh is a binary little-endian PLY (float vertices, uchar/int faces, as
 bake_bench.py writes them) in its CT frame; Eq. 9 (R_CT from theta_CT by
@@ -13,6 +13,7 @@ the same values and was 3x slower here), one per bone and frame, into
 preallocated buffers, so the peer streams as ours does.
 """
 import json
+import os
 import sys
 
 import numpy as np
@@ -63,6 +64,9 @@ def read_ply(path):
 
 
 def main(argv):
+    sync = len(argv) > 1 and argv[1] == "--fdatasync"
+    if sync:
+        argv = argv[:1] + argv[2:]
     trial, out, dtype_name = argv[1], argv[2], argv[3]
     dtype = {"float32": "<f4", "float64": "<f8"}[dtype_name]
     urp, dof = read_pgd(trial)
@@ -113,6 +117,9 @@ def main(argv):
                 part += d_n[n]
             narrow[...] = wide
             f.write(narrow.data)
+        if sync:
+            f.flush()
+            os.fdatasync(f.fileno())
     return 0
 
 
