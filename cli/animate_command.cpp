@@ -194,9 +194,10 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
                       "Also stream every bone vertex at every frame (of the smoothed trial with --smooth) into\n"
                       "OUT.bin (docs/bake-format.md) or a VTK time series");
   command->add_option("--bake-format", o->bake_format,
-                      "float32 or float64 (one binary file), vtk (a folder with a .pvd and a .vtp per frame);\n"
+                      "float32, float64 or int16 (one binary file; int16: half the bytes, within 0.01 mm), vtk\n"
+                      "(a folder with a .pvd and a .vtp per frame);\n"
                       "default: vtk for a .pvd or a name without extension, else float32")
-      ->check(CLI::IsMember({"float32", "float64", "vtk"}));
+      ->check(CLI::IsMember({"float32", "float64", "int16", "vtk"}));
   command->add_flag("--json", o->json, "Print a summary (output, frames, joints and their centres) as JSON");
   command->add_flag("--ground", o->ground,
                     "Add a ground plane under the whole motion (1 mm below the lowest sole, 250 mm beyond the\n"

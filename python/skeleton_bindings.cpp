@@ -406,7 +406,7 @@ void bind_skeleton(py::module_& m) {
       },
       py::arg("trial"), py::arg("bones"), py::arg("output"), py::arg("format") = "float32",
       "Every vertex of every bone at every frame, p_n = R_n q + d_n (Eq. 4-5 after Eq. 9), streamed to\n"
-      "output (`vakhum animate --bake`; docs/bake-format.md), mm: format 'float32' or 'float64' (one\n"
+      "output (`vakhum animate --bake`; docs/bake-format.md), mm: format 'float32', 'float64' or 'int16' (one\n"
       "binary file) or 'vtk' (a folder: a .pvd and a .vtp per frame). Pass smooth_trial(trial, hz) for\n"
       "the smoothed motion. Returns frames, interval, bones, vertices, triangles, bytes.");
   m.def(

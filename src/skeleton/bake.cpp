@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <cmath>
 #include <condition_variable>
 #include <cstring>
 #include <limits>
@@ -31,9 +32,12 @@ namespace {
 static_assert(std::endian::native == std::endian::little,
               "the bake formats are little-endian and are written straight from memory");
 
-/// Bytes of position data one block of frames aims at: a few MB amortise the
-/// hand-over between the threads; a large skeleton has one frame a block.
-constexpr std::size_t block_target_bytes = std::size_t{4} << 20;
+/// Bytes of position data one block aims at: 1 MiB amortises the hand-over
+/// between the threads and the write call, and stays in cache from its
+/// computation to the kernel's copy. A small skeleton has several frames a
+/// block; a large one's frame is cut into blocks of vertices, so memory
+/// stays at two blocks whatever the frame size.
+constexpr std::size_t block_target_bytes = std::size_t{1} << 20;
 
 /// The motion (Eq. 5) of each bone's segment at every frame, checked before
 /// anything is written.
@@ -85,10 +89,11 @@ BakePlan plan_bake(const Trial& trial, const std::vector<PosedBone>& bones) {
 /// matrix product, so that a peer computing it in the same order gets the
 /// same bits.
 template <typename T>
-T* move_vertices(const RigidTransform& m, const std::vector<Eigen::Vector3d>& posed, T* out) {
+T* move_vertices(const RigidTransform& m, const Eigen::Vector3d* begin, const Eigen::Vector3d* end, T* out) {
   const Eigen::Matrix3d& r = m.rotation;
   const Eigen::Vector3d& d = m.translation;
-  for (const Eigen::Vector3d& q : posed) {
+  for (const Eigen::Vector3d* v = begin; v != end; ++v) {
+    const Eigen::Vector3d& q = *v;
     const double x = q.x(), y = q.y(), z = q.z();
     out[0] = static_cast<T>(r(0, 0) * x + r(0, 1) * y + r(0, 2) * z + d.x());
     out[1] = static_cast<T>(r(1, 0) * x + r(1, 1) * y + r(1, 2) * z + d.y());
@@ -98,10 +103,34 @@ T* move_vertices(const RigidTransform& m, const std::vector<Eigen::Vector3d>& po
   return out;
 }
 
+/// Calls each(bone, first, last) for the vertices [first, last) of every
+/// bone that the skeleton's vertices [first, last) (bone after bone) cover,
+/// indices into the bone.
+template <typename Each>
+void for_vertex_range(const std::vector<PosedBone>& bones, std::size_t first, std::size_t last, const Each& each) {
+  std::size_t start = 0;
+  for (std::size_t b = 0; b < bones.size() && start < last; ++b) {
+    const std::size_t count = bones[b].mesh.vertices.size();
+    const std::size_t low = std::max(first, start), high = std::min(last, start + count);
+    if (low < high) each(b, low - start, high - start);
+    start += count;
+  }
+}
+
+/// The skeleton's vertices [first, last) at `frame`, into `out` (3 values each).
+template <typename T>
+void move_range(const std::vector<PosedBone>& bones, const BakePlan& plan, std::size_t frame, std::size_t first,
+                std::size_t last, T* out) {
+  for_vertex_range(bones, first, last, [&](std::size_t b, std::size_t low, std::size_t high) {
+    const Eigen::Vector3d* posed = bones[b].mesh.vertices.data();
+    out = move_vertices((*plan.bone_motion[b])[frame], posed + low, posed + high, out);
+  });
+}
+
 /// All bones at `frame`, bone after bone, into `out` (3 * vertices values).
 template <typename T>
 void move_frame(const std::vector<PosedBone>& bones, const BakePlan& plan, std::size_t frame, T* out) {
-  for (std::size_t b = 0; b < bones.size(); ++b) out = move_vertices((*plan.bone_motion[b])[frame], bones[b].mesh.vertices, out);
+  move_range(bones, plan, frame, 0, plan.vertices, out);
 }
 
 template <typename T>
@@ -143,8 +172,64 @@ void stream_blocks(std::size_t blocks, std::size_t block_values, const Compute& 
   });
 }
 
-std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& plan,
-                          std::string_view dtype) {
+/// The int16 layout's quantisation of one bone (docs/bake-format.md): its
+/// vertices relative to `centre` (the middle of their bounding box in the
+/// reference posture) are within `radius` of it, so every coordinate of
+/// R_n (q - centre) is an integer multiple of `scale` = radius / 32767 in
+/// [-32767, 32767] after rounding, off by at most scale / 2.
+struct QuantisedBone {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double scale = 1.0;  ///< mm per unit
+  double max_error = 0.0;  ///< mm: sqrt(3) / 2 * scale, the bound on |decoded - exact| of a vertex
+};
+
+std::vector<QuantisedBone> quantise_bones(const std::vector<PosedBone>& bones) {
+  std::vector<QuantisedBone> result;
+  for (const PosedBone& bone : bones) {
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), high = -low;
+    for (const Eigen::Vector3d& q : bone.mesh.vertices) {
+      low = low.cwiseMin(q);
+      high = high.cwiseMax(q);
+    }
+    QuantisedBone b;
+    b.centre = 0.5 * (low + high);
+    double radius = 0.0;
+    for (const Eigen::Vector3d& q : bone.mesh.vertices) radius = std::max(radius, (q - b.centre).norm());
+    // A hair wider than the farthest vertex, so that rounding in R (q - c)
+    // never leaves [-32767, 32767]; 1 um for a bone of one point.
+    b.scale = std::max(radius * (1 + 1e-9), 1e-3) / 32767.0;
+    b.max_error = 0.5 * std::sqrt(3.0) * b.scale;
+    if (b.max_error > bake_int16_max_error) {
+      throw InputError("bake int16: bone " + bone.name + " reaches " + format_shortest(radius) +
+                       " mm from its centre; at most " + format_shortest(bake_int16_max_radius) +
+                       " mm keeps every vertex within " + format_shortest(bake_int16_max_error) +
+                       " mm: use float32");
+    }
+    result.push_back(b);
+  }
+  return result;
+}
+
+/// Eq. 4 for one bone at one frame in the int16 layout: round(R (q - c) / scale)
+/// for the vertices [begin, end) into `out`. (The centre's position, R c + d,
+/// is stored apart, in float64.)
+std::int16_t* quantise_vertices(const RigidTransform& m, const Eigen::Vector3d* begin, const Eigen::Vector3d* end,
+                                const QuantisedBone& b, std::int16_t* out) {
+  const Eigen::Matrix3d r = m.rotation / b.scale;
+  const auto unit = [](double v) { return static_cast<std::int16_t>(std::lrint(std::clamp(v, -32767.0, 32767.0))); };
+  for (const Eigen::Vector3d* v = begin; v != end; ++v) {
+    const Eigen::Vector3d& q = *v;
+    const double x = q.x() - b.centre.x(), y = q.y() - b.centre.y(), z = q.z() - b.centre.z();
+    out[0] = unit(r(0, 0) * x + r(0, 1) * y + r(0, 2) * z);
+    out[1] = unit(r(1, 0) * x + r(1, 1) * y + r(1, 2) * z);
+    out[2] = unit(r(2, 0) * x + r(2, 1) * y + r(2, 2) * z);
+    out += 3;
+  }
+  return out;
+}
+
+std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& plan, std::string_view dtype,
+                          const std::vector<QuantisedBone>& quantised = {}) {
   nlohmann::ordered_json header;
   header["format"] = bake_format_name;
   header["version"] = bake_format_version;
@@ -152,15 +237,26 @@ std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& p
   header["interval"] = plan.interval;
   header["units"] = "mm";
   header["dtype"] = dtype;
-  header["layout"] = "frame-major: for each frame, for each bone, vertices x3";
+  header["layout"] = quantised.empty() ? "frame-major: for each frame, for each bone, vertices x3"
+                                       : "frame-major: for each frame, the bones' centres x3 (float64le), then for "
+                                         "each bone, vertices x3 (int16le); position = centre + scale * value";
   header["triangles"] = "uint32le after the header: for each bone, triangles x3, 0-based indices into the bone";
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const PosedBone& bone : bones) {
-    list.push_back({{"name", bone.name},
-                    {"segment", bone.segment},
-                    {"vertices", bone.mesh.vertices.size()},
-                    {"triangles", bone.mesh.triangles.size()}});
+  double max_error = 0.0;
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    const PosedBone& bone = bones[b];
+    nlohmann::ordered_json entry = {{"name", bone.name},
+                                    {"segment", bone.segment},
+                                    {"vertices", bone.mesh.vertices.size()},
+                                    {"triangles", bone.mesh.triangles.size()}};
+    if (!quantised.empty()) {
+      entry["scale"] = quantised[b].scale;
+      entry["max_error_mm"] = quantised[b].max_error;
+      max_error = std::max(max_error, quantised[b].max_error);
+    }
+    list.push_back(std::move(entry));
   }
+  if (!quantised.empty()) header["max_error_mm"] = max_error;
   header["bones"] = std::move(list);
   std::string line = header.dump();
   // Spaces up to a multiple of 64 bytes, '\n' included, so that the
@@ -170,12 +266,15 @@ std::string binary_header(const std::vector<PosedBone>& bones, const BakePlan& p
   return line;
 }
 
-template <typename T>
-void bake_binary(const std::vector<PosedBone>& bones, const BakePlan& plan,
-                 const std::filesystem::path& out, std::string_view dtype, BakeSummary& summary,
+/// The binary layouts: the header, the triangles, then frame after frame of
+/// `prefix_values` T then 3 T per vertex, computed in blocks by
+/// move(frame, first, last, out): the values of the skeleton's vertices
+/// [first, last) at `frame`, preceded by the frame's prefix when first is 0.
+template <typename T, typename Move>
+void bake_binary(const std::vector<PosedBone>& bones, const BakePlan& plan, const std::filesystem::path& out,
+                 const std::string& header, std::size_t prefix_values, const Move& move, BakeSummary& summary,
                  const ProgressCallback& progress) {
   AtomicOutput file(out);
-  const std::string header = binary_header(bones, plan, dtype);
   file.write(header);
   std::uint64_t bytes = header.size();
   for (const PosedBone& bone : bones) {
@@ -184,25 +283,78 @@ void bake_binary(const std::vector<PosedBone>& bones, const BakePlan& plan,
     bytes += triangles.size() * sizeof(triangles[0]);
   }
 
-  const std::size_t frame_values = 3 * plan.vertices;
-  const std::size_t per_block = std::max<std::size_t>(
-      1, std::min(plan.frames, block_target_bytes / std::max<std::size_t>(1, frame_values * sizeof(T))));
-  const std::size_t blocks = (plan.frames + per_block - 1) / per_block;
-  auto frames_in = [&](std::size_t block) { return std::min(per_block, plan.frames - block * per_block); };
+  // A block is `per_block` whole frames, or one of `pieces` runs of
+  // `piece_vertices` vertices of a frame larger than the target.
+  const std::size_t frame_values = prefix_values + 3 * plan.vertices;
+  const std::size_t frame_bytes = std::max<std::size_t>(1, frame_values * sizeof(T));
+  const std::size_t per_block = std::max<std::size_t>(1, std::min(plan.frames, block_target_bytes / frame_bytes));
+  const std::size_t pieces = per_block > 1 ? 1 : (frame_bytes + block_target_bytes - 1) / block_target_bytes;
+  const std::size_t piece_vertices = (plan.vertices + pieces - 1) / pieces;
+  const std::size_t blocks = pieces > 1 ? plan.frames * pieces : (plan.frames + per_block - 1) / per_block;
+  struct Span {
+    std::size_t first_frame, frames, first_vertex, last_vertex, values;
+  };
+  const auto span = [&](std::size_t block) {
+    if (pieces == 1) {
+      const std::size_t frames = std::min(per_block, plan.frames - block * per_block);
+      return Span{block * per_block, frames, 0, plan.vertices, frames * frame_values};
+    }
+    const std::size_t piece = block % pieces;
+    const std::size_t first = std::min(plan.vertices, piece * piece_vertices);
+    const std::size_t last = std::min(plan.vertices, first + piece_vertices);
+    return Span{block / pieces, 1, first, last, (first == 0 ? prefix_values : 0) + 3 * (last - first)};
+  };
   stream_blocks<T>(
-      blocks, per_block * frame_values,
+      blocks, pieces == 1 ? per_block * frame_values : prefix_values + 3 * piece_vertices,
       [&](std::size_t block, std::vector<T>& buffer) {
-        for (std::size_t i = 0; i < frames_in(block); ++i) {
-          move_frame(bones, plan, block * per_block + i, buffer.data() + i * frame_values);
+        const Span s = span(block);
+        for (std::size_t i = 0; i < s.frames; ++i) {
+          move(s.first_frame + i, s.first_vertex, s.last_vertex, buffer.data() + i * frame_values);
         }
       },
       [&](std::size_t block, const std::vector<T>& buffer) {
-        file.write(as_bytes(buffer, frames_in(block) * frame_values));
-        bytes += frames_in(block) * frame_values * sizeof(T);
-        if (progress) progress(block * per_block + frames_in(block), plan.frames);
+        const Span s = span(block);
+        file.write(as_bytes(buffer, s.values));
+        bytes += s.values * sizeof(T);
+        if (progress && s.last_vertex == plan.vertices) progress(s.first_frame + s.frames, plan.frames);
       });
   file.commit();
   summary.bytes = bytes;
+}
+
+template <typename T>
+void bake_floats(const std::vector<PosedBone>& bones, const BakePlan& plan, const std::filesystem::path& out,
+                 std::string_view dtype, BakeSummary& summary, const ProgressCallback& progress) {
+  bake_binary<T>(
+      bones, plan, out, binary_header(bones, plan, dtype), 0,
+      [&](std::size_t frame, std::size_t first, std::size_t last, T* values) {
+        move_range(bones, plan, frame, first, last, values);
+      },
+      summary, progress);
+}
+
+void bake_int16(const std::vector<PosedBone>& bones, const BakePlan& plan, const std::filesystem::path& out,
+                BakeSummary& summary, const ProgressCallback& progress) {
+  const std::vector<QuantisedBone> quantised = quantise_bones(bones);
+  // A frame: the bones' centres, 3 float64 each (12 int16's worth), then 3 int16 per vertex.
+  const std::size_t centre_values = 12 * bones.size();
+  bake_binary<std::int16_t>(
+      bones, plan, out, binary_header(bones, plan, "int16le", quantised), centre_values,
+      [&](std::size_t frame, std::size_t first, std::size_t last, std::int16_t* values) {
+        if (first == 0) {
+          for (std::size_t b = 0; b < bones.size(); ++b) {
+            const RigidTransform& m = (*plan.bone_motion[b])[frame];
+            const Eigen::Vector3d centre = m.rotation * quantised[b].centre + m.translation;  // Eq. 4 of c
+            std::memcpy(values + 12 * b, centre.data(), 3 * sizeof(double));
+          }
+          values += centre_values;
+        }
+        for_vertex_range(bones, first, last, [&](std::size_t b, std::size_t low, std::size_t high) {
+          const Eigen::Vector3d* posed = bones[b].mesh.vertices.data();
+          values = quantise_vertices((*plan.bone_motion[b])[frame], posed + low, posed + high, quantised[b], values);
+        });
+      },
+      summary, progress);
 }
 
 // ---- VTK time series -------------------------------------------------------
@@ -361,8 +513,9 @@ void bake_vtk(const std::vector<PosedBone>& bones, const BakePlan& plan, const s
 BakeFormat parse_bake_format(std::string_view name) {
   if (name == "float32") return BakeFormat::binary_float32;
   if (name == "float64") return BakeFormat::binary_float64;
+  if (name == "int16") return BakeFormat::binary_int16;
   if (name == "vtk") return BakeFormat::vtk_series;
-  throw InputError("bake format \"" + std::string(name) + "\": expected float32, float64 or vtk");
+  throw InputError("bake format \"" + std::string(name) + "\": expected float32, float64, int16 or vtk");
 }
 
 BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bones, const std::filesystem::path& out,
@@ -376,10 +529,13 @@ BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bone
   summary.triangles = plan.triangles;
   switch (format) {
     case BakeFormat::binary_float32:
-      bake_binary<float>(bones, plan, out, "float32le", summary, progress);
+      bake_floats<float>(bones, plan, out, "float32le", summary, progress);
       break;
     case BakeFormat::binary_float64:
-      bake_binary<double>(bones, plan, out, "float64le", summary, progress);
+      bake_floats<double>(bones, plan, out, "float64le", summary, progress);
+      break;
+    case BakeFormat::binary_int16:
+      bake_int16(bones, plan, out, summary, progress);
       break;
     case BakeFormat::vtk_series:
       bake_vtk(bones, plan, out, summary, progress);

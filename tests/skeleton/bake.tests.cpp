@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "../imaging/python_check.h"
@@ -291,15 +292,152 @@ INSTANTIATE_TEST_SUITE_P(
                 "frames 0.01 s apart"}),
     [](const ::testing::TestParamInfo<BadBake>& param) { return std::string(param.param.name); });
 
-TEST(ParseBakeFormat, knows_the_three_names_and_lists_them_otherwise) {
+/// A femur-sized bone: `count` points spread over a 460 mm shaft 50 mm wide
+/// (pseudo-random, fixed), hanging below the hip in the reference posture.
+PosedBone long_bone(std::size_t count) {
+  PosedBone bone{"femur_r", "RTH", {}};
+  std::uint32_t state = 12345;
+  const auto unit = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0;
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    bone.mesh.vertices.emplace_back(-80 + 50 * unit(), -1200 + 460 * unit(), 60 + 50 * unit());
+  }
+  for (std::uint32_t i = 0; i + 2 < count; i += 3) bone.mesh.triangles.push_back({{i, i + 1, i + 2}});
+  return bone;
+}
+
+TEST(BakeVertices, int16_file_is_half_of_float32_and_every_vertex_within_its_bound_of_eq_4) {
+  const auto folder = scratch_folder("int16");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = {long_bone(3000),
+                                        tetrahedron("tibia_r", "RSH", Eigen::Vector3d(-30.0, -1000.0, 95.0), 25.0)};
+  const BakeSummary summary = bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_int16);
+  const std::string bytes = read_file(folder / "walk.bake");
+  EXPECT_EQ(summary.bytes, bytes.size());
+  const std::size_t header_end = bytes.find('\n');
+  ASSERT_NE(header_end, std::string::npos);
+  EXPECT_EQ((header_end + 1) % 64, 0u);
+  const auto header = nlohmann::json::parse(bytes.substr(0, header_end));
+  EXPECT_EQ(header["dtype"], "int16le");
+  EXPECT_LE(header["max_error_mm"].get<double>(), 0.01);
+  const std::size_t vertices = 3004, frames = 174;
+  std::size_t offset = header_end + 1 + 12 * (1000 + 4);
+  const std::size_t frame_bytes = 2 * 24 + 6 * vertices;
+  ASSERT_EQ(bytes.size(), offset + frames * frame_bytes);
+  EXPECT_LE(frame_bytes, 12 * vertices / 2 + 48) << "half the bytes of a float32 frame, and the two centres";
+
+  // Decoded as docs/bake-format.md says, against Eq. 4-5 in float64.
+  std::vector<double> worst(bones.size(), 0.0);
+  for (std::size_t n = 0; n < frames; ++n) {
+    const std::size_t centres = offset;
+    offset += 24 * bones.size();
+    for (std::size_t b = 0; b < bones.size(); ++b) {
+      const RigidTransform motion = segment_motion(trial, bones[b].segment, n);  // Eq. 5
+      const Eigen::Vector3d centre(load<double>(bytes, centres + 24 * b), load<double>(bytes, centres + 24 * b + 8),
+                                   load<double>(bytes, centres + 24 * b + 16));
+      const double scale = header["bones"][b]["scale"].get<double>();
+      for (const Eigen::Vector3d& q : bones[b].mesh.vertices) {
+        Eigen::Vector3d decoded;
+        for (int i = 0; i < 3; ++i) {
+          decoded[i] = centre[i] + scale * load<std::int16_t>(bytes, offset);
+          offset += 2;
+        }
+        worst[b] = std::max(worst[b], (decoded - motion(q)).norm());  // Eq. 4
+      }
+    }
+  }
+  for (std::size_t b = 0; b < bones.size(); ++b) {
+    const double bound = header["bones"][b]["max_error_mm"].get<double>();
+    EXPECT_LE(worst[b], bound) << bones[b].name;
+    EXPECT_LE(bound, 0.01) << bones[b].name;
+  }
+  // The femur's scale: its 460 mm shaft is about 233 mm from the middle of
+  // its box, so a unit is about 233 / 32767 mm and the worst rounding is
+  // close to the bound (not a float rounding far below it).
+  EXPECT_NEAR(header["bones"][0]["scale"].get<double>(), 233.0 / 32767, 2.0 / 32767);
+  EXPECT_GT(worst[0], 0.5 * header["bones"][0]["max_error_mm"].get<double>());
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, numpy_reads_the_int16_file_with_the_snippet_of_docs_bake_format) {
+  if (!test::python_has("numpy")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no numpy (Debian python3-numpy)");
+  const auto folder = scratch_folder("numpy_int16");
+  const Trial trial = example_trial();
+  const std::vector<PosedBone> bones = {long_bone(300), two_bones()[1]};
+  bake_vertices(trial, bones, folder / "walk_int16.bake", BakeFormat::binary_int16);
+  // The reading code of docs/bake-format.md.
+  const std::string script = R"(import json
+import numpy as np
+
+def read_bake_int16(path):
+    with open(path, "rb") as f:
+        header = json.loads(f.readline())
+        assert header["format"] == "vakhum-bake" and header["dtype"] == "int16le"
+        f.seek(12 * sum(bone["triangles"] for bone in header["bones"]), 1)
+        offset = f.tell()
+    bones = header["bones"]
+    frame = np.dtype([("centres", "<f8", (len(bones), 3)), ("k", "<i2", (sum(b["vertices"] for b in bones), 3))])
+    frames = np.memmap(path, frame, "r", offset, (header["frames"],))
+    first = np.cumsum([0] + [b["vertices"] for b in bones])
+
+    def positions(name, n):  # bone `name` at frame n (0-based): (vertices, 3), mm
+        b = [bone["name"] for bone in bones].index(name)
+        return frames[n]["centres"][b] + bones[b]["scale"] * frames[n]["k"][first[b]:first[b + 1]]
+    return header, positions
+
+header, positions = read_bake_int16(")" +
+                             (folder / "walk_int16.bake").string() + R"(")
+np.set_printoptions(precision=17)
+for name in ("femur_r", "tibia_r"):
+    print(*positions(name, 99).ravel().tolist())
+)";
+  bool ok = false;
+  const std::string out = test::run_python(folder, script, ok);
+  ASSERT_TRUE(ok) << out;
+  std::istringstream lines(out);
+  for (const PosedBone& bone : bones) {
+    std::string line;
+    std::getline(lines, line);
+    std::istringstream values(line);
+    const RigidTransform motion = segment_motion(trial, bone.segment, 99);  // Eq. 5
+    for (const Eigen::Vector3d& q : bone.mesh.vertices) {
+      Eigen::Vector3d decoded;
+      values >> decoded.x() >> decoded.y() >> decoded.z();
+      ASSERT_TRUE(values) << bone.name;
+      EXPECT_LE((decoded - motion(q)).norm(), bake_int16_max_error) << bone.name;  // Eq. 4
+    }
+  }
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, int16_refuses_a_bone_too_large_for_its_bound_and_writes_nothing) {
+  const auto folder = scratch_folder("int16_large");
+  // Vertices up to 433 mm from the middle of the box: beyond bake_int16_max_radius (378 mm).
+  const std::vector<PosedBone> bones = {tetrahedron("pelvis", "RTH", Eigen::Vector3d(0, -900, 0), 500.0)};
+  EXPECT_NEAR(bake_int16_max_radius, 378.4, 0.1);
+  try {
+    bake_vertices(example_trial(), bones, folder / "out.bake", BakeFormat::binary_int16);
+    FAIL() << "no InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("bone pelvis reaches 433.0127"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("use float32"), std::string::npos) << error.what();
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(folder));
+  std::filesystem::remove_all(folder);
+}
+
+TEST(ParseBakeFormat, knows_the_four_names_and_lists_them_otherwise) {
   EXPECT_EQ(parse_bake_format("float32"), BakeFormat::binary_float32);
   EXPECT_EQ(parse_bake_format("float64"), BakeFormat::binary_float64);
+  EXPECT_EQ(parse_bake_format("int16"), BakeFormat::binary_int16);
   EXPECT_EQ(parse_bake_format("vtk"), BakeFormat::vtk_series);
   try {
     parse_bake_format("hdf5");
     FAIL();
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "bake format \"hdf5\": expected float32, float64 or vtk");
+    EXPECT_STREQ(error.what(), "bake format \"hdf5\": expected float32, float64, int16 or vtk");
   }
 }
 

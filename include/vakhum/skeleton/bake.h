@@ -7,10 +7,12 @@
 // at frame n. For users who need every vertex at every frame, e.g. to study
 // the distance between bones during the motion.
 //
-// The output is streamed: a block of frames is computed, written and its
-// buffer reused, so memory stays at the posed meshes plus a few frames,
-// whatever the number of frames. Two threads compute alternate blocks and
-// write them in frame order. Layouts: docs/bake-format.md.
+// The output is streamed: a block of about 1 MiB (several frames of a small
+// skeleton, or a run of vertices of one frame of a large one) is computed,
+// written from its own memory and its buffer reused, so memory stays at the
+// posed meshes plus two blocks, whatever the number of frames or vertices.
+// Two threads compute alternate blocks and write them in frame order.
+// Layouts: docs/bake-format.md.
 
 #include <cstddef>
 #include <cstdint>
@@ -28,15 +30,27 @@ namespace vakhum {
 enum class BakeFormat {
   binary_float32,  ///< one file: JSON header line, triangles, frame-major float32 LE positions
   binary_float64,  ///< the same with float64 LE positions
+  /// The same with each bone's vertices as int16 LE multiples of a per-bone
+  /// scale about the bone's centre, whose position (float64 LE) each frame
+  /// holds: half the bytes of float32, every vertex within
+  /// bake_int16_max_error of Eq. 4 (docs/bake-format.md).
+  binary_int16,
   vtk_series,      ///< a folder: a ParaView .pvd collection and one binary .vtp per frame (Float32)
 };
 
-/// "float32", "float64" or "vtk" -> the format; InputError listing them otherwise.
+/// "float32", "float64", "int16" or "vtk" -> the format; InputError listing them otherwise.
 BakeFormat parse_bake_format(std::string_view name);
 
 /// Magic of the binary header ("format" field), and its version.
 inline constexpr std::string_view bake_format_name = "vakhum-bake";
 inline constexpr int bake_format_version = 1;
+
+/// The int16 layout's bound, mm: no decoded vertex is farther than this from
+/// its exact position (Eq. 4 in float64). It holds for bones whose vertices
+/// lie within bake_int16_max_radius of the middle of their bounding box,
+/// 2 * 32767 * bound / sqrt(3) (a femur reaches about 250 mm).
+inline constexpr double bake_int16_max_error = 0.01;
+inline constexpr double bake_int16_max_radius = 2 * 32767 * bake_int16_max_error / 1.7320508075688772;
 
 struct BakeSummary {
   std::size_t frames = 0;      ///< frames written (the DOF frame count of the bones' segments)
@@ -54,7 +68,8 @@ struct BakeSummary {
 /// any error nothing is left behind.
 /// InputError, before anything is written, if `bones` is empty, a bone's
 /// segment has no URP or no DOF record in the trial (naming the bone and
-/// the segment), or the bones' segments disagree on frame count or interval.
+/// the segment), the bones' segments disagree on frame count or interval, or
+/// (int16) a bone reaches beyond bake_int16_max_radius from its centre.
 /// `progress`, if set, is called with (frames written, frames).
 BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bones, const std::filesystem::path& out,
                           BakeFormat format, const ProgressCallback& progress = {});
