@@ -216,7 +216,12 @@ std::vector<QuantisedBone> quantise_bones(const std::vector<PosedBone>& bones) {
 std::int16_t* quantise_vertices(const RigidTransform& m, const Eigen::Vector3d* begin, const Eigen::Vector3d* end,
                                 const QuantisedBone& b, std::int16_t* out) {
   const Eigen::Matrix3d r = m.rotation / b.scale;
-  const auto unit = [](double v) { return static_cast<std::int16_t>(std::lrint(std::clamp(v, -32767.0, 32767.0))); };
+  // To the nearest unit (halves away from zero), in [-32767, 32767]; a cast,
+  // not a call to lrint.
+  const auto unit = [](double v) {
+    v = std::clamp(v, -32767.0, 32767.0);
+    return static_cast<std::int16_t>(v < 0 ? v - 0.5 : v + 0.5);
+  };
   for (const Eigen::Vector3d* v = begin; v != end; ++v) {
     const Eigen::Vector3d& q = *v;
     const double x = q.x() - b.centre.x(), y = q.y() - b.centre.y(), z = q.z() - b.centre.z();

@@ -9,6 +9,8 @@
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"
 #include "vakhum/imaging/png_writer.h"
+#include "vakhum/imaging/volume_file.h"
+#include "vakhum/imaging/volume_resampling.h"
 #include "vakhum/imaging/window_level.h"
 #include "vakhum/io/parse_error.h"
 
@@ -43,6 +45,38 @@ void expect_same_volume(const Volume& a, const Volume& b, double tolerance) {
   ASSERT_EQ(a.slice_offsets.size(), b.slice_offsets.size());
   for (std::size_t k = 0; k < a.slices; ++k) EXPECT_NEAR(a.slice_offsets[k], b.slice_offsets[k], tolerance);
   EXPECT_EQ(a.voxels, b.voxels);
+}
+
+TEST(VolumeFile, reads_nrrd_and_nifti_by_the_name_and_knows_no_other) {
+  ScratchDirectory scratch;
+  const Volume volume = test_volume();
+  write_nrrd(volume, scratch / "v.NRRD");
+  write_nifti(volume, scratch / "v.nii.gz");
+  EXPECT_EQ(volume_file_format("a/b.Nii.GZ"), VolumeFileFormat::nifti);
+  EXPECT_EQ(volume_file_format("b.nii"), VolumeFileFormat::nifti);
+  EXPECT_EQ(volume_file_format("b.nrrd"), VolumeFileFormat::nrrd);
+  EXPECT_FALSE(volume_file_format("dicom/IM0001"));
+  EXPECT_FALSE(volume_file_format("ct.zip"));
+  EXPECT_FALSE(volume_file_format("nii"));
+  for (const char* name : {"v.NRRD", "v.nii.gz"}) {
+    Volume back = read_volume_file(scratch / name);
+    back.frame_of_reference_uid = volume.frame_of_reference_uid;
+    expect_same_volume(volume, back, 1e-4);
+  }
+  EXPECT_THROW(read_volume_file(scratch / "v.png"), InputError);
+}
+
+TEST(FinestUniformSpacing, is_the_in_plane_spacing_and_the_smallest_step_of_uneven_slices) {
+  Volume volume = test_volume();  // evenly spaced: 0, 2.5, 5
+  EXPECT_FALSE(finest_uniform_spacing(volume));
+  volume.slice_offsets = {0, 1.0, 4.0};  // a 1 mm step, then 3 mm (guide Table 1)
+  const auto spacing = finest_uniform_spacing(volume);
+  ASSERT_TRUE(spacing);
+  EXPECT_EQ(*spacing, Eigen::Vector3d(0.75, 0.8, 1.0));
+  volume.slices = 1;
+  volume.slice_offsets = {0};
+  volume.voxels.resize(16 * 4);
+  EXPECT_FALSE(finest_uniform_spacing(volume)) << "one slice has no step";
 }
 
 TEST(VolumeIo, nrrd_round_trips_with_its_geometry) {
