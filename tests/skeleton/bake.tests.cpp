@@ -48,6 +48,25 @@ T load(const std::string& bytes, std::size_t offset) {
   return value;
 }
 
+/// The largest |value - Eq. 4| of the float64 frames from `offset` on (Eq. 5 by segment_motion).
+double worst_float64_error(const std::string& bytes, std::size_t offset, const Trial& trial,
+                           const std::vector<PosedBone>& bones, std::size_t frames) {
+  double worst = 0.0;
+  for (std::size_t n = 0; n < frames; ++n) {
+    for (const PosedBone& bone : bones) {
+      const RigidTransform motion = segment_motion(trial, bone.segment, n);  // Eq. 5
+      for (const Eigen::Vector3d& q : bone.mesh.vertices) {
+        const Eigen::Vector3d expected = motion(q);  // Eq. 4
+        for (int i = 0; i < 3; ++i) {
+          worst = std::max(worst, std::abs(load<double>(bytes, offset) - expected[i]));
+          offset += 8;
+        }
+      }
+    }
+  }
+  return worst;
+}
+
 TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every_frame) {
   const auto folder = scratch_folder("float64");
   const Trial trial = example_trial();
@@ -90,20 +109,7 @@ TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every
     }
   }
   ASSERT_EQ(bytes.size(), offset + 174 * 8 * 3 * sizeof(double));
-  double worst = 0.0;
-  for (std::size_t n = 0; n < 174; ++n) {
-    for (const PosedBone& bone : bones) {
-      const RigidTransform motion = segment_motion(trial, bone.segment, n);  // Eq. 5
-      for (const Eigen::Vector3d& q : bone.mesh.vertices) {
-        const Eigen::Vector3d expected = motion(q);  // Eq. 4
-        for (int i = 0; i < 3; ++i) {
-          worst = std::max(worst, std::abs(load<double>(bytes, offset) - expected[i]));
-          offset += 8;
-        }
-      }
-    }
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst_float64_error(bytes, offset, trial, bones, 174), 1e-9);
   std::filesystem::remove_all(folder);
 }
 
@@ -358,6 +364,24 @@ TEST(BakeVertices, int16_file_is_half_of_float32_and_every_vertex_within_its_bou
   // close to the bound (not a float rounding far below it).
   EXPECT_NEAR(header["bones"][0]["scale"].get<double>(), 233.0 / 32767, 2.0 / 32767);
   EXPECT_GT(worst[0], 0.5 * header["bones"][0]["max_error_mm"].get<double>());
+  std::filesystem::remove_all(folder);
+}
+
+TEST(BakeVertices, a_frame_larger_than_a_block_is_written_in_runs_of_vertices_that_join_up) {
+  // 100,000 vertices: a float64 frame of 2.4 MB is cut into 3 blocks, an
+  // int16 one (0.6 MB) is one block; the trial is cut to 3 frames.
+  const auto folder = scratch_folder("pieces");
+  Trial trial = example_trial();
+  for (PgdRecord& r : trial.records) {
+    if (auto* dof = std::get_if<DofRecord>(&r)) dof->rows.resize(6 * 3);
+  }
+  const std::vector<PosedBone> bones = {long_bone(100000), two_bones()[1]};
+  const BakeSummary summary = bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float64);
+  ASSERT_EQ(summary.frames, 3u);
+  const std::string bytes = read_file(folder / "walk.bake");
+  const std::size_t offset = bytes.find('\n') + 1 + 12 * (33333 + 4);
+  ASSERT_EQ(bytes.size(), offset + 3 * 100004 * 24);
+  EXPECT_LT(worst_float64_error(bytes, offset, trial, bones, 3), 1e-9);
   std::filesystem::remove_all(folder);
 }
 
