@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "vakhum/imaging/parallel_for.h"
+#include "vakhum/io/parallel.h"
 
 namespace vakhum {
 namespace {
