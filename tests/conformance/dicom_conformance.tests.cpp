@@ -10,7 +10,7 @@
 
 #include "../test_support/skip.h"
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/imaging/ct_dataset.h"
 #include "vakhum/imaging/dicom_pixels.h"
 #include "vakhum/imaging/dicom_scan.h"

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "../fe/fe_test_support.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/nastran.h"
@@ -163,7 +164,7 @@ TEST_P(FeFormatsConformance, round_trips_through_every_writer_that_can_hold_it) 
   const auto path = reference_dir / e.path;
   if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const FeMesh mesh = read_fe_mesh(path);
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   // Relative precision of the coordinates each writer keeps.
   const std::pair<const char*, double> outputs[] = {{"out.neu", 1e-9}, {"out.bdf", 1e-13}, {"out.ans", 0},
                                                     {"out.cdb", 1e-13}, {"out.inp", 0},   {"out.vtu", 0}};
@@ -196,7 +197,7 @@ TEST_P(FeFormatsConformance, meshio_reads_the_file_and_what_we_write_of_it_alike
   // meshio's VTU reader fails on a mesh without cells (workbench_193.cdb): its
   // nodes are checked by the counts test, and what we write of it is not.
   if (mesh.elements.empty()) return;
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   if (e.meshio) {
     // meshio does not follow INCLUDE (SOURCES.md): it reads a copy with the included file inlined.
     std::string text = read_file(path);
@@ -270,7 +271,7 @@ TEST(FeFormatsConformance, py_bonemat_abaqus_reads_the_abaqus_file_we_write) {
     VAKHUM_SKIP_OR_FAIL(path << " or " << peer << " is absent (../shared)");
   }
   const FeMesh mesh = read_fe_mesh(path);
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   write_fe_mesh(mesh, scratch / "tet10.inp");
   const std::string command = "PYTHONPATH='" + peer.string() + "' /usr/bin/python3 -c \"\n"
                               "import sys\n"

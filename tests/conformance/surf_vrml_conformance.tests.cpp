@@ -10,7 +10,7 @@
 #include <set>
 
 #include "../test_support/skip.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/surf.h"
 #include "vakhum/surface/vrml.h"

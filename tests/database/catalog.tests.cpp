@@ -19,7 +19,7 @@
 #include <thread>
 
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/postgres.h"
 #include "../test_support/skip.h"
 #include "vakhum/database/read_entry.h"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vakhum/io/atomic_output.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/input_file.h"
 
 namespace vakhum {
@@ -13,13 +13,6 @@ namespace {
 
 // The bundled example: 12 nodes, two 10 mm hexahedra, two MAT1 cards.
 const std::filesystem::path example = std::filesystem::path(VAKHUM_SOURCE_DIR) / "data/example/vakhum_example-hexa.bdf";
-
-std::filesystem::path scratch_file(const std::string& name, const std::string& text) {
-  const auto folder = std::filesystem::temp_directory_path() / "vakhum-entry-content";
-  std::filesystem::create_directories(folder);
-  write_file_atomically(folder / name, text);
-  return folder / name;
-}
 
 TEST(EntryContent, an_fe_deck_has_its_counts_and_the_level_of_its_name) {
   NameFacts facts;
@@ -38,13 +31,15 @@ TEST(EntryContent, an_fe_deck_has_its_counts_and_the_level_of_its_name) {
 
 TEST(EntryContent, a_landmark_table_whose_header_begins_with_n_is_not_an_ansys_deck) {
   // Table 6's header "N B Acronym X Y Z" begins as an APDL "N" command would.
-  const auto path = scratch_file("subj006_landmarks.txt", "N\tB\tAcronym\tX\tY\tZ\n1\t1\tRIC\t10.0\t20.0\t30.0\n");
+  const ScratchDirectory scratch;
+  const auto path = scratch.write("subj006_landmarks.txt", "N\tB\tAcronym\tX\tY\tZ\n1\t1\tRIC\t10.0\t20.0\t30.0\n");
   const EntryContent content = read_entry_content(path, read_file(path), NameFacts{});
   EXPECT_EQ(content.kind, "landmarks");
 }
 
 TEST(EntryContent, a_broken_deck_in_the_fe_section_is_an_fe_file_with_the_readers_problem) {
-  const auto path = scratch_file("femur_level2.bdf", "BEGIN BULK\nGRID,1,,0.,0.,0.\nCHEXA,1,1,1,2,3,4,5,6\n,7,8\nENDDATA\n");
+  const ScratchDirectory scratch;
+  const auto path = scratch.write("femur_level2.bdf", "BEGIN BULK\nGRID,1,,0.,0.,0.\nCHEXA,1,1,1,2,3,4,5,6\n,7,8\nENDDATA\n");
   NameFacts facts;
   facts.section = "vakhum_fem";
   const EntryContent content = read_entry_content(path, read_file(path), facts);

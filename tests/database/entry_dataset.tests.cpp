@@ -13,7 +13,7 @@
 #include <algorithm>
 
 #include "../imaging/synthetic_ct.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../surface/test_meshes.h"
 #include "vakhum/database/index_repository.h"
 #include "vakhum/imaging/slice_overlay.h"

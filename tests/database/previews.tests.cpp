@@ -21,7 +21,7 @@
 #include <sstream>
 
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/reference_kinematics.h"
 #include "../test_support/skip.h"
 #include "vakhum/database/index_repository.h"

@@ -7,7 +7,7 @@
 #include <functional>
 
 #include "../imaging/synthetic_ct.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/imaging/ct_dataset.h"
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/expect_error.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -73,12 +74,7 @@ TEST(BonematParameters, triple_sets_and_the_correction_are_read_per_interval) {
 
 // The message of the ParseError that parsing `text` throws.
 std::string error_of(const std::string& text) {
-  try {
-    parse_bonemat_parameters(text, "params.txt");
-  } catch (const ParseError& error) {
-    return error.what();
-  }
-  return "no error";
+  return test::parse_error_message([&] { parse_bonemat_parameters(text, "params.txt"); });
 }
 
 TEST(BonematParameters, malformed_lines_unknown_keys_and_bad_values_name_file_and_line) {
@@ -122,12 +118,7 @@ TEST(BonematParameters, our_json_sets_every_parameter) {
 }
 
 std::string json_error_of(const std::string& text) {
-  try {
-    parse_bonemat_json(text, "map.json");
-  } catch (const ParseError& error) {
-    return error.what();
-  }
-  return "no error";
+  return test::parse_error_message([&] { parse_bonemat_json(text, "map.json"); });
 }
 
 TEST(BonematParameters, json_errors_name_the_member_or_the_line) {

@@ -2,6 +2,8 @@
 // and the errors each reader gives: file, line, what was expected.
 #include <gtest/gtest.h>
 
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "fe_test_support.h"
 #include "vakhum/fe/abaqus_inp.h"
 #include "vakhum/fe/ansys_apdl.h"
@@ -15,19 +17,6 @@
 namespace vakhum {
 namespace {
 
-// The ParseError of `read`, which must throw one, at `line` with `words` in its message.
-template <class Read>
-void expect_parse_error(Read read, const std::filesystem::path& file, std::size_t line, const std::string& words) {
-  try {
-    read();
-    ADD_FAILURE() << "expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), file.string());
-    EXPECT_EQ(error.line(), line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
-  }
-}
-
 std::size_t index_of(const FeMesh& mesh, std::int64_t id) {
   return static_cast<std::size_t>(std::find(mesh.node_ids.begin(), mesh.node_ids.end(), id) - mesh.node_ids.begin());
 }
@@ -35,7 +24,7 @@ std::size_t index_of(const FeMesh& mesh, std::int64_t id) {
 // ---- NASTRAN -------------------------------------------------------------------
 
 TEST(NastranDeck, reads_small_large_and_free_field_with_implicit_exponents_and_continuations) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto path = scratch.write("deck.bdf",
                                   "SOL 101\n"
                                   "CEND\n"
@@ -80,7 +69,7 @@ TEST(NastranDeck, reads_small_large_and_free_field_with_implicit_exponents_and_c
 }
 
 TEST(NastranDeck, reads_the_quadratic_hexahedron_in_vtk_order) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck = "BEGIN BULK\n";
   for (int n = 1; n <= 20; ++n) deck += "GRID    " + std::string(8 - std::to_string(n).size(), ' ') + std::to_string(n) + "        0.      0.      0.\n";
   deck += "CHEXA    1       1       1       2       3       4       5       6\n"
@@ -95,7 +84,7 @@ TEST(NastranDeck, reads_the_quadratic_hexahedron_in_vtk_order) {
 }
 
 TEST(NastranDeck, follows_include_relative_to_the_including_file) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::filesystem::create_directories(scratch / "sub");
   scratch.write("sub/nodes.inc", "GRID     1              0.      0.      0.\nINCLUDE 'more.inc'\n");
   scratch.write("sub/more.inc", "GRID     2              1.      0.      0.\n");
@@ -105,31 +94,31 @@ TEST(NastranDeck, follows_include_relative_to_the_including_file) {
 }
 
 TEST(NastranDeck, an_include_cycle_is_a_parse_error_at_the_include) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   scratch.write("a.inc", "INCLUDE 'b.inc'\n");
   const auto b = scratch.write("b.inc", "GRID     1              0.      0.      0.\nINCLUDE 'a.inc'\n");
   const auto path = scratch.write("main.bdf", "INCLUDE 'a.inc'\n");
-  expect_parse_error([&] { read_nastran(path); }, b, 2, "includes itself");
+  test::expect_parse_error([&] { read_nastran(path); }, b, 2, "includes itself");
 }
 
 TEST(NastranDeck, errors_name_the_file_the_line_and_the_field) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto bad_real = scratch.write("r.bdf", "BEGIN BULK\nGRID     1              0.      x.5     0.\n");
-  expect_parse_error([&] { read_nastran(bad_real); }, bad_real, 2, "field 5 (X) is 'x.5', expected a real");
+  test::expect_parse_error([&] { read_nastran(bad_real); }, bad_real, 2, "field 5 (X) is 'x.5', expected a real");
   const auto frame = scratch.write("f.bdf", "GRID     1       2      0.      0.      0.\n");
-  expect_parse_error([&] { read_nastran(frame); }, frame, 1, "CP is not 0");
+  test::expect_parse_error([&] { read_nastran(frame); }, frame, 1, "CP is not 0");
   const auto node = scratch.write("n.bdf", "GRID     1              0.      0.      0.\nCTETRA   1       1       1       2       3       4\n");
-  expect_parse_error([&] { read_nastran(node); }, node, 2, "node 2 is 2, expected the id of a node");
+  test::expect_parse_error([&] { read_nastran(node); }, node, 2, "node 2 is 2, expected the id of a node");
   const auto count = scratch.write("c.bdf", "CTETRA   1       1       1       2       3\n");
-  expect_parse_error([&] { read_nastran(count); }, count, 1, "3 nodes, expected 4 or 10");
+  test::expect_parse_error([&] { read_nastran(count); }, count, 1, "3 nodes, expected 4 or 10");
   const auto lone = scratch.write("l.bdf", "+       1       2\n");
-  expect_parse_error([&] { read_nastran(lone); }, lone, 1, "continuation card with no card before it");
+  test::expect_parse_error([&] { read_nastran(lone); }, lone, 1, "continuation card with no card before it");
 }
 
 // ---- Patran ----------------------------------------------------------------------
 
 TEST(PatranDeck, reads_abutting_fields_by_column_and_bonemat_one_line_elements) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck =
       "25       0       0       1       0       0       0       0       0\n"
       "hand-written deck\n"
@@ -174,7 +163,7 @@ TEST(PatranDeck, reads_abutting_fields_by_column_and_bonemat_one_line_elements) 
 }
 
 TEST(PatranDeck, reads_twenty_nodes_on_one_line_although_kc_counts_two_node_cards) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck;
   for (int n = 1; n <= 20; ++n) {
     char header[100];
@@ -191,19 +180,19 @@ TEST(PatranDeck, reads_twenty_nodes_on_one_line_although_kc_counts_two_node_card
 }
 
 TEST(PatranDeck, errors_name_the_file_the_line_and_the_columns) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto bad = scratch.write("bad.neu", " 1       1       0       2       0       0       0       0       0\n 1.0E+00 oops    0.0E+00\n");
-  expect_parse_error([&] { read_patran_neutral(bad); }, bad, 2, "columns 1-16: expected X (E16.9)");
+  test::expect_parse_error([&] { read_patran_neutral(bad); }, bad, 2, "columns 1-16: expected X (E16.9)");
   const auto end = scratch.write("end.neu", "25       0       0       1       0       0       0       0       0\ntitle\n");
-  expect_parse_error([&] { read_patran_neutral(end); }, end, 2, "expected packet 99");
+  test::expect_parse_error([&] { read_patran_neutral(end); }, end, 2, "expected packet 99");
   const auto shape = scratch.write("shape.neu", " 2       1       8       2       0       0       0       0       0\n       7       0       0       0\n");
-  expect_parse_error([&] { read_patran_neutral(shape); }, shape, 2, "shape 8 with 7 nodes");
+  test::expect_parse_error([&] { read_patran_neutral(shape); }, shape, 2, "shape 8 with 7 nodes");
 }
 
 // ---- ANSYS -----------------------------------------------------------------------
 
 TEST(AnsysDeck, reads_apdl_commands_with_e_en_emore_and_dollar_separated_attributes) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck = "/PREP7\n/TITLE, apdl deck\nET,1,SOLID187\nET,2,45\nMP,EX,4,17000.\nMP,PRXY,4,0.3\nMP,DENS,4,1.8\n";
   for (int n = 1; n <= 12; ++n) deck += "N," + std::to_string(n) + "," + std::to_string(n) + ".5,0,-" + std::to_string(n) + "e-3\n";
   deck += "TYPE, 1 $ MAT, 4 $ REAL, 2\n"
@@ -234,7 +223,7 @@ TEST(AnsysDeck, reads_apdl_commands_with_e_en_emore_and_dollar_separated_attribu
 }
 
 TEST(AnsysDeck, reads_cdb_blocks_by_their_format_lines) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto path = scratch.write(
       "deck.cdb",
       "/PREP7\n"
@@ -281,7 +270,7 @@ TEST(AnsysDeck, reads_cdb_blocks_by_their_format_lines) {
 }
 
 TEST(AnsysDeck, reads_a_missing_mid_side_node_given_as_0) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck = "ET,1,187\n";
   for (int n = 1; n <= 9; ++n) deck += "N," + std::to_string(n) + ",0,0,0\n";
   deck += "EN,1,1,2,3,4,5,0,6,7\nEMORE,8,9\n";
@@ -291,25 +280,25 @@ TEST(AnsysDeck, reads_a_missing_mid_side_node_given_as_0) {
 }
 
 TEST(AnsysDeck, errors_name_the_file_the_line_and_what_was_expected) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto format = scratch.write("f.cdb", "NBLOCK,6,SOLID\n3i8,6e16.9\n");
-  expect_parse_error([&] { read_ansys_cdb(format); }, format, 2, "expected a Fortran format line");
+  test::expect_parse_error([&] { read_ansys_cdb(format); }, format, 2, "expected a Fortran format line");
   const auto row = scratch.write("r.cdb", "NBLOCK,6,SOLID\n(3i8,6e16.9)\n       1       0       0 abc\n");
-  expect_parse_error([&] { read_ansys_cdb(row); }, row, 3, "expected a coordinate");
+  test::expect_parse_error([&] { read_ansys_cdb(row); }, row, 3, "expected a coordinate");
   const auto unended = scratch.write("u.cdb", "NBLOCK,6,SOLID\n(3i8,6e16.9)\n       1       0       0             0.5\n");
-  expect_parse_error([&] { read_ansys_cdb(unended); }, unended, 3, "expected N,R5.3,LOC,-1");
+  test::expect_parse_error([&] { read_ansys_cdb(unended); }, unended, 3, "expected N,R5.3,LOC,-1");
   const auto node = scratch.write("n.ans", "ET,1,285\nN,1,0,0,0\nE,1,2,3,4\n");
-  expect_parse_error([&] { read_ansys_apdl(node); }, node, 3, "node 2 is 2");
+  test::expect_parse_error([&] { read_ansys_apdl(node); }, node, 3, "node 2 is 2");
   const auto emore = scratch.write("e.ans", "EMORE,1,2\n");
-  expect_parse_error([&] { read_ansys_apdl(emore); }, emore, 1, "EMORE with no E or EN before it");
+  test::expect_parse_error([&] { read_ansys_apdl(emore); }, emore, 1, "EMORE with no E or EN before it");
   const auto value = scratch.write("v.ans", "MP,EX,1,lots\n");
-  expect_parse_error([&] { read_ansys_apdl(value); }, value, 1, "expected a number");
+  test::expect_parse_error([&] { read_ansys_apdl(value); }, value, 1, "expected a number");
 }
 
 // ---- Abaqus ----------------------------------------------------------------------
 
 TEST(AbaqusDeck, applies_the_instance_translation_then_its_rotation_about_the_axis_a_b) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto path = scratch.write("deck.inp",
                                   "*HEADING\nan Abaqus deck\n"
                                   "*part, NAME=Bone\n"
@@ -346,7 +335,7 @@ TEST(AbaqusDeck, applies_the_instance_translation_then_its_rotation_about_the_ax
 }
 
 TEST(AbaqusDeck, reads_continued_element_lines_and_the_c3d20r_order) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   std::string deck = "*Node\n";
   for (int n = 1; n <= 20; ++n) deck += std::to_string(n) + ", 0, 0, " + std::to_string(n) + "\n";
   deck += "*Element, type=C3D20R\n1, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15,\n16, 17, 18, 19, 20\n";
@@ -357,21 +346,21 @@ TEST(AbaqusDeck, reads_continued_element_lines_and_the_c3d20r_order) {
 }
 
 TEST(AbaqusDeck, errors_name_the_file_the_line_and_what_was_expected) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto count = scratch.write("c.inp", "*Node\n1, 0, 0, 0\n*Element, type=C3D8\n1, 1, 1, 1\n");
-  expect_parse_error([&] { read_abaqus_inp(count); }, count, 4, "4 values, expected the id and 8 nodes");
+  test::expect_parse_error([&] { read_abaqus_inp(count); }, count, 4, "4 values, expected the id and 8 nodes");
   const auto type = scratch.write("t.inp", "*Element, type=XYZ9\n");
-  expect_parse_error([&] { read_abaqus_inp(type); }, type, 1, "type=XYZ9");
+  test::expect_parse_error([&] { read_abaqus_inp(type); }, type, 1, "type=XYZ9");
   const auto data = scratch.write("d.inp", "1, 2, 3\n");
-  expect_parse_error([&] { read_abaqus_inp(data); }, data, 1, "expected a keyword line");
+  test::expect_parse_error([&] { read_abaqus_inp(data); }, data, 1, "expected a keyword line");
   const auto number = scratch.write("n.inp", "*Node\n1, 0, zero, 0\n");
-  expect_parse_error([&] { read_abaqus_inp(number); }, number, 2, "expected a coordinate, found 'zero'");
+  test::expect_parse_error([&] { read_abaqus_inp(number); }, number, 2, "expected a coordinate, found 'zero'");
 }
 
 // ---- VTU -------------------------------------------------------------------------
 
 TEST(VtuDeck, reads_inline_base64_arrays_with_their_uint32_header) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   // Float32 points (0,0,0) (1,0,0) (0,1,0) (0,0,1): header 48 (bytes), then 12 floats.
   // Int32 connectivity 0 1 2 3, offsets 4, UInt8 types 10. Base64 computed by hand
   // from the little-endian bytes (python3 -c "import base64,struct; ...").
@@ -396,7 +385,7 @@ TEST(VtuDeck, reads_inline_base64_arrays_with_their_uint32_header) {
 }
 
 TEST(VtuDeck, errors_name_the_file_the_line_and_what_was_expected) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const auto type = scratch.write("t.vtu",
                                   "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid><Piece>\n"
                                   "<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0</DataArray></Points>\n"
@@ -404,19 +393,19 @@ TEST(VtuDeck, errors_name_the_file_the_line_and_what_was_expected) {
                                   "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">1</DataArray>\n"
                                   "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">1</DataArray></Cells>\n"
                                   "</Piece></UnstructuredGrid></VTKFile>\n");
-  expect_parse_error([&] { read_vtu(type); }, type, 6, "VTK cell type 1 is not an FE element type");
+  test::expect_parse_error([&] { read_vtu(type); }, type, 6, "VTK cell type 1 is not an FE element type");
   const auto header = scratch.write("h.vtu",
                                     "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid><Piece>\n"
                                     "<Points><DataArray type=\"Float32\" format=\"binary\">/////wAAAAA=</DataArray></Points>\n");
-  expect_parse_error([&] { read_vtu(header); }, header, 3, "the header gives 4294967295 bytes");
+  test::expect_parse_error([&] { read_vtu(header); }, header, 3, "the header gives 4294967295 bytes");
   const auto text = scratch.write("x.vtu", "<VTKFile type=\"UnstructuredGrid\">\n<Points><DataArray type=\"Float64\" format=\"ascii\">1 two 3</DataArray>\n");
-  expect_parse_error([&] { read_vtu(text); }, text, 2, "'two' is not a number");
+  test::expect_parse_error([&] { read_vtu(text); }, text, 2, "'two' is not a number");
 }
 
 // ---- dispatch --------------------------------------------------------------------
 
 TEST(FeMeshIo, content_decides_before_the_extension) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   EXPECT_EQ(detect_fe_format(scratch.write("ansys.inp", "/PREP7\nN,1,0,0,0\n")), FeFormat::ansys_apdl);
   EXPECT_EQ(detect_fe_format(scratch.write("cdb.inp", "/PREP7\nNBLOCK,6,SOLID\n")), FeFormat::ansys_cdb);
   EXPECT_EQ(detect_fe_format(scratch.write("abaqus.dat", "** comment\n*Heading\n")), FeFormat::abaqus);
@@ -440,7 +429,7 @@ TEST(FeMeshIo, the_extension_names_the_output_format_and_an_unknown_one_is_an_in
 }
 
 TEST(FeMeshIo, an_explicit_format_overrides_the_extension) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh;
   mesh.node_ids = {1, 2, 3, 4};
   mesh.nodes = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -451,7 +440,7 @@ TEST(FeMeshIo, an_explicit_format_overrides_the_extension) {
 }
 
 TEST(FeMeshIo, a_writer_refuses_an_invalid_mesh_and_leaves_no_file) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh;
   mesh.node_ids = {1};
   mesh.nodes = {{0, 0, 0}};

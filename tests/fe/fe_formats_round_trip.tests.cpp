@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "fe_test_meshes.h"
+#include "../test_support/scratch.h"
 #include "fe_test_support.h"
 #include "vakhum/fe/abaqus_inp.h"
 #include "vakhum/fe/ansys_apdl.h"
@@ -30,7 +31,7 @@ class FeRoundTrip : public ::testing::TestWithParam<Case> {};
 
 TEST_P(FeRoundTrip, a_written_solid_mesh_reads_back_with_its_ids_types_nodes_and_materials) {
   const Case& c = GetParam();
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const FeMesh mesh = test::solid_test_mesh(c.pyramid13);
   write_fe_mesh(mesh, scratch / c.file);
   const FeMesh back = read_fe_mesh(scratch / c.file);
@@ -39,7 +40,7 @@ TEST_P(FeRoundTrip, a_written_solid_mesh_reads_back_with_its_ids_types_nodes_and
 
 TEST_P(FeRoundTrip, a_written_surface_mesh_reads_back_where_the_format_holds_surfaces) {
   const Case& c = GetParam();
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const FeMesh mesh = test::surface_test_mesh();
   if (std::string(c.file) == "mesh.bdf") {  // the NASTRAN writer has cards for the solids only: it refuses
     EXPECT_THROW(write_fe_mesh(mesh, scratch / c.file), InputError);
@@ -52,7 +53,7 @@ TEST_P(FeRoundTrip, a_written_surface_mesh_reads_back_where_the_format_holds_sur
 
 TEST_P(FeRoundTrip, the_title_survives_where_the_format_has_one) {
   const Case& c = GetParam();
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const FeMesh mesh = test::solid_test_mesh(c.pyramid13);
   write_fe_mesh(mesh, scratch / c.file);
   // NASTRAN bulk data and VTU have no title field: it is written as a comment, not read back.
@@ -70,7 +71,7 @@ INSTANTIATE_TEST_SUITE_P(Formats, FeRoundTrip,
                          });
 
 TEST(FeRoundTrip, nastran_large_field_keeps_every_coordinate_whose_shortest_form_fits_16_columns) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh = test::solid_test_mesh();
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) mesh.nodes[n] = Eigen::Vector3d(0.125 * double(n), -1.5e-3, 123.456789012);
   mesh.materials[1].youngs_modulus = 1234.5;
@@ -79,14 +80,14 @@ TEST(FeRoundTrip, nastran_large_field_keeps_every_coordinate_whose_shortest_form
 }
 
 TEST(FeRoundTrip, nastran_small_field_rounds_to_eight_columns) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   const FeMesh mesh = test::solid_test_mesh();
   write_nastran(mesh, scratch / "small.bdf", NastranField::small);
   test::expect_same_mesh(mesh, read_nastran(scratch / "small.bdf"), 1e-4, false);
 }
 
 TEST(FeRoundTrip, conversions_through_every_format_keep_ids_and_coordinates) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh = test::solid_test_mesh(false);
   // NASTRAN -> Abaqus -> ANSYS APDL -> VTU -> CDB -> Patran -> NASTRAN
   const char* chain[] = {"a.bdf", "b.inp", "c.ans", "d.vtu", "e.cdb", "f.neu", "g.bdf"};
@@ -100,7 +101,7 @@ TEST(FeRoundTrip, conversions_through_every_format_keep_ids_and_coordinates) {
 }
 
 TEST(FeRoundTrip, a_missing_mid_side_node_survives_the_ansys_formats_and_is_refused_by_the_others) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh = test::solid_test_mesh();
   mesh.elements[4].nodes[9] = FeElement::missing_node;  // the tetra10
   for (const char* file : {"m.ans", "m.cdb"}) {
@@ -114,7 +115,7 @@ TEST(FeRoundTrip, a_missing_mid_side_node_survives_the_ansys_formats_and_is_refu
 }
 
 TEST(FeRoundTrip, an_element_without_material_after_one_with_keeps_none_in_the_ansys_formats) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh = test::solid_test_mesh();
   mesh.elements[1].material = 0;
   for (const char* file : {"m.ans", "m.cdb"}) {
@@ -124,7 +125,7 @@ TEST(FeRoundTrip, an_element_without_material_after_one_with_keeps_none_in_the_a
 }
 
 TEST(FeRoundTrip, kept_cards_go_back_into_the_format_they_came_from) {
-  const test::ScratchFolder scratch;
+  const ScratchDirectory scratch;
   FeMesh mesh = test::solid_test_mesh();
   mesh.extras.push_back({"nastran", "SPC1     1       123     101     104\n"});
   mesh.extras.push_back({"abaqus", "*Nset, nset=FIXED\n101, 104\n"});

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "../imaging/synthetic_ct.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/fe/fe_mesh_io.h"
 
 namespace vakhum {

@@ -1,46 +1,16 @@
 #pragma once
-// What the FE format tests share: a scratch folder, meshes to write, and
-// the comparison of a mesh read back with the one written.
+// What the FE format tests share: the comparison of a mesh read back with
+// the one written (the scratch folder: test_support/scratch.h).
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "vakhum/fe/fe_mesh.h"
-#include "vakhum/io/atomic_output.h"
 
 namespace vakhum::test {
-
-/// A folder removed at the end of the test.
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = "vakhum-fe-" + std::to_string(::getpid()) + "-" + (info ? std::string(info->name()) : std::string("x"));
-    for (char& c : name) {
-      if (c == '/' || c == '<' || c == '>' || c == ' ') c = '_';
-    }
-    path_ = std::filesystem::temp_directory_path() / name;
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-  /// Writes `text` at NAME and returns its path.
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    write_file_atomically(path_ / name, text);
-    return path_ / name;
-  }
-
- private:
-  std::filesystem::path path_;
-};
 
 /// Expects `read` to hold the nodes, elements and materials of `written`:
 /// the same ids, types and connectivity, coordinates within `tolerance`

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 
 namespace vakhum {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "synthetic_ct.h"
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "python_check.h"
 #include "vakhum/imaging/ct_dataset.h"

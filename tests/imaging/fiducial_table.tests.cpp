@@ -4,18 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/expect_error.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
 
 std::string parse_error_of(const std::string& text) {
-  try {
-    parse_fiducial_table(text, "f.tsv");
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
+  return test::parse_error_message([&] { parse_fiducial_table(text, "f.tsv"); });
 }
 
 TEST(FiducialTable, the_canonical_text_and_its_round_trip) {

@@ -11,7 +11,7 @@
 #include <random>
 #include <sstream>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "analytic_volume.h"
 #include "python_check.h"

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "python_check.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/imaging/raster_text.h"
 #include "vakhum/imaging/rgb_image.h"
@@ -14,16 +15,10 @@
 namespace vakhum {
 namespace {
 
-std::filesystem::path scratch(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum-picture-" + name);
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
 TEST(TiffWriter, vtk_reads_back_every_pixel_of_an_rgb_tiff) {
   if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (python3-vtk9)");
-  const auto folder = scratch("tiff");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   // 67 x 130: rows that span three strips of 64, and a width with no alignment.
   RgbImage image(67, 130, {255, 255, 255});
   for (std::size_t y = 0; y < image.height; ++y) {
@@ -58,7 +53,8 @@ for (x, y) in [(0, 0), (66, 0), (5, 70), (66, 129), (33, 64)]:
 }
 
 TEST(TiffWriter, an_empty_image_is_refused_and_nothing_is_written) {
-  const auto folder = scratch("tiff-empty");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   EXPECT_THROW(write_tiff_rgb8(folder / "empty.tiff", RgbImage()), InputError);
   EXPECT_FALSE(std::filesystem::exists(folder / "empty.tiff"));
 }

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "synthetic_ct.h"
 #include "vakhum/imaging/dicom_header.h"
 #include "vakhum/imaging/dicom_pixels.h"

@@ -4,7 +4,7 @@
 #include <png.h>
 
 #include "../test_support/skip.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "python_check.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/input_file.h"
 
 namespace vakhum {

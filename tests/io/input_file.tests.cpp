@@ -1,13 +1,10 @@
 #include "vakhum/io/input_file.h"
 
 #include <gtest/gtest.h>
-#include <zip.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -15,7 +12,9 @@
 #include <vector>
 
 #include "../imaging/synthetic_ct.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/libzip_writer.h"
+#include "../test_support/scratch.h"
 #include "../surface/test_meshes.h"
 #include "vakhum/imaging/ct_dataset.h"
 #include "vakhum/imaging/dicom_header.h"
@@ -41,43 +40,18 @@ namespace fs = std::filesystem;
 
 using Members = std::vector<std::pair<std::string, std::string>>;  // name, bytes
 
-/// Writes the members, in this order, into the zip archive `file` with
-/// libzip; every other file member is stored, the rest deflated. A name
-/// ending in '/' with no bytes is a folder entry.
+/// Writes the members, in this order, into the zip archive `file`
+/// (test_support/libzip_writer.h); every other file member is stored, the
+/// rest deflated. A name ending in '/' with no bytes is a folder entry.
 void write_zip(const fs::path& file, const Members& members) {
-  int code = 0;
-  zip_t* zip = zip_open(file.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
-  if (zip == nullptr) throw std::runtime_error(file.string() + ": libzip cannot create the archive");
+  std::vector<test::ZipEntry> entries;
   bool store = false;
   for (const auto& [name, bytes] : members) {
-    zip_int64_t index = -1;
-    if (name.ends_with('/') && bytes.empty()) {
-      index = zip_dir_add(zip, name.c_str(), ZIP_FL_ENC_UTF_8);
-    } else {
-      zip_source_t* source = zip_source_buffer(zip, bytes.data(), bytes.size(), 0);
-      index = source == nullptr ? -1 : zip_file_add(zip, name.c_str(), source, ZIP_FL_ENC_UTF_8);
-      if (index < 0 && source != nullptr) zip_source_free(source);
-      if (index >= 0) {
-        zip_set_file_compression(zip, static_cast<zip_uint64_t>(index), store ? ZIP_CM_STORE : ZIP_CM_DEFLATE, 0);
-      }
-      store = !store;
-    }
-    if (index < 0) {
-      const std::string why = zip_strerror(zip);
-      zip_discard(zip);
-      throw std::runtime_error(file.string() + ": libzip cannot add '" + name + "': " + why);
-    }
+    const bool folder = name.ends_with('/') && bytes.empty();
+    entries.push_back(folder ? test::folder(name) : store ? test::stored(name, bytes) : test::deflated(name, bytes));
+    if (!folder) store = !store;
   }
-  if (zip_close(zip) != 0) {
-    const std::string why = zip_strerror(zip);
-    zip_discard(zip);
-    throw std::runtime_error(file.string() + ": libzip cannot write the archive: " + why);
-  }
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  test::write_zip(file, entries);
 }
 
 /// Every regular file under `folder`, as members named by their relative paths.
@@ -85,7 +59,7 @@ Members members_of_folder(const fs::path& folder) {
   Members members;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
     if (entry.is_regular_file()) {
-      members.emplace_back(entry.path().lexically_relative(folder).generic_string(), slurp(entry.path()));
+      members.emplace_back(entry.path().lexically_relative(folder).generic_string(), test::file_bytes(entry.path()));
     }
   }
   std::sort(members.begin(), members.end());
@@ -97,19 +71,9 @@ Members members_of_folder(const fs::path& folder) {
 std::map<std::string, std::string> snapshot(const fs::path& folder) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    files[entry.path().string()] = entry.is_regular_file() ? slurp(entry.path()) : "";
+    files[entry.path().string()] = entry.is_regular_file() ? test::file_bytes(entry.path()) : "";
   }
   return files;
-}
-
-template <typename Read>
-std::string parse_error_of(Read read) {
-  try {
-    read();
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 std::vector<std::string> strings(const std::vector<fs::path>& paths) {
@@ -180,7 +144,7 @@ TEST(InputFile, archive_location_refuses_dot_components_inside_an_archive) {
   const Archive a;
   for (const std::string member : {"../../x", "../x", "./femur.stl", "dir/../femur.stl", "dir/./a.txt", ".."}) {
     const std::string path = a.at(member);
-    EXPECT_EQ(parse_error_of([&] { archive_location(path); }),
+    EXPECT_EQ(test::parse_error_message([&] { archive_location(path); }),
               a.zip.string() + ": member path '" + path + "': '.' and '..' are not allowed inside an archive")
         << member;
   }
@@ -252,7 +216,7 @@ TEST(InputFile, a_member_reads_as_the_file_it_was) {
   stream->clear();
   stream->seekg(1);
   EXPECT_EQ(stream->get(), 'a');
-  EXPECT_EQ(slurp(a.scratch / "loose.txt"), "loose");
+  EXPECT_EQ(test::file_bytes(a.scratch / "loose.txt"), "loose");
 }
 
 TEST(InputFile, an_empty_member_reads_as_an_empty_file) {
@@ -270,12 +234,12 @@ TEST(InputFile, an_empty_member_reads_as_an_empty_file) {
 TEST(InputFile, a_missing_member_is_a_parse_error_naming_the_archive_and_the_member) {
   const Archive a;
   const std::string expected = a.zip.string() + ": member 'dir/b.txt': no such member in the archive";
-  EXPECT_EQ(parse_error_of([&] { read_file(a.at("dir/b.txt")); }), expected);
-  EXPECT_EQ(parse_error_of([&] { InputFile file(a.at("dir/b.txt")); }), expected);
-  EXPECT_EQ(parse_error_of([&] { open_input_stream(a.at("dir/b.txt")); }), expected);
-  EXPECT_EQ(parse_error_of([&] { read_file(a.at("dir/")); }), a.zip.string() + ": member 'dir/': is a folder, not a file");
+  EXPECT_EQ(test::parse_error_message([&] { read_file(a.at("dir/b.txt")); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { InputFile file(a.at("dir/b.txt")); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { open_input_stream(a.at("dir/b.txt")); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_file(a.at("dir/")); }), a.zip.string() + ": member 'dir/': is a folder, not a file");
   // The archive's root folder is no file either.
-  const std::string root = parse_error_of([&] { read_file(a.zip.string() + "/"); });
+  const std::string root = test::parse_error_message([&] { read_file(a.zip.string() + "/"); });
   EXPECT_EQ(root.rfind(a.zip.string() + ": member '': ", 0), 0u) << root;
   EXPECT_EQ(read_file_head(a.at("dir/b.txt"), 84), "");
   EXPECT_FALSE(input_file_size(a.at("dir/b.txt")).has_value());
@@ -300,9 +264,9 @@ TEST(InputFile, a_damaged_archive_is_a_parse_error_naming_it) {
   const std::string expected =
       (dir / "bad.zip").string() +
       ": member 'femur.stl': not a zip archive, or truncated (no end of central directory record)";
-  EXPECT_EQ(parse_error_of([&] { read_file(dir / "bad.zip" / "femur.stl"); }), expected);
-  EXPECT_EQ(parse_error_of([&] { InputFile file(dir / "bad.zip" / "femur.stl"); }), expected);
-  EXPECT_EQ(parse_error_of([&] { read_mesh(dir / "bad.zip" / "femur.stl"); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_file(dir / "bad.zip" / "femur.stl"); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { InputFile file(dir / "bad.zip" / "femur.stl"); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_mesh(dir / "bad.zip" / "femur.stl"); }), expected);
   EXPECT_EQ(read_file_head(dir / "bad.zip" / "femur.stl", 84), "");
 }
 
@@ -320,10 +284,10 @@ TEST(InputFile, dot_dot_through_an_archive_never_reaches_the_file_system_outside
     SCOPED_TRACE(path);
     const std::string expected =
         archive.string() + ": member path '" + path + "': '.' and '..' are not allowed inside an archive";
-    EXPECT_EQ(parse_error_of([&] { read_file(path); }), expected);
-    EXPECT_EQ(parse_error_of([&] { InputFile file(path); }), expected);
-    EXPECT_EQ(parse_error_of([&] { open_input_stream(path); }), expected);
-    EXPECT_EQ(parse_error_of([&] { archive_location(path); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { read_file(path); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { InputFile file(path); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { open_input_stream(path); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { archive_location(path); }), expected);
     EXPECT_FALSE(is_input_file(path));
     EXPECT_FALSE(is_input_folder(path));
     EXPECT_EQ(read_file_head(path, 84), "");
@@ -331,7 +295,7 @@ TEST(InputFile, dot_dot_through_an_archive_never_reaches_the_file_system_outside
   }
   // The readers go through the same layer.
   const std::string mesh = archive.string() + "/../../x.stl";
-  EXPECT_EQ(parse_error_of([&] { read_mesh(mesh); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_mesh(mesh); }),
             archive.string() + ": member path '" + mesh + "': '.' and '..' are not allowed inside an archive");
   EXPECT_EQ(read_file(archive / "x"), "inside");
   // Nothing was written, inside the scratch folder or out of it.
@@ -411,7 +375,7 @@ TEST(InputFile, every_mesh_format_reads_the_same_from_an_archive_as_loose) {
   write_ply(mesh, loose / "binary.ply");
   write_ply(mesh, loose / "ascii.ply", PlyEncoding::ascii);
   write_vrml(mesh, loose / "mesh.wrl");
-  write_file_atomically(loose / "mesh.wrl.gz", gzip_compress(slurp(loose / "mesh.wrl")));
+  write_file_atomically(loose / "mesh.wrl.gz", gzip_compress(test::file_bytes(loose / "mesh.wrl")));
   // A VRML scene that inlines a part beside it: found beside it in the archive too.
   fs::create_directories(loose / "scene");
   fs::copy_file(loose / "mesh.wrl", loose / "scene/part.wrl");
@@ -443,9 +407,9 @@ TEST(InputFile, every_mesh_format_reads_the_same_from_an_archive_as_loose) {
 TEST(InputFile, a_damaged_mesh_member_is_reported_with_the_archive_and_the_member) {
   const ScratchDirectory dir;
   write_zip(dir / "m.zip", {{"empty.stl", ""}, {"broken.stl", "solid broken\n facet normal 0 0 1\n  outer loop\n"}});
-  const std::string message = parse_error_of([&] { read_mesh(dir / "m.zip" / "broken.stl"); });
+  const std::string message = test::parse_error_message([&] { read_mesh(dir / "m.zip" / "broken.stl"); });
   EXPECT_EQ(message.rfind((dir / "m.zip" / "broken.stl").string() + ":", 0), 0u) << message;
-  EXPECT_EQ(parse_error_of([&] { read_mesh(dir / "m.zip" / "empty.stl"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_mesh(dir / "m.zip" / "empty.stl"); }),
             (dir / "m.zip" / "empty.stl").string() + ": empty file: expected a binary or ASCII STL");
 }
 
@@ -491,9 +455,9 @@ TEST(InputFile, a_malformed_table_in_an_archive_names_the_member_and_the_line) {
   const ScratchDirectory dir;
   write_zip(dir / "t.zip", {{"table6.tsv", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t132.053\n2\tLAS\t1\tx\t0\t0\n"},
                             {"C.txt", "from low to up\n1 0 0\n"}});
-  const std::string table = parse_error_of([&] { read_landmark_table(dir / "t.zip" / "table6.tsv"); });
+  const std::string table = test::parse_error_message([&] { read_landmark_table(dir / "t.zip" / "table6.tsv"); });
   EXPECT_EQ(table.rfind((dir / "t.zip" / "table6.tsv").string() + ":3: ", 0), 0u) << table;
-  const std::string alignment = parse_error_of([&] { read_alignment(dir / "t.zip" / "C.txt"); });
+  const std::string alignment = test::parse_error_message([&] { read_alignment(dir / "t.zip" / "C.txt"); });
   EXPECT_EQ(alignment.rfind((dir / "t.zip" / "C.txt").string() + ":", 0), 0u) << alignment;
 }
 

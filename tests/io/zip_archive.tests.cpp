@@ -7,71 +7,23 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/libzip_writer.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
 namespace {
 namespace fs = std::filesystem;
 
-// Archives are built here with libzip's writing API, then damaged byte by
-// byte where a test needs a hostile one (PKWARE APPNOTE 6.3: local file
-// header §4.3.7, central directory header §4.3.12, end of central
-// directory record §4.3.16). No binary fixture is committed.
-
-enum class Method { store, deflate };
-
-struct ZipEntry {
-  std::string name;   ///< a folder's ends with '/' (and has no bytes)
-  std::string bytes;
-  Method method;
-};
-
-ZipEntry stored(std::string name, std::string bytes) { return {std::move(name), std::move(bytes), Method::store}; }
-ZipEntry deflated(std::string name, std::string bytes) { return {std::move(name), std::move(bytes), Method::deflate}; }
-ZipEntry folder(std::string name) { return {std::move(name), "", Method::store}; }
-
-/// Writes `entries`, in this order, into the zip archive `file`.
-void write_zip(const fs::path& file, const std::vector<ZipEntry>& entries) {
-  int code = 0;
-  zip_t* zip = zip_open(file.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
-  if (zip == nullptr) throw std::runtime_error(file.string() + ": libzip cannot create the archive");
-  for (const ZipEntry& entry : entries) {
-    zip_int64_t index = -1;
-    if (entry.name.ends_with('/') && entry.bytes.empty()) {
-      index = zip_dir_add(zip, entry.name.c_str(), ZIP_FL_ENC_UTF_8);
-    } else {
-      zip_source_t* source = zip_source_buffer(zip, entry.bytes.data(), entry.bytes.size(), 0);
-      index = source == nullptr ? -1 : zip_file_add(zip, entry.name.c_str(), source, ZIP_FL_ENC_UTF_8);
-      if (index < 0 && source != nullptr) zip_source_free(source);
-      if (index >= 0) {
-        const bool store = entry.method == Method::store;
-        zip_set_file_compression(zip, static_cast<zip_uint64_t>(index), store ? ZIP_CM_STORE : ZIP_CM_DEFLATE,
-                                 store ? 0 : 9);
-      }
-    }
-    if (index < 0) {
-      const std::string why = zip_strerror(zip);
-      zip_discard(zip);
-      throw std::runtime_error(file.string() + ": libzip cannot add '" + entry.name + "': " + why);
-    }
-  }
-  if (zip_close(zip) != 0) {
-    const std::string why = zip_strerror(zip);
-    zip_discard(zip);
-    throw std::runtime_error(file.string() + ": libzip cannot write the archive: " + why);
-  }
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::deflated;
+using test::folder;
+using test::stored;
+using test::write_zip;
 
 std::uint32_t get_u16(const std::string& bytes, std::size_t at) {
   return static_cast<std::uint32_t>(static_cast<unsigned char>(bytes[at]) |
@@ -140,16 +92,6 @@ std::uint32_t crc_of(const std::string& bytes) {
 }
 
 // The message of the ParseError that `read` throws ("" if it throws none).
-template <typename Read>
-std::string parse_error_of(Read read) {
-  try {
-    read();
-  } catch (const ParseError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(ZipArchive, stored_and_deflated_members_read_back_byte_for_byte_in_central_directory_order) {
   const ScratchDirectory dir;
   const std::string text = "solid cube\nendsolid cube\n";
@@ -190,7 +132,7 @@ TEST(ZipArchive, read_zip_member_head_gives_the_first_bytes_or_the_whole_shorter
   EXPECT_EQ(read_zip_member_head(dir / "a.zip", "big.bin", 0), "");
   EXPECT_EQ(read_zip_member_head(dir / "a.zip", "big.bin", 1 << 20), binary);
   EXPECT_EQ(read_zip_member_head(dir / "a.zip", "short.txt", 84), "abc");
-  EXPECT_EQ(parse_error_of([&] { read_zip_member_head(dir / "a.zip", "missing.txt", 4); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member_head(dir / "a.zip", "missing.txt", 4); }),
             (dir / "a.zip").string() + ": member 'missing.txt': no such member in the archive");
 }
 
@@ -214,9 +156,9 @@ TEST(ZipArchive, a_missing_member_or_a_folder_is_a_parse_error_naming_the_archiv
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {folder("dir/"), stored("dir/x.stl", "x")});
   const std::string archive = (dir / "a.zip").string();
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "dir/y.stl"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "dir/y.stl"); }),
             archive + ": member 'dir/y.stl': no such member in the archive");
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "dir/"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "dir/"); }),
             archive + ": member 'dir/': is a folder, not a file");
   try {
     read_zip_member(dir / "a.zip", "dir/y.stl");
@@ -229,17 +171,17 @@ TEST(ZipArchive, a_missing_member_or_a_folder_is_a_parse_error_naming_the_archiv
 
 TEST(ZipArchive, a_missing_archive_or_a_file_that_is_no_zip_archive_is_a_parse_error_naming_it) {
   const ScratchDirectory dir;
-  EXPECT_EQ(parse_error_of([&] { list_zip_members(dir / "none.zip"); }),
+  EXPECT_EQ(test::parse_error_message([&] { list_zip_members(dir / "none.zip"); }),
             (dir / "none.zip").string() + ": cannot open the zip archive: no such file");
   fs::create_directories(dir / "folder.zip");
-  EXPECT_EQ(parse_error_of([&] { list_zip_members(dir / "folder.zip"); }),
+  EXPECT_EQ(test::parse_error_message([&] { list_zip_members(dir / "folder.zip"); }),
             (dir / "folder.zip").string() + ": cannot open the zip archive: no such file");
   dir.write("text.zip", "solid cube\nendsolid cube\n");
-  EXPECT_EQ(parse_error_of([&] { list_zip_members(dir / "text.zip"); }),
+  EXPECT_EQ(test::parse_error_message([&] { list_zip_members(dir / "text.zip"); }),
             (dir / "text.zip").string() + ": not a zip archive, or truncated (no end of central directory record)");
   dir.write("zero.zip", "");
   EXPECT_THROW(list_zip_members(dir / "zero.zip"), ParseError);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "text.zip", "x.stl"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "text.zip", "x.stl"); }),
             (dir / "text.zip").string() +
                 ": member 'x.stl': not a zip archive, or truncated (no end of central directory record)");
 }
@@ -254,22 +196,22 @@ TEST(ZipArchive, an_archive_with_no_member_lists_nothing) {
 TEST(ZipArchive, an_archive_cut_in_the_middle_or_without_its_central_directory_is_refused_as_truncated) {
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {deflated("a.txt", sample_bytes(5000)), stored("b.txt", "bbbb")});
-  const std::string whole = slurp(dir / "a.zip");
+  const std::string whole = test::file_bytes(dir / "a.zip");
   const std::string expected = ": not a zip archive, or truncated (no end of central directory record)";
 
   dir.write("half.zip", whole.substr(0, whole.size() / 2));
-  EXPECT_EQ(parse_error_of([&] { list_zip_members(dir / "half.zip"); }), (dir / "half.zip").string() + expected);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "half.zip", "a.txt"); }),
+  EXPECT_EQ(test::parse_error_message([&] { list_zip_members(dir / "half.zip"); }), (dir / "half.zip").string() + expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "half.zip", "a.txt"); }),
             (dir / "half.zip").string() + ": member 'a.txt'" + expected);
 
   // The members' data, then nothing: the central directory and its end record are gone.
   const std::size_t central = get_u32(whole, end_of_central_directory(whole) + 16);
   dir.write("nodir.zip", whole.substr(0, central));
-  EXPECT_EQ(parse_error_of([&] { list_zip_members(dir / "nodir.zip"); }), (dir / "nodir.zip").string() + expected);
+  EXPECT_EQ(test::parse_error_message([&] { list_zip_members(dir / "nodir.zip"); }), (dir / "nodir.zip").string() + expected);
 
   // The end record kept, the central directory it points to cut out.
   dir.write("hole.zip", whole.substr(0, central) + whole.substr(end_of_central_directory(whole)));
-  const std::string hole = parse_error_of([&] { list_zip_members(dir / "hole.zip"); });
+  const std::string hole = test::parse_error_message([&] { list_zip_members(dir / "hole.zip"); });
   EXPECT_EQ(hole, (dir / "hole.zip").string() + ": inconsistent zip archive (damaged central directory)");
 }
 
@@ -277,12 +219,12 @@ TEST(ZipArchive, a_damaged_stored_member_is_refused_by_its_crc) {
   const ScratchDirectory dir;
   const std::string text = "solid cube\n  facet normal 0 0 1\nendsolid cube\n";
   write_zip(dir / "a.zip", {stored("good.txt", "fine"), stored("cube.stl", text)});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   const MemberRecords records = records_of(zip, "cube.stl");
   ASSERT_EQ(zip.compare(records.data, text.size(), text), 0);
   zip[records.data + 7] = static_cast<char>(zip[records.data + 7] ^ 0x20);  // "cube" -> "cUbe"
   dir.write("a.zip", zip);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "cube.stl"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "cube.stl"); }),
             (dir / "a.zip").string() + ": member 'cube.stl': CRC error: the data are damaged");
   // Sniffing reads the head without the check; other members are unharmed.
   EXPECT_EQ(read_zip_member_head(dir / "a.zip", "cube.stl", 9), "solid cUb");
@@ -292,7 +234,7 @@ TEST(ZipArchive, a_damaged_stored_member_is_refused_by_its_crc) {
 TEST(ZipArchive, an_encrypted_member_is_refused) {
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {stored("secret.txt", "not really encrypted")});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   const MemberRecords records = records_of(zip, "secret.txt");
   put_u16(zip, records.central + central_flags, get_u16(zip, records.central + central_flags) | 1);
   put_u16(zip, records.local + local_flags, get_u16(zip, records.local + local_flags) | 1);
@@ -302,14 +244,14 @@ TEST(ZipArchive, an_encrypted_member_is_refused) {
   EXPECT_TRUE(member->encrypted);
   const std::string expected =
       (dir / "a.zip").string() + ": member 'secret.txt': encrypted member (vakhum reads unencrypted archives only)";
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "secret.txt"); }), expected);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member_head(dir / "a.zip", "secret.txt", 4); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "secret.txt"); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member_head(dir / "a.zip", "secret.txt", 4); }), expected);
 }
 
 TEST(ZipArchive, an_unsupported_compression_method_is_refused) {
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {deflated("femur_r.stl", sample_bytes(2000))});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   const MemberRecords records = records_of(zip, "femur_r.stl");
   put_u16(zip, records.central + central_method, 97);
   put_u16(zip, records.local + local_method, 97);
@@ -317,7 +259,7 @@ TEST(ZipArchive, an_unsupported_compression_method_is_refused) {
   const auto member = find_zip_member(dir / "a.zip", "femur_r.stl");
   ASSERT_TRUE(member.has_value());
   EXPECT_EQ(member->method, 97);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "femur_r.stl"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "femur_r.stl"); }),
             (dir / "a.zip").string() +
                 ": member 'femur_r.stl': unsupported compression method (expected stored or deflate)");
 }
@@ -325,7 +267,7 @@ TEST(ZipArchive, an_unsupported_compression_method_is_refused) {
 TEST(ZipArchive, a_member_that_declares_more_than_1_gib_is_refused_before_any_memory_is_taken) {
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {deflated("huge.bin", sample_bytes(70000))});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   const MemberRecords records = records_of(zip, "huge.bin");
   const std::uint32_t declared = 0x50000000;  // 1.25 GiB
   put_u32(zip, records.central + central_size, declared);
@@ -333,8 +275,8 @@ TEST(ZipArchive, a_member_that_declares_more_than_1_gib_is_refused_before_any_me
   ASSERT_EQ(find_zip_member(dir / "a.zip", "huge.bin")->size, declared);
   const std::string expected = (dir / "a.zip").string() + ": member 'huge.bin': declares " + std::to_string(declared) +
                                " bytes, over the limit of 1073741824 (1 GiB)";
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "huge.bin"); }), expected);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member_head(dir / "a.zip", "huge.bin", 84); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "huge.bin"); }), expected);
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member_head(dir / "a.zip", "huge.bin", 84); }), expected);
 }
 
 TEST(ZipArchive, a_member_above_64_kib_that_expands_more_than_1000_to_1_is_refused_as_a_zip_bomb) {
@@ -344,7 +286,7 @@ TEST(ZipArchive, a_member_above_64_kib_that_expands_more_than_1000_to_1_is_refus
   const auto member = find_zip_member(dir / "bomb.zip", "zeros.bin");
   ASSERT_TRUE(member.has_value());
   ASSERT_GT(member->size / member->compressed_size, max_expansion_ratio);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "bomb.zip", "zeros.bin"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "bomb.zip", "zeros.bin"); }),
             (dir / "bomb.zip").string() + ": member 'zeros.bin': declares an expansion of 2097152 bytes from " +
                 std::to_string(member->compressed_size) + " (over 1000:1): refused as a zip bomb");
   // Up to 64 KiB the ratio is not held against a member (deflate cannot
@@ -358,10 +300,10 @@ TEST(ZipArchive, a_member_that_inflates_beyond_its_declared_size_is_refused) {
   const ScratchDirectory dir;
   const std::string bytes = sample_bytes(10000);
   write_zip(dir / "a.zip", {deflated("a.bin", bytes)});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   put_u32(zip, records_of(zip, "a.bin").central + central_size, 5000);  // the central directory lies
   dir.write("a.zip", zip);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "a.bin"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "a.bin"); }),
             (dir / "a.zip").string() + ": member 'a.bin': expands beyond its declared 5000 bytes");
   EXPECT_EQ(read_zip_member_head(dir / "a.zip", "a.bin", 20000), bytes.substr(0, 5000));
 }
@@ -370,23 +312,23 @@ TEST(ZipArchive, a_member_that_inflates_to_less_than_its_declared_size_is_refuse
   const ScratchDirectory dir;
   const std::string bytes = sample_bytes(10000);
   write_zip(dir / "a.zip", {deflated("a.bin", bytes)});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   put_u32(zip, records_of(zip, "a.bin").central + central_size, 20000);
   dir.write("a.zip", zip);
-  EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "a.zip", "a.bin"); }),
+  EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "a.zip", "a.bin"); }),
             (dir / "a.zip").string() + ": member 'a.bin': truncated data: 10000 of 20000 bytes");
 }
 
 TEST(ZipArchive, member_data_cut_short_is_refused_as_truncated) {
   const ScratchDirectory dir;
   write_zip(dir / "a.zip", {deflated("a.bin", sample_bytes(10000))});
-  std::string zip = slurp(dir / "a.zip");
+  std::string zip = test::file_bytes(dir / "a.zip");
   const MemberRecords records = records_of(zip, "a.bin");
   // The central directory says the compressed data end half-way.
   put_u32(zip, records.central + central_compressed, get_u32(zip, records.central + central_compressed) / 2);
   dir.write("a.zip", zip);
   // Inflating stops early: libzip reports it at the end as a CRC error.
-  const std::string message = parse_error_of([&] { read_zip_member(dir / "a.zip", "a.bin"); });
+  const std::string message = test::parse_error_message([&] { read_zip_member(dir / "a.zip", "a.bin"); });
   EXPECT_EQ(message.rfind((dir / "a.zip").string() + ": member 'a.bin': ", 0), 0u) << message;
   EXPECT_TRUE(message.find("truncated") != std::string::npos || message.find("CRC error") != std::string::npos)
       << message;
@@ -417,8 +359,8 @@ TEST(ZipArchive, a_member_with_an_unsafe_name_is_listed_as_stored_but_never_read
     EXPECT_FALSE(is_safe_member_name(name)) << name;
     const std::string expected = (dir / "evil.zip").string() + ": member '" + name +
                                  "': unsafe member name (absolute, or with '..', '\\' or a drive letter)";
-    EXPECT_EQ(parse_error_of([&] { read_zip_member(dir / "evil.zip", name); }), expected);
-    EXPECT_EQ(parse_error_of([&] { read_zip_member_head(dir / "evil.zip", name, 4); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { read_zip_member(dir / "evil.zip", name); }), expected);
+    EXPECT_EQ(test::parse_error_message([&] { read_zip_member_head(dir / "evil.zip", name, 4); }), expected);
   }
   EXPECT_EQ(read_zip_member(dir / "evil.zip", "ok.txt"), "fine");
 }
@@ -437,7 +379,7 @@ TEST(ZipArchive, an_archive_replaced_on_disk_is_read_afresh_even_with_the_same_s
   EXPECT_EQ(read_zip_member(dir / "a.zip", "a.txt"), "other");
   // Rewritten in place (the same file), the time put back.
   write_zip(dir / "c.zip", {stored("a.txt", "third")});
-  const std::string third = slurp(dir / "c.zip");
+  const std::string third = test::file_bytes(dir / "c.zip");
   std::ofstream(dir / "a.zip", std::ios::binary | std::ios::trunc) << third;
   fs::last_write_time(dir / "a.zip", time);
   EXPECT_EQ(read_zip_member(dir / "a.zip", "a.txt"), "third");

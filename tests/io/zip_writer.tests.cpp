@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "../test_support/expect_error.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -94,15 +95,7 @@ TEST(OpenSimStorage, reads_the_header_of_opensim_4_tables) {
 }
 
 std::size_t error_line(const std::string& text, const std::string& expected_words) {
-  try {
-    parse_opensim_storage(text, "bad.mot");
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "bad.mot");
-    EXPECT_NE(std::string(error.what()).find(expected_words), std::string::npos) << error.what();
-    return error.line();
-  }
-  ADD_FAILURE() << "expected a ParseError for:\n" << text;
-  return 0;
+  return test::parse_error_line([&] { parse_opensim_storage(text, "bad.mot"); }, "bad.mot", expected_words);
 }
 
 TEST(OpenSimStorage, errors_name_the_line_and_what_was_expected) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../test_support/expect_error.h"
 #include "guide_example.h"
 #include "vakhum/io/gzip.h"
 #include "vakhum/io/parse_error.h"
@@ -111,15 +112,7 @@ class MalformedPgd : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(MalformedPgd, gets_an_error_with_file_line_and_expectation) {
   const Malformed& m = GetParam();
-  try {
-    parse_pgd(m.text, "bad.pgd");
-    FAIL() << m.name << ": expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "bad.pgd");
-    EXPECT_EQ(error.line(), m.line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
-    EXPECT_EQ(std::string(error.what()).rfind("bad.pgd:" + std::to_string(m.line) + ": ", 0), 0u) << error.what();
-  }
+  test::expect_parse_error([&] { parse_pgd(m.text, "bad.pgd"); }, "bad.pgd", m.line, m.message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(

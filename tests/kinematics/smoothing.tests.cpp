@@ -1,6 +1,5 @@
 #include "vakhum/kinematics/smoothing.h"
 
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -13,19 +12,13 @@
 
 #include "../imaging/python_check.h"
 #include "../test_support/skip.h"
+#include "../test_support/scratch.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
 
 namespace vakhum {
 namespace {
-
-std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_smoothing_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
 
 /// A noisy, drifting series with a step, so that both ends and the middle matter.
 std::vector<double> test_series(std::size_t n) {
@@ -39,9 +32,9 @@ std::vector<double> test_series(std::size_t n) {
 }
 
 /// scipy.signal.filtfilt(*butter(2, fc / (fs / 2)), x) of the series, via /usr/bin/python3.
-std::vector<double> scipy_filtfilt(const std::vector<double>& x, double cutoff_hz, double sample_rate_hz,
-                                   const std::string& name, bool& ok) {
-  const auto folder = scratch_folder(name);
+std::vector<double> scipy_filtfilt(const std::vector<double>& x, double cutoff_hz, double sample_rate_hz, bool& ok) {
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   std::ostringstream values;
   values.precision(17);
   for (double v : x) values << v << "\n";
@@ -55,7 +48,6 @@ std::vector<double> scipy_filtfilt(const std::vector<double>& x, double cutoff_h
   std::istringstream out(test::run_python(folder, script.str(), ok));
   std::vector<double> y;
   for (double v; out >> v;) y.push_back(v);
-  std::filesystem::remove_all(folder);
   return y;
 }
 
@@ -72,9 +64,7 @@ TEST_P(ButterworthFiltfiltAgainstScipy, matches_scipy_signal_filtfilt_to_1e_6) {
   const FiltfiltCase c = GetParam();
   const std::vector<double> x = test_series(c.samples);
   bool ok = false;
-  const std::vector<double> expected = scipy_filtfilt(
-      x, c.cutoff_hz, c.sample_rate_hz, "filtfilt_" + std::to_string(c.samples) + "_" + std::to_string(c.cutoff_hz),
-      ok);
+  const std::vector<double> expected = scipy_filtfilt(x, c.cutoff_hz, c.sample_rate_hz, ok);
   ASSERT_TRUE(ok);
   ASSERT_EQ(expected.size(), x.size());
   const std::vector<double> actual = butterworth_filtfilt(x, c.cutoff_hz, c.sample_rate_hz);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "../test_support/expect_error.h"
 #include "guide_example.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/example_trial.h"
@@ -107,15 +108,7 @@ TEST(Trc, reads_the_layout_opensim_writes) {
 }
 
 std::size_t error_line(const std::string& text, const std::string& expected_words) {
-  try {
-    parse_trc(text, "bad.trc");
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "bad.trc");
-    EXPECT_NE(std::string(error.what()).find(expected_words), std::string::npos) << error.what();
-    return error.line();
-  }
-  ADD_FAILURE() << "expected a ParseError for:\n" << text;
-  return 0;
+  return test::parse_error_line([&] { parse_trc(text, "bad.trc"); }, "bad.trc", expected_words);
 }
 
 TEST(Trc, errors_name_the_line_and_what_was_expected) {

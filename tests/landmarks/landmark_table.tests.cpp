@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "../test_support/expect_error.h"
 #include "../test_support/skip.h"
 #include "guide_tables.h"
 #include "vakhum/io/parse_error.h"
@@ -199,14 +200,7 @@ class MalformedLandmarkTable : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(MalformedLandmarkTable, gets_a_parse_error_with_file_line_and_expectation) {
   const Malformed& m = GetParam();
-  try {
-    parse_landmark_table(m.text, "bad.tsv");
-    FAIL() << m.name << ": expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "bad.tsv");
-    EXPECT_EQ(error.line(), m.line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { parse_landmark_table(m.text, "bad.tsv"); }, "bad.tsv", m.line, m.message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -7,7 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "../surface/test_meshes.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/input_file.h"
@@ -71,14 +72,7 @@ class MalformedAlignmentFile : public testing::TestWithParam<MalformedAlignment>
 
 TEST_P(MalformedAlignmentFile, gets_an_error_with_file_line_and_expectation) {
   const MalformedAlignment& c = GetParam();
-  try {
-    parse_alignment(c.text, "c.txt");
-    FAIL() << "no error for: " << c.text;
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "c.txt");
-    EXPECT_EQ(error.line(), c.line);
-    EXPECT_NE(std::string(error.what()).find(c.message), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { parse_alignment(c.text, "c.txt"); }, "c.txt", c.line, c.message);
 }
 
 INSTANTIATE_TEST_SUITE_P(

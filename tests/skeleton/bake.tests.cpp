@@ -1,6 +1,5 @@
 #include "vakhum/skeleton/bake.h"
 
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -8,6 +7,7 @@
 #include <string>
 
 #include "../imaging/python_check.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
@@ -17,13 +17,6 @@
 
 namespace vakhum {
 namespace {
-
-std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_bake_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
 
 /// A tetrahedron of size `size` around `centre`, in the reference posture.
 PosedBone tetrahedron(const std::string& name, const std::string& segment, const Eigen::Vector3d& centre,
@@ -48,7 +41,8 @@ T load(const std::string& bytes, std::size_t offset) {
 }
 
 TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every_frame) {
-  const auto folder = scratch_folder("float64");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   std::size_t last_done = 0, last_total = 0;
@@ -103,11 +97,11 @@ TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every
     }
   }
   EXPECT_LT(worst, 1e-9);
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
-  const auto folder = scratch_folder("float32");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float64);
@@ -121,12 +115,12 @@ TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
     ASSERT_EQ(load<float>(narrow, narrow_data + 4 * i), static_cast<float>(load<double>(wide, wide_data + 8 * i)))
         << "value " << i;
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, numpy_reads_the_file_with_the_snippet_of_docs_bake_format) {
   if (!test::python_has("numpy")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no numpy (Debian python3-numpy)");
-  const auto folder = scratch_folder("numpy");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float32);
@@ -169,11 +163,11 @@ print(header["frames"], triangles["tibia_r"][3].tolist(), *positions["tibia_r"][
     values >> v;
     EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, vtk_series_is_a_pvd_collection_of_one_vtp_per_frame_that_vtk_reads) {
-  const auto folder = scratch_folder("vtk");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   const std::filesystem::path out = folder / "walk_bake";
@@ -221,17 +215,16 @@ print(len(files), p.GetNumberOfPoints(), p.GetNumberOfPolys(), int(bone.GetValue
     values >> v;
     EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, vtk_series_refuses_to_replace_a_folder_that_is_not_a_bake) {
-  const auto folder = scratch_folder("vtk_refuse");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   std::filesystem::create_directory(folder / "photos");
   write_file_atomically(folder / "photos" / "keep.txt", "mine");
   EXPECT_THROW(bake_vertices(example_trial(), two_bones(), folder / "photos", BakeFormat::vtk_series),
                std::runtime_error);
   EXPECT_EQ(read_file(folder / "photos" / "keep.txt"), "mine");
-  std::filesystem::remove_all(folder);
 }
 
 struct BadBake {
@@ -246,7 +239,8 @@ class BakeVerticesRefuses : public ::testing::TestWithParam<BadBake> {};
 
 TEST_P(BakeVerticesRefuses, bad_input_with_a_clear_message_and_writes_nothing) {
   const BadBake& c = GetParam();
-  const auto folder = scratch_folder(std::string("refuse_") + c.name);
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   Trial trial = example_trial();
   if (c.drop_left_thigh) {
     std::erase_if(trial.records, [](const PgdRecord& r) {
@@ -268,7 +262,6 @@ TEST_P(BakeVerticesRefuses, bad_input_with_a_clear_message_and_writes_nothing) {
     }
     EXPECT_TRUE(std::filesystem::is_empty(folder)) << "nothing is written";
   }
-  std::filesystem::remove_all(folder);
 }
 
 INSTANTIATE_TEST_SUITE_P(

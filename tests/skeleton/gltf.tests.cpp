@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/glb_reader.h"
 #include "../test_support/guide_data.h"
 #include "../test_support/reference_kinematics.h"

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "../../src/surface/vrml_scene.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "animation_test_support.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/kinematics/segment_motion.h"

@@ -3,7 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "../surface/test_meshes.h"
 #include "../test_support/guide_data.h"
 #include "../test_support/skip.h"
@@ -165,14 +166,7 @@ TEST(RegistrationTable, choose_subject_takes_the_only_subject_and_refuses_an_unk
 
 TEST_P(MalformedRegistrationTable, gets_an_error_with_file_line_and_expectation) {
   const MalformedTable& c = GetParam();
-  try {
-    parse_registration_table(c.text, "t3.txt");
-    FAIL() << "no error for: " << c.text;
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "t3.txt");
-    EXPECT_EQ(error.line(), c.line);
-    EXPECT_NE(std::string(error.what()).find(c.message), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { parse_registration_table(c.text, "t3.txt"); }, "t3.txt", c.line, c.message);
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -14,7 +14,7 @@
 #include "../imaging/python_check.h"
 #include "../test_support/glb_reader.h"
 #include "../test_support/skip.h"
-#include "scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "test_meshes.h"
 #include "vakhum/io/parse_error.h"
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/surface/obj.h"
 #include "vakhum/surface/ply.h"
 #include "vakhum/surface/stl.h"

@@ -2,7 +2,8 @@
 
 #include <cstring>
 
-#include "scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/input_file.h"
@@ -156,18 +157,8 @@ TEST_P(MalformedObjPly, gets_an_error_with_file_place_and_expectation) {
   const Malformed& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write(m.file_name, m.bytes);
-  try {
-    if (path.extension() == ".obj") {
-      read_obj(path);
-    } else {
-      read_ply(path);
-    }
-    FAIL() << m.name << ": expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), path.string());
-    EXPECT_EQ(error.line(), m.line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
-  }
+  const auto read = [&] { path.extension() == ".obj" ? read_obj(path) : read_ply(path); };
+  test::expect_parse_error(read, path, m.line, m.message_part);
 }
 
 const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
@@ -162,14 +163,7 @@ TEST_P(MalformedStl, gets_an_error_with_file_place_and_expectation) {
   const Malformed& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write("bad.stl", m.bytes);
-  try {
-    read_stl(path);
-    FAIL() << m.name << ": expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), path.string());
-    EXPECT_EQ(error.line(), m.line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { read_stl(path); }, path.string(), m.line, m.message_part);
 }
 
 const std::string one_facet =

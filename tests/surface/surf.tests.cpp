@@ -4,7 +4,8 @@
 
 #include <bit>
 
-#include "scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 
@@ -152,14 +153,7 @@ TEST_P(MalformedSurf, gets_an_error_with_file_place_and_expectation) {
   const Malformed& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write("bad.surf", m.text);
-  try {
-    read_surf(path);
-    FAIL() << m.name << ": expected a ParseError";
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), path.string());
-    EXPECT_EQ(error.line(), m.line) << error.what();
-    EXPECT_NE(std::string(error.what()).find(m.message_part), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { read_surf(path); }, path.string(), m.line, m.message_part);
 }
 
 const std::string ascii_head = "# HyperSurface 0.1 ASCII\nVertices 3\n0 0 0\n1 0 0\n0 1 0\nPatches 1\n{\n";

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "../../src/surface/vrml_lexer.h"  // load_vrml_text's size limit
-#include "scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
 

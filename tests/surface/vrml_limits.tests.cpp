@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/vrml.h"
 

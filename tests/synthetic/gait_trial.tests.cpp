@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "../imaging/python_check.h"
-#include "../surface/scratch_directory.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/parse_error.h"

@@ -1,6 +1,11 @@
 #pragma once
-// A fresh directory under the system's temporary directory, removed with
-// everything in it when the test ends.
+// The one scratch folder of the tests: a fresh directory under the
+// system's temporary directory, removed with everything in it when the
+// test ends (also when it fails).
+//
+//   const ScratchDirectory dir;
+//   const auto path = dir.write("bad.stl", bytes);   // dir / "bad.stl"
+//   run_python(dir.path(), script, ok);
 
 #include <filesystem>
 #include <random>
@@ -26,6 +31,7 @@ class ScratchDirectory {
   ScratchDirectory& operator=(const ScratchDirectory&) = delete;
 
   std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  const std::filesystem::path& path() const { return path_; }
 
   /// Writes `bytes` to the file `name` in the directory; returns its path.
   std::filesystem::path write(const std::string& name, std::string_view bytes) const {
