@@ -154,9 +154,4 @@ LandmarkTable align_landmarks(const LandmarkTable& table, const Eigen::Matrix4d&
   return result;
 }
 
-void align_volume(Volume& volume, const RigidTransform& alignment) {
-  volume.origin = alignment(volume.origin);
-  volume.direction = alignment.rotation * volume.direction;
-}
-
 }  // namespace vakhum

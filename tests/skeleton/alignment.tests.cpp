@@ -157,19 +157,6 @@ TEST(Alignment, landmark_tables_move_by_c_and_back) {
   }
 }
 
-TEST(Alignment, volume_geometry_records_c_so_voxels_land_where_c_puts_them) {
-  Volume volume;
-  volume.columns = volume.rows = volume.slices = 2;
-  volume.origin = Eigen::Vector3d(-100, -120, -800);
-  volume.column_spacing = 0.7;
-  volume.row_spacing = 0.7;
-  volume.slice_offsets = {0.0, 1.5};
-  const Eigen::Vector3d before = voxel_position(volume, 1, 1, 1);
-  const RigidTransform c = rigid_alignment(example_alignment().matrix, "c.txt");
-  align_volume(volume, c);
-  EXPECT_LT((voxel_position(volume, 1, 1, 1) - c(before)).norm(), 1e-9);
-}
-
 // §5.1: full.wrl Inlines the bone files; our VRML reader resolves the
 // Inlines and applies the Transform.
 TEST(SkeletonVrml, reading_full_wrl_gives_the_upper_bones_unchanged_and_the_lower_ones_moved_by_c) {

@@ -16,7 +16,6 @@
 #include <string_view>
 
 #include "vakhum/geometry/rigid_transform.h"
-#include "vakhum/imaging/volume.h"
 #include "vakhum/landmarks/landmark_table.h"
 #include "vakhum/surface/tri_mesh.h"
 
@@ -72,10 +71,5 @@ TriMesh align_mesh(const TriMesh& mesh, const Eigen::Matrix4d& matrix);
 /// The table with every row's position mapped by the matrix. Only for a
 /// table in a CT frame (virtual palpation, Table 6), not in segment frames.
 LandmarkTable align_landmarks(const LandmarkTable& table, const Eigen::Matrix4d& matrix);
-
-/// Records the alignment in the volume's geometry: origin and axes of the
-/// lower dataset expressed in the upper CT frame, voxels untouched, so that
-/// voxel_position() gives D_low->up = C . D_low. C must be rigid.
-void align_volume(Volume& volume, const RigidTransform& alignment);
 
 }  // namespace vakhum
