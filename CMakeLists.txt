@@ -194,14 +194,17 @@ add_library(vakhum
   src/imaging/fiducial_table.cpp
   src/surface/plane_section.cpp
   src/skeleton/alignment.cpp
+  src/skeleton/assemble_skeleton.cpp
   src/skeleton/fiducial_alignment.cpp
   src/skeleton/registration_table.cpp
   src/skeleton/bone_names.cpp
+  src/skeleton/bone_outputs.cpp
   src/skeleton/bone_registration.cpp
   src/skeleton/skeleton_vrml.cpp
   src/surface/convex_hull.cpp
   src/skeleton/segment_mesh.cpp
   src/skeleton/animation.cpp
+  src/skeleton/animation_file.cpp
   src/skeleton/hanim_vrml.cpp
   src/skeleton/x3d.cpp
   src/skeleton/gltf.cpp
@@ -243,6 +246,7 @@ add_library(vakhum
   src/synthetic/anatomy.cpp
   src/synthetic/demo_tour.cpp
   src/synthetic/signed_distance.cpp
+  src/synthetic/subject_folder.cpp
   src/synthetic/subject_tables.cpp
   src/synthetic/synthetic_ct.cpp
   src/synthetic/write_subject.cpp

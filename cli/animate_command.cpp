@@ -12,10 +12,8 @@
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/skeleton/bake.h"
 #include "vakhum/skeleton/bone_registration.h"
-#include "vakhum/skeleton/gltf.h"
-#include "vakhum/skeleton/hanim_vrml.h"
+#include "vakhum/skeleton/animation_file.h"
 #include "vakhum/skeleton/trial_animation.h"
-#include "vakhum/skeleton/x3d.h"
 
 namespace vakhum::cli {
 namespace {
@@ -42,18 +40,8 @@ struct Options {
 // The output file: -o itself when it names a .wrl/.x3d/.glb file, else
 // DIR/HANIMsimulation/<trial>_<seg|bon>[_sm].<format> (the guide's names).
 fs::path output_path(const Options& o, bool bones) {
-  const fs::path out(o.output);
-  const std::string extension = out.extension().string();
-  const bool directory = o.output.ends_with('/') || fs::is_directory(out) || extension.empty();
-  if (!directory) {
-    if (extension != ".wrl" && extension != ".x3d" && extension != ".glb") {
-      throw CLI::ValidationError("-o " + o.output + ": expected a .wrl, .x3d or .glb file, or a folder");
-    }
-    return out;
-  }
-  return out / "HANIMsimulation" /
-         simulation_file_name(fs::path(o.trial).stem().string(), bones ? AnimationStyle::bones : AnimationStyle::segments,
-                              o.smooth_hz > 0.0, o.format);
+  return simulation_output_path(o.output, fs::path(o.trial).stem().string(),
+                                bones ? AnimationStyle::bones : AnimationStyle::segments, o.smooth_hz > 0.0, o.format);
 }
 
 // The outputs, checked before any input is read (-o FOLDER is made if
@@ -72,7 +60,7 @@ void add_outputs(const Options& o, const fs::path& output, Outputs& outputs) {
     outputs.animation = add_output(outputs.set, output, {.create_parents = true});
   } else {
     outputs.animation =
-        add_output(outputs.set, output, {.extensions = {".wrl", ".x3d", ".glb"}, .create_parents = o.mkdir}, true);
+        add_output(outputs.set, output, {.extensions = animation_extensions, .create_parents = o.mkdir}, true);
   }
   if (o.bake.empty()) return;
   const fs::path bake(o.bake);
@@ -116,17 +104,8 @@ void animate(const Options& o, const Globals& globals) {
     note(globals, "note: bone " + bone.name + " moves with segment " + bone.segment + ": not drawn");
   }
   const Animation& animation = made.animation;
-  const AnimationStyle style = made.style;
 
-  const std::string extension = output.extension().string();
-  const SceneOptions scene{.ground = o.ground};
-  if (extension == ".glb") {
-    write_gltf_binary(animation, style, outputs.animation, scene);
-  } else if (extension == ".x3d") {
-    write_x3d(animation, style, outputs.animation, scene);
-  } else {
-    write_hanim_vrml(animation, style, outputs.animation, scene);
-  }
+  write_animation_file(animation, made.style, outputs.animation, {.ground = o.ground});
   BakeSummary summary;
   if (!o.bake.empty()) {
     summary = bake_vertices(made.trial, made.bones, outputs.bake, outputs.bake_format, progress_reporter(globals, "animate --bake"));
@@ -181,7 +160,8 @@ void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
   command->add_option("--subject", o->subject, "Subject of the registration table (needed when it has several)");
   command->add_option("--mesh", o->meshes, "Bone files (STL, SURF, VRML, OBJ, PLY) in their CT frame")
       ->check(existing_input_file);
-  command->add_option("--assign", o->assign, "Segment of a bone file whose name says nothing: FILE=SEGMENT");
+  command->add_option("--assign", o->assign, "Segment of a bone file whose name says nothing: FILE=SEGMENT (several: comma-separated)")
+      ->delimiter(',');
   command->add_option("--smooth", o->smooth_hz,
                       "Low-pass the kinematics first (order-2 Butterworth forward and backward) at HZ;\n"
                       "--smooth alone: 6 Hz")

@@ -40,9 +40,9 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_fe_commands(CLI::App& app, const Globals& globals, Action& run);
 void add_serve_command(CLI::App& app, const Globals& globals, Action& run);
 
-/// The synthetic subject of `vakhum demo`'s defaults, the embedded default
-/// tree: its cache folder, where it is written first if missing
-/// (cli/demo_command.cpp).
+/// The synthetic subject of `vakhum demo`'s defaults, the tree of a command
+/// given none: its cache folder, where it is written first if missing
+/// (synthetic/subject_folder.h), with progress and a note (cli/demo_command.cpp).
 std::filesystem::path default_synthetic_subject(const Globals& globals);
 // The commands of the `mesh` group, each in its own file.
 void add_mesh_info_command(CLI::App& mesh, const Globals& globals, Action& run);      // mesh info
@@ -56,8 +56,10 @@ void add_ct_fiducials_command(CLI::App& ct, const Globals& globals, Action& run)
 void add_skeleton_align_command(CLI::App& skeleton, const Globals& globals, Action& run);  // skeleton align
 // The commands of the `fe` group, each in its own file.
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run);  // fe convert
-void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run);    // fe mesh, info
-void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run);  // fe render, register
+void add_fe_mesh_command(CLI::App& fe, const Globals& globals, Action& run);      // fe mesh
+void add_fe_info_command(CLI::App& fe, Action& run);                              // fe info (fe_mesh_command.cpp)
+void add_fe_render_command(CLI::App& fe, Action& run);                            // fe render
+void add_fe_register_command(CLI::App& fe, const Globals& globals, Action& run);  // fe register (fe_render_command.cpp)
 void add_fe_map_command(CLI::App& fe, const Globals& globals, Action& run);      // fe map
 // The commands of the `ct` group in files of their own.
 void add_ct_surface_command(CLI::App& ct, const Globals& globals, Action& run);  // ct surface

@@ -164,40 +164,38 @@ void run_check(const Options& o, const Globals& globals) {
   note(globals, o.root + ": every entry read back and matches its sha256");
 }
 
-}  // namespace
+// The tree and its catalog, as every db command takes them.
+void add_root_options(CLI::App* command, Options& o) {
+  command->add_option("root", o.root, "The repository tree (the folder holding DOC/ and DATA/)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  command->add_option("--catalog", o.catalog,
+                      "The catalog: an SQLite file (default ROOT/.vakhum/catalog.sqlite), or a PostgreSQL URL\n"
+                      "(postgresql://user@host/db) or libpq connection string (docs/deployment.md)");
+}
 
-void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
-  CLI::App* db = app.add_subcommand(
-      "db", "The catalog of a VAKHUM repository tree: DOC and DATA, .zip members included (guide chapter I)");
-  db->require_subcommand(1);
-  db->fallthrough();
+void add_index_command(CLI::App& db, const Globals& globals, Action& run) {
   auto o = std::make_shared<Options>();
-  const auto add_root = [o](CLI::App* command) {
-    command->add_option("root", o->root, "The repository tree (the folder holding DOC/ and DATA/)")
-        ->required()
-        ->check(CLI::ExistingDirectory);
-    command->add_option("--catalog", o->catalog,
-                        "The catalog: an SQLite file (default ROOT/.vakhum/catalog.sqlite), or a PostgreSQL URL\n"
-                        "(postgresql://user@host/db) or libpq connection string (docs/deployment.md)");
-  };
-
-  CLI::App* index = db->add_subcommand(
+  CLI::App* index = db.add_subcommand(
       "index",
       "Builds or updates the catalog: one entry per file and archive member, its kind and figures from its\n"
       "content, its facts from its name (docs/database-layout.md). Unchanged files are not read again. A file\n"
       "that cannot be read is recorded as a problem; the command still succeeds.\n"
       "Example: vakhum db index vakhum/");
-  add_root(index);
+  add_root_options(index, *o);
   index->add_option("--threads", o->threads, "Threads for reading files (default: all cores)");
   index->add_flag("--json", o->json, "Print the summary as JSON");
   index->callback([o, &globals, &run] { run = [o, &globals] { print_index(*o, globals); }; });
+}
 
-  CLI::App* ls = db->add_subcommand(
+void add_ls_command(CLI::App& db, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* ls = db.add_subcommand(
       "ls",
       "Lists the catalog's entries, filtered by the facts of their names and the kinds of their content.\n"
       "Values are spelled as in names: --subject subj006, --side r, --bone femur_r.\n"
       "Example: vakhum db ls vakhum/ --subject subj006 --kind mesh --resolution full --json");
-  add_root(ls);
+  add_root_options(ls, *o);
   ls->add_option("--subject", o->filter.subject, "subject006, subj006, ...");
   ls->add_option("--registered-to", o->filter.registered_to, "The subject a PGD was registered to");
   ls->add_option("--kind", o->filter.kind, "doc, ct, landmarks, alignment, registration, mesh, fe, pgd, simulation, other")
@@ -215,32 +213,55 @@ void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
   ls->add_option("--query", o->filter.text, "Full-text search over paths and facts, SQLite FTS5's syntax: jump, femu*, 'femur right'");
   ls->add_flag("--json", o->json, "Print a JSON array of entry objects");
   ls->callback([o, &run] { run = [o] { print_list(*o); }; });
+}
 
-  CLI::App* show = db->add_subcommand(
+void add_show_command(CLI::App& db, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* show = db.add_subcommand(
       "show", "One entry of the catalog.\nExample: vakhum db show vakhum/ DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl");
-  add_root(show);
+  add_root_options(show, *o);
   show->add_option("path", o->path, "The entry's path, relative to ROOT")->required();
   show->add_flag("--json", o->json, "Print the entry object as JSON");
   show->callback([o, &run] { run = [o] { print_show(*o); }; });
+}
 
-  CLI::App* get = db->add_subcommand(
+void add_get_command(CLI::App& db, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* get = db.add_subcommand(
       "get",
       "Writes one entry (a loose file or an archive member) to a plain file, after checking its sha256.\n"
       "Example: vakhum db get vakhum/ DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl -o femur_r.stl");
-  add_root(get);
+  add_root_options(get, *o);
   get->add_option("path", o->path, "The entry's path, relative to ROOT")->required();
   get->add_option("-o,--output", o->output, "Output file (never into an archive)")->required();
   get->callback([o, &globals, &run] { run = [o, &globals] { get_member(*o, globals); }; });
+}
 
-  CLI::App* check = db->add_subcommand(
+void add_check_command(CLI::App& db, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* check = db.add_subcommand(
       "check",
       "Re-reads every entry completely and checks its sha256. Lists every problem (unreadable, changed since\n"
       "the index, not indexed, name not understood) and exits 4 if there is any.\n"
       "Example: vakhum db check vakhum/");
-  add_root(check);
+  add_root_options(check, *o);
   check->add_option("--threads", o->threads, "Threads for reading files (default: all cores)");
   check->add_flag("--json", o->json, "Print the problems as a JSON array");
   check->callback([o, &globals, &run] { run = [o, &globals] { run_check(*o, globals); }; });
+}
+
+}  // namespace
+
+void add_db_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* db = app.add_subcommand(
+      "db", "The catalog of a VAKHUM repository tree: DOC and DATA, .zip members included (guide chapter I)");
+  db->require_subcommand(1);
+  db->fallthrough();
+  add_index_command(*db, globals, run);
+  add_ls_command(*db, run);
+  add_show_command(*db, run);
+  add_get_command(*db, globals, run);
+  add_check_command(*db, globals, run);
 }
 
 }  // namespace vakhum::cli

@@ -1,13 +1,12 @@
 // vakhum demo: every chapter of the guide on the synthetic subject (issue 9).
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
 #include "vakhum/synthetic/demo_tour.h"
-#include "vakhum/synthetic/write_subject.h"
+#include "vakhum/synthetic/subject_folder.h"
 
 namespace vakhum::cli {
 namespace {
@@ -43,27 +42,8 @@ synthetic::SubjectOptions subject_options(const Options& o, const Globals& globa
   return options;
 }
 
-/// The cache folder of a subject made with these options:
-/// $XDG_CACHE_HOME/vakhum/ (or ~/.cache/vakhum/) subject901-<options>.
-fs::path cache_folder(const Options& o) {
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  const fs::path base = xdg != nullptr && *xdg != '\0' ? fs::path(xdg)
-                        : home != nullptr && *home != '\0' ? fs::path(home) / ".cache"
-                                                           : fs::temp_directory_path();
-  std::string key = std::string(synthetic::subject_name) + (o.full_size ? "-512" : "-256") + "-noise" +
-                    std::to_string(o.noise) + "-seed" + std::to_string(o.seed) + "-fe";
-  for (int level : o.fe_levels) key += std::to_string(level);
-  return base / "vakhum" / key;
-}
-
-/// Writes the subject into `folder` as one output: all of it, or nothing.
-void write_subject(const fs::path& folder, const Options& o, const Globals& globals, bool mkdir) {
-  OutputSet outputs;
-  const fs::path staged =
-      add_output(outputs, folder, {.create_parents = mkdir, .folder = true, .folder_marker = "DOC"}, true);
-  const synthetic::SubjectSummary summary = synthetic::write_synthetic_subject(staged, subject_options(o, globals));
-  outputs.commit();
+/// The note for a subject just written.
+void note_subject(const Globals& globals, const fs::path& folder, const synthetic::SubjectSummary& summary) {
   note(globals, "wrote the synthetic " + std::string(synthetic::subject_name) + " into " + folder.string() + ": " +
                     std::to_string(summary.files.size()) + " files in " + std::to_string(summary.archives) +
                     " archives (" + std::to_string(summary.ct_slices) + " CT slices, " +
@@ -71,25 +51,22 @@ void write_subject(const fs::path& folder, const Options& o, const Globals& glob
                     " walking frames)");
 }
 
-/// The subject of these options in its cache folder, written there first if missing.
-fs::path cached_subject(const Options& o, const Globals& globals) {
-  const fs::path subject = cache_folder(o);
-  if (!fs::exists(subject / "DOC/truth.json")) write_subject(subject, o, globals, true);
-  return subject;
+/// The subject of these options in `folder` (empty: its cache folder),
+/// written there first if missing (synthetic/subject_folder.h).
+fs::path subject_folder(const fs::path& folder, const Options& o, const Globals& globals) {
+  return synthetic::synthetic_subject_folder(folder, subject_options(o, globals),
+                                             [&](const fs::path& root, const synthetic::SubjectSummary& summary) {
+                                               note_subject(globals, root, summary);
+                                             });
 }
 
 void demo(const Options& o, const Globals& globals) {
+  check_output_dir(o.output, o.mkdir);
   if (o.subject_only) {
-    write_subject(o.output, o, globals, o.mkdir);
+    note_subject(globals, o.output, synthetic::write_subject_folder(o.output, subject_options(o, globals), o.mkdir));
     return;
   }
-  check_output_dir(o.output, o.mkdir);
-  fs::path subject = o.subject_dir;
-  if (subject.empty()) {
-    subject = cached_subject(o, globals);
-  } else if (!fs::exists(subject / "DOC/truth.json")) {
-    write_subject(subject, o, globals, true);
-  }
+  const fs::path subject = subject_folder(o.subject_dir, o, globals);
   OutputSet outputs;
   const fs::path staged = add_output(outputs, o.output,
                                      {.create_parents = o.mkdir,
@@ -122,7 +99,7 @@ void demo(const Options& o, const Globals& globals) {
 
 }  // namespace
 
-fs::path default_synthetic_subject(const Globals& globals) { return cached_subject(Options{}, globals); }
+fs::path default_synthetic_subject(const Globals& globals) { return subject_folder({}, Options{}, globals); }
 
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
   auto o = std::make_shared<Options>();

@@ -9,8 +9,10 @@ void add_fe_commands(CLI::App& app, const Globals& globals, Action& run) {
   fe->require_subcommand(1);
   fe->fallthrough();
   add_fe_convert_command(*fe, globals, run);
-  add_fe_mesh_commands(*fe, globals, run);
-  add_fe_render_commands(*fe, globals, run);
+  add_fe_mesh_command(*fe, globals, run);
+  add_fe_info_command(*fe, run);
+  add_fe_render_command(*fe, run);
+  add_fe_register_command(*fe, globals, run);
   add_fe_map_command(*fe, globals, run);
 }
 

@@ -100,7 +100,7 @@ void info(const InfoOptions& o) {
 
 }  // namespace
 
-void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run) {
+void add_fe_mesh_command(CLI::App& fe, const Globals& globals, Action& run) {
   auto m = std::make_shared<MeshOptions>();
   CLI::App* mesh_command = fe.add_subcommand(
       "mesh",
@@ -125,7 +125,9 @@ void add_fe_mesh_commands(CLI::App& fe, const Globals& globals, Action& run) {
                          "Machine-readable summary (keys: surface, output, output_format, title, nodes, elements, "
                          "volume, quality)");
   mesh_command->callback([m, &globals, &run] { run = [m, &globals] { mesh(*m, globals); }; });
+}
 
+void add_fe_info_command(CLI::App& fe, Action& run) {
   auto i = std::make_shared<InfoOptions>();
   CLI::App* info_command = fe.add_subcommand(
       "info",

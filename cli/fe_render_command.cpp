@@ -78,7 +78,7 @@ void register_mesh(const RegisterOptions& o, const Globals& globals) {
 
 }  // namespace
 
-void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run) {
+void add_fe_render_command(CLI::App& fe, Action& run) {
   auto render_options = std::make_shared<RenderOptions>();
   CLI::App* render_command = fe.add_subcommand(
       "render",
@@ -97,7 +97,9 @@ void add_fe_render_commands(CLI::App& fe, const Globals& globals, Action& run) {
   render_command->add_option("--height", render_options->height, "px")->capture_default_str()->check(CLI::Range(200, 8000));
   render_command->add_option("--title", render_options->title, "first line of the title (default: the file and its FE level)");
   render_command->callback([render_options, &run] { run = [render_options] { render(*render_options); }; });
+}
 
+void add_fe_register_command(CLI::App& fe, const Globals& globals, Action& run) {
   auto register_options = std::make_shared<RegisterOptions>();
   CLI::App* register_command = fe.add_subcommand(
       "register",

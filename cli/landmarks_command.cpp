@@ -77,34 +77,29 @@ void write_table(const LandmarkTable& table, const std::string& output) {
   }
 }
 
-}  // namespace
+// What a landmarks command takes.
+struct Options {
+  std::string file;
+  std::string global;
+  std::string output;
+  std::string protocol;
+  bool json = false;
+};
 
-void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) {
-  CLI::App* landmarks = app.add_subcommand(
-      "landmarks", "Landmark tables and anatomical frames (guide chapter VII). Tables are TSV with the\n"
-                   "columns N Name B [S] X Y Z, or the tables as printed in the guide (Tables 4, 6, 7, 8).");
-  landmarks->require_subcommand(1);
+void add_protocol_option(CLI::App* command, std::string& protocol) {
+  command
+      ->add_option("--protocol", protocol,
+                   "virtual: landmarks in one CT global frame, 9 bodies (Table 6), thigh built on FH;\n"
+                   "manual: technical frames of a PGD file, 7 bodies with an S column (Table 4), thigh\n"
+                   "built on the status-2 AC. Default: inferred from the table's layout (no S column with\n"
+                   "bodies 8-9 or patella landmarks -> virtual; S column, bodies 1-7 -> manual).\n"
+                   "Example: --protocol manual")
+      ->check(CLI::IsMember({"virtual", "manual"}));
+}
 
-  struct Options {
-    std::string file;
-    std::string global;
-    std::string output;
-    std::string protocol;
-    bool json = false;
-  };
+void add_frames_command(CLI::App& landmarks, Action& run) {
   auto o = std::make_shared<Options>();
-  const auto add_protocol = [o](CLI::App* command) {
-    command
-        ->add_option("--protocol", o->protocol,
-                     "virtual: landmarks in one CT global frame, 9 bodies (Table 6), thigh built on FH;\n"
-                     "manual: technical frames of a PGD file, 7 bodies with an S column (Table 4), thigh\n"
-                     "built on the status-2 AC. Default: inferred from the table's layout (no S column with\n"
-                     "bodies 8-9 or patella landmarks -> virtual; S column, bodies 1-7 -> manual).\n"
-                     "Example: --protocol manual")
-        ->check(CLI::IsMember({"virtual", "manual"}));
-  };
-
-  CLI::App* frames = landmarks->add_subcommand(
+  CLI::App* frames = landmarks.add_subcommand(
       "frames", "Origin and axes X, Y, Z (the columns of Rot_AF, Eq. 10-12 and the §7.3 recipes) of every\n"
                 "segment's anatomical frame, in the table's frame.\n"
                 "Examples: vakhum landmarks frames table6.tsv\n"
@@ -112,14 +107,17 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
   frames->add_option("table", o->file, "Landmark table (TSV or printed layout), e.g. table6.tsv")
       ->required()
       ->check(existing_input_file);
-  add_protocol(frames);
+  add_protocol_option(frames, o->protocol);
   frames->add_flag("--json", o->json,
                    R"(Machine-readable output: {"file":..,"protocol":..,"frames":[{"segment":"IPELVI",)"
                    "\n"
                    R"("description":"pelvis","body":1,"origin":[x,y,z],"x":[..],"y":[..],"z":[..]},..]}, e.g. --json)");
   frames->callback([o, &run] { run = [o] { print_frames(o->file, o->protocol, o->json); }; });
+}
 
-  CLI::App* reframe = landmarks->add_subcommand(
+void add_reframe_command(CLI::App& landmarks, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* reframe = landmarks.add_subcommand(
       "reframe", "Every landmark re-expressed in its segment's anatomical frame, p_AF = Rot_AF^T (p - origin):\n"
                  "Table 6 -> Table 7 (virtual palpation), Table 4 -> Table 5 (manual palpation). N, Name, B\n"
                  "and S are kept. Writes the canonical TSV to stdout, or to -o.\n"
@@ -128,7 +126,7 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
   reframe->add_option("table", o->file, "Landmark table (TSV or printed layout), e.g. table6.tsv")
       ->required()
       ->check(existing_input_file);
-  add_protocol(reframe);
+  add_protocol_option(reframe, o->protocol);
   reframe->add_option("-o,--output", o->output,
                       "Output TSV, written atomically (default: stdout), e.g. -o table7.tsv");
   reframe->callback([o, &run] {
@@ -139,8 +137,11 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                   o->output);
     };
   });
+}
 
-  CLI::App* reorder = landmarks->add_subcommand(
+void add_reorder_command(CLI::App& landmarks, const Globals& globals, Action& run) {
+  auto o = std::make_shared<Options>();
+  CLI::App* reorder = landmarks.add_subcommand(
       "reorder", "Table 7 -> Table 8: a virtual-palpation table in anatomical frames reordered into the 7-body\n"
                  "layout of Table 4 with an S column (status 1 measured, 0 midpoint of the two previous rows,\n"
                  "2 a neighbouring segment's landmark in this frame). IS2 and IPY are 0 0 0 when the table\n"
@@ -179,6 +180,18 @@ void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) 
                   o->output);
     };
   });
+}
+
+}  // namespace
+
+void add_landmarks_commands(CLI::App& app, const Globals& globals, Action& run) {
+  CLI::App* landmarks = app.add_subcommand(
+      "landmarks", "Landmark tables and anatomical frames (guide chapter VII). Tables are TSV with the\n"
+                   "columns N Name B [S] X Y Z, or the tables as printed in the guide (Tables 4, 6, 7, 8).");
+  landmarks->require_subcommand(1);
+  add_frames_command(*landmarks, run);
+  add_reframe_command(*landmarks, run);
+  add_reorder_command(*landmarks, globals, run);
 }
 
 }  // namespace vakhum::cli

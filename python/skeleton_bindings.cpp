@@ -16,17 +16,15 @@
 #include "vakhum/kinematics/missing_motion.h"
 #include "vakhum/kinematics/pgd.h"
 #include "vakhum/skeleton/alignment.h"
+#include "vakhum/skeleton/animation_file.h"
 #include "vakhum/skeleton/bake.h"
 #include "vakhum/skeleton/bone_names.h"
 #include "vakhum/skeleton/bone_registration.h"
 #include "vakhum/skeleton/fiducial_alignment.h"
 #include "vakhum/skeleton/full_skeleton.h"
-#include "vakhum/skeleton/gltf.h"
-#include "vakhum/skeleton/hanim_vrml.h"
 #include "vakhum/skeleton/registration_table.h"
 #include "vakhum/skeleton/skeleton_vrml.h"
 #include "vakhum/skeleton/trial_animation.h"
-#include "vakhum/skeleton/x3d.h"
 #include "vakhum/surface/mesh_io.h"
 
 namespace vakhum::python {
@@ -101,25 +99,10 @@ std::vector<PosedBone> registered(const RegistrationTable& table, const std::vec
   return register_bones(table, choose_subject(table, subject, table_name), meshes, overrides);
 }
 
-// OutputPathError unless the output names a writer by its extension (`vakhum animate -o`).
+// OutputPathError unless the output names a writer by its extension
+// (animation_file.h), before any input is read.
 void check_animation_output(const fs::path& output) {
-  const std::string extension = output.extension().string();
-  if (extension != ".wrl" && extension != ".x3d" && extension != ".glb") {
-    throw OutputPathError(output.string() + ": expected a .wrl, .x3d or .glb file");
-  }
-}
-
-// The writer the output's extension names.
-void write_animation(const Animation& animation, AnimationStyle style, const fs::path& output, bool ground) {
-  const std::string extension = output.extension().string();
-  const SceneOptions scene{.ground = ground};
-  if (extension == ".glb") {
-    write_gltf_binary(animation, style, output, scene);
-  } else if (extension == ".x3d") {
-    write_x3d(animation, style, output, scene);
-  } else {
-    write_hanim_vrml(animation, style, output, scene);
-  }
+  check_output_path(output, {.extensions = animation_extensions});
 }
 
 py::dict animation_summary(const Animation& animation, const fs::path& output) {
@@ -171,7 +154,7 @@ py::dict animate(const std::variant<fs::path, Trial>& trial_or_path, const fs::p
       bones = registered(read_registration_table(*registration), meshes, subject, overrides, registration->string());
     }
     made = trial_animation(std::move(trial), *name, std::move(bones), smooth_hz);
-    write_animation(made.animation, made.style, output, ground);
+    write_animation_file(made.animation, made.style, output, {.ground = ground});
   }
   for (const MissingMotion& m : missing) warn(source + ": " + describe_missing_motion(m) + ": not drawn");
   for (const PosedBone& bone : made.bones_not_drawn) {
@@ -420,7 +403,7 @@ void bind_skeleton(py::module_& m) {
           py::gil_scoped_release release;
           skeleton = full_skeleton(shapes_of(up), shapes_of(low), c, std::move(name));
           check_animation_meshes(skeleton, output);
-          write_animation(skeleton, AnimationStyle::bones, output, ground);
+          write_animation_file(skeleton, AnimationStyle::bones, output, {.ground = ground});
         }
         return animation_summary(skeleton, output);
       },

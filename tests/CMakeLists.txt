@@ -39,6 +39,7 @@ add_executable(vakhum_tests
   imaging/volume_sampler.tests.cpp
   imaging/find_fiducials.tests.cpp
   skeleton/alignment.tests.cpp
+  skeleton/animation_file.tests.cpp
   skeleton/fiducial_alignment.tests.cpp
   imaging/fiducial_table.tests.cpp
   skeleton/registration.tests.cpp
@@ -81,6 +82,7 @@ add_executable(vakhum_tests
   synthetic/anatomy.tests.cpp
   synthetic/synthetic_ct.tests.cpp
   synthetic/subject.tests.cpp
+  synthetic/subject_folder.tests.cpp
   fe/hex_mesh.tests.cpp
   fe/mesh_quality.tests.cpp
   fe/fe_info_json.tests.cpp
@@ -173,6 +175,9 @@ add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FIL
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
+add_test(NAME cli_skeleton_assemble COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/skeleton_assemble_cli_tests.sh)
+set_tests_properties(cli_skeleton_assemble PROPERTIES SKIP_RETURN_CODE 77)
 
 # The website in a real browser (docs/website.md, "Browser tests"): node drives
 # Debian's chromium through playwright-core (web/node_modules, npm ci from

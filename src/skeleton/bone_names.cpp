@@ -208,29 +208,23 @@ std::string pgd_segment_of(std::string_view table3_segment) {
 
 BoneAssignment parse_bone_assignment(const std::vector<std::string>& entries) {
   BoneAssignment result;
-  for (const std::string& option : entries) {
-    std::size_t begin = 0;
-    while (begin < option.size()) {
-      const std::size_t comma = std::min(option.find(',', begin), option.size());
-      const std::string entry = option.substr(begin, comma - begin);
-      begin = comma + 1;
-      if (entry.empty()) continue;
-      const std::size_t equals = entry.rfind('=');
-      if (equals == std::string::npos || equals == 0 || equals + 1 == entry.size()) {
-        throw InputError("--assign '" + entry + "': expected FILE=SEGMENT, e.g. bone07.stl=right_shank");
-      }
-      const std::string segment = table3_segment_key(entry.substr(equals + 1));
-      if (segment.empty()) {
-        std::string list;
-        for (const auto s : table3_segments) {
-          list += ' ';
-          list += s;
-        }
-        throw InputError("--assign '" + entry + "': '" + entry.substr(equals + 1) +
-                         "' is not a Table 3 segment; expected one of" + list);
-      }
-      result[entry.substr(0, equals)] = segment;
+  for (const std::string& entry : entries) {
+    if (entry.empty()) continue;
+    const std::size_t equals = entry.rfind('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == entry.size()) {
+      throw InputError("--assign '" + entry + "': expected FILE=SEGMENT, e.g. bone07.stl=right_shank");
     }
+    const std::string segment = table3_segment_key(entry.substr(equals + 1));
+    if (segment.empty()) {
+      std::string list;
+      for (const auto s : table3_segments) {
+        list += ' ';
+        list += s;
+      }
+      throw InputError("--assign '" + entry + "': '" + entry.substr(equals + 1) +
+                       "' is not a Table 3 segment; expected one of" + list);
+    }
+    result[entry.substr(0, equals)] = segment;
   }
   return result;
 }

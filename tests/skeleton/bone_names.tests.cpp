@@ -78,13 +78,22 @@ INSTANTIATE_TEST_SUITE_P(Cases, UnrecognisedBone,
                                          std::pair{"femur_tibia_r.stl", "bones of two segments (femur, tibia)"}));
 
 TEST(BoneNames, overrides_match_the_file_its_name_or_its_stem) {
-  const BoneAssignment overrides = parse_bone_assignment({"bone07.stl=right_shank,bone08=Left Foot", "a/b/femur_r.stl=l_thigh"});
+  const BoneAssignment overrides =
+      parse_bone_assignment({"bone07.stl=right_shank", "bone08=Left Foot", "a/b/femur_r.stl=l_thigh", ""});
   EXPECT_EQ(table3_segment_of_file("scan/bone07.stl", overrides), "right_shank");
   EXPECT_EQ(table3_segment_of_file("bone08.wrl", overrides), "left_foot");
   EXPECT_EQ(table3_segment_of_file("a/b/femur_r.stl", overrides), "left_thigh");
   EXPECT_EQ(table3_segment_of_file("c/femur_r.stl", overrides), "right_thigh");
   EXPECT_THROW(parse_bone_assignment({"bone07.stl"}), InputError);
   EXPECT_THROW(parse_bone_assignment({"bone07.stl=arm"}), InputError);
+}
+
+// The command line splits a comma-separated --assign (CLI11's delimiter);
+// an entry is one file, whose name may hold a comma.
+TEST(BoneNames, an_entry_is_one_file_even_with_a_comma_in_its_name) {
+  const BoneAssignment overrides = parse_bone_assignment({"scan,2/bone07.stl=right_shank"});
+  ASSERT_EQ(overrides.size(), 1u);
+  EXPECT_EQ(table3_segment_of_file("scan,2/bone07.stl", overrides), "right_shank");
 }
 
 }  // namespace

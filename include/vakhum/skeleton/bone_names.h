@@ -59,7 +59,8 @@ std::string pgd_segment_of(std::string_view table3_segment);
 /// its file name or its stem: {"femur_r.stl", "right_thigh"}.
 using BoneAssignment = std::map<std::string, std::string, std::less<>>;
 
-/// Parses "FILE=SEGMENT" entries (one per element, or comma-separated); the
+/// Parses "FILE=SEGMENT" entries, one per element (the CLI splits a
+/// comma-separated --assign, so that a file name may hold a comma here); the
 /// segment in any spelling table3_segment_key accepts. Throws
 /// InputError (io/parse_error.h) for a bad entry.
 BoneAssignment parse_bone_assignment(const std::vector<std::string>& entries);
