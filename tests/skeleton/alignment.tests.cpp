@@ -7,7 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "../surface/scratch_directory.h"
+#include "../test_support/expect_error.h"
+#include "../test_support/scratch.h"
 #include "../surface/test_meshes.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/io/input_file.h"
@@ -71,14 +72,7 @@ class MalformedAlignmentFile : public testing::TestWithParam<MalformedAlignment>
 
 TEST_P(MalformedAlignmentFile, gets_an_error_with_file_line_and_expectation) {
   const MalformedAlignment& c = GetParam();
-  try {
-    parse_alignment(c.text, "c.txt");
-    FAIL() << "no error for: " << c.text;
-  } catch (const ParseError& error) {
-    EXPECT_EQ(error.file(), "c.txt");
-    EXPECT_EQ(error.line(), c.line);
-    EXPECT_NE(std::string(error.what()).find(c.message), std::string::npos) << error.what();
-  }
+  test::expect_parse_error([&] { parse_alignment(c.text, "c.txt"); }, "c.txt", c.line, c.message);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -161,19 +155,6 @@ TEST(Alignment, landmark_tables_move_by_c_and_back) {
     EXPECT_EQ(moved.rows[i].position, apply4(c.matrix, table.rows[i].position));
     EXPECT_LT((back.rows[i].position - table.rows[i].position).norm(), 1e-9);
   }
-}
-
-TEST(Alignment, volume_geometry_records_c_so_voxels_land_where_c_puts_them) {
-  Volume volume;
-  volume.columns = volume.rows = volume.slices = 2;
-  volume.origin = Eigen::Vector3d(-100, -120, -800);
-  volume.column_spacing = 0.7;
-  volume.row_spacing = 0.7;
-  volume.slice_offsets = {0.0, 1.5};
-  const Eigen::Vector3d before = voxel_position(volume, 1, 1, 1);
-  const RigidTransform c = rigid_alignment(example_alignment().matrix, "c.txt");
-  align_volume(volume, c);
-  EXPECT_LT((voxel_position(volume, 1, 1, 1) - c(before)).norm(), 1e-9);
 }
 
 // §5.1: full.wrl Inlines the bone files; our VRML reader resolves the

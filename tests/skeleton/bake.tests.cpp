@@ -1,6 +1,5 @@
 #include "vakhum/skeleton/bake.h"
 
-#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -9,6 +8,7 @@
 #include <string>
 
 #include "../imaging/python_check.h"
+#include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/input_file.h"
@@ -18,13 +18,6 @@
 
 namespace vakhum {
 namespace {
-
-std::filesystem::path scratch_folder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("vakhum_bake_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
 
 /// A tetrahedron of size `size` around `centre`, in the reference posture.
 PosedBone tetrahedron(const std::string& name, const std::string& segment, const Eigen::Vector3d& centre,
@@ -68,7 +61,8 @@ double worst_float64_error(const std::string& bytes, std::size_t offset, const T
 }
 
 TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every_frame) {
-  const auto folder = scratch_folder("float64");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   std::size_t last_done = 0, last_total = 0;
@@ -110,11 +104,11 @@ TEST(BakeVertices, float64_file_holds_the_header_the_triangles_and_eq_4_at_every
   }
   ASSERT_EQ(bytes.size(), offset + 174 * 8 * 3 * sizeof(double));
   EXPECT_LT(worst_float64_error(bytes, offset, trial, bones, 174), 1e-9);
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
-  const auto folder = scratch_folder("float32");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float64);
@@ -128,12 +122,12 @@ TEST(BakeVertices, float32_file_holds_the_positions_rounded_to_float) {
     ASSERT_EQ(load<float>(narrow, narrow_data + 4 * i), static_cast<float>(load<double>(wide, wide_data + 8 * i)))
         << "value " << i;
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, numpy_reads_the_file_with_the_snippet_of_docs_bake_format) {
   if (!test::python_has("numpy")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no numpy (Debian python3-numpy)");
-  const auto folder = scratch_folder("numpy");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   bake_vertices(trial, bones, folder / "walk.bake", BakeFormat::binary_float32);
@@ -176,11 +170,11 @@ print(header["frames"], triangles["tibia_r"][3].tolist(), *positions["tibia_r"][
     values >> v;
     EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, vtk_series_is_a_pvd_collection_of_one_vtp_per_frame_that_vtk_reads) {
-  const auto folder = scratch_folder("vtk");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = two_bones();
   const std::filesystem::path out = folder / "walk_bake";
@@ -228,17 +222,16 @@ print(len(files), p.GetNumberOfPoints(), p.GetNumberOfPolys(), int(bone.GetValue
     values >> v;
     EXPECT_EQ(v, static_cast<double>(static_cast<float>(expected[i])));
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, vtk_series_refuses_to_replace_a_folder_that_is_not_a_bake) {
-  const auto folder = scratch_folder("vtk_refuse");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   std::filesystem::create_directory(folder / "photos");
   write_file_atomically(folder / "photos" / "keep.txt", "mine");
   EXPECT_THROW(bake_vertices(example_trial(), two_bones(), folder / "photos", BakeFormat::vtk_series),
                std::runtime_error);
   EXPECT_EQ(read_file(folder / "photos" / "keep.txt"), "mine");
-  std::filesystem::remove_all(folder);
 }
 
 struct BadBake {
@@ -253,7 +246,8 @@ class BakeVerticesRefuses : public ::testing::TestWithParam<BadBake> {};
 
 TEST_P(BakeVerticesRefuses, bad_input_with_a_clear_message_and_writes_nothing) {
   const BadBake& c = GetParam();
-  const auto folder = scratch_folder(std::string("refuse_") + c.name);
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   Trial trial = example_trial();
   if (c.drop_left_thigh) {
     std::erase_if(trial.records, [](const PgdRecord& r) {
@@ -275,7 +269,6 @@ TEST_P(BakeVerticesRefuses, bad_input_with_a_clear_message_and_writes_nothing) {
     }
     EXPECT_TRUE(std::filesystem::is_empty(folder)) << "nothing is written";
   }
-  std::filesystem::remove_all(folder);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -315,7 +308,8 @@ PosedBone long_bone(std::size_t count) {
 }
 
 TEST(BakeVertices, int16_file_is_half_of_float32_and_every_vertex_within_its_bound_of_eq_4) {
-  const auto folder = scratch_folder("int16");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = {long_bone(3000),
                                         tetrahedron("tibia_r", "RSH", Eigen::Vector3d(-30.0, -1000.0, 95.0), 25.0)};
@@ -364,13 +358,13 @@ TEST(BakeVertices, int16_file_is_half_of_float32_and_every_vertex_within_its_bou
   // close to the bound (not a float rounding far below it).
   EXPECT_NEAR(header["bones"][0]["scale"].get<double>(), 233.0 / 32767, 2.0 / 32767);
   EXPECT_GT(worst[0], 0.5 * header["bones"][0]["max_error_mm"].get<double>());
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, a_frame_larger_than_a_block_is_written_in_runs_of_vertices_that_join_up) {
   // 100,000 vertices: a float64 frame of 2.4 MB is cut into 3 blocks, an
   // int16 one (0.6 MB) is one block; the trial is cut to 3 frames.
-  const auto folder = scratch_folder("pieces");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   Trial trial = example_trial();
   for (PgdRecord& r : trial.records) {
     if (auto* dof = std::get_if<DofRecord>(&r)) dof->rows.resize(6 * 3);
@@ -382,12 +376,12 @@ TEST(BakeVertices, a_frame_larger_than_a_block_is_written_in_runs_of_vertices_th
   const std::size_t offset = bytes.find('\n') + 1 + 12 * (33333 + 4);
   ASSERT_EQ(bytes.size(), offset + 3 * 100004 * 24);
   EXPECT_LT(worst_float64_error(bytes, offset, trial, bones, 3), 1e-9);
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, numpy_reads_the_int16_file_with_the_snippet_of_docs_bake_format) {
   if (!test::python_has("numpy")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no numpy (Debian python3-numpy)");
-  const auto folder = scratch_folder("numpy_int16");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   const Trial trial = example_trial();
   const std::vector<PosedBone> bones = {long_bone(300), two_bones()[1]};
   bake_vertices(trial, bones, folder / "walk_int16.bake", BakeFormat::binary_int16);
@@ -433,11 +427,11 @@ for name in ("femur_r", "tibia_r"):
       EXPECT_LE((decoded - motion(q)).norm(), bake_int16_max_error) << bone.name;  // Eq. 4
     }
   }
-  std::filesystem::remove_all(folder);
 }
 
 TEST(BakeVertices, int16_refuses_a_bone_too_large_for_its_bound_and_writes_nothing) {
-  const auto folder = scratch_folder("int16_large");
+  const ScratchDirectory scratch;
+  const std::filesystem::path& folder = scratch.path();
   // Vertices up to 433 mm from the middle of the box: beyond bake_int16_max_radius (378 mm).
   const std::vector<PosedBone> bones = {tetrahedron("pelvis", "RTH", Eigen::Vector3d(0, -900, 0), 500.0)};
   EXPECT_NEAR(bake_int16_max_radius, 378.4, 0.1);
@@ -449,7 +443,6 @@ TEST(BakeVertices, int16_refuses_a_bone_too_large_for_its_bound_and_writes_nothi
     EXPECT_NE(std::string(error.what()).find("use float32"), std::string::npos) << error.what();
   }
   EXPECT_TRUE(std::filesystem::is_empty(folder));
-  std::filesystem::remove_all(folder);
 }
 
 TEST(ParseBakeFormat, knows_the_four_names_and_lists_them_otherwise) {
