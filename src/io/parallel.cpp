@@ -87,10 +87,14 @@ void parallel_ordered(std::size_t count, std::size_t threads,
   std::mutex mutex;
   std::condition_variable turn;
   std::size_t next_to_consume = 0;
-  bool failed = false;
+  // Set under the mutex (for `turn`), read without it: once a compute or
+  // consume has thrown, the indices still handed out until parallel_for sees
+  // the exception are skipped, not computed.
+  std::atomic<bool> failed{false};
   // parallel_for hands out the indices in increasing order, so the one
   // whose turn it is has always been taken and is never waiting: no deadlock.
   parallel_for(count, threads, [&](std::size_t index, std::size_t thread) {
+    if (failed) return;
     try {
       compute(index, thread);
       std::unique_lock lock(mutex);
