@@ -182,6 +182,7 @@ add_test(NAME cli_ct_surface COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FIL
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_surface_cli_tests.sh)
 add_test(NAME cli_ct_volume COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/ct_volume_cli_tests.sh)
+set_tests_properties(cli_ct_surface cli_ct_volume PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli_fiducials COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fiducials_cli_tests.sh)
 add_test(NAME cli_skeleton_assemble COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>

@@ -44,6 +44,16 @@ require_postgres() {
   echo "skipped: VAKHUM_TEST_POSTGRES is not set (scripts/test.sh starts a PostgreSQL cluster)"
   exit 77
 }
+# require_python_modules MODULE...: /usr/bin/python3 imports every MODULE, or
+# the script exits 77 (CTest's skip, SKIP_RETURN_CODE), or fails when CI=true.
+require_python_modules() {
+  local list
+  list=$(IFS=,; echo "$*")
+  /usr/bin/python3 -c "import $list" 2>/dev/null && return 0
+  if [[ ${CI:-} == true ]]; then echo "FAILED: CI=true and /usr/bin/python3 lacks one of: $*" >&2; exit 1; fi
+  echo "skipped: /usr/bin/python3 lacks one of: $*"
+  exit 77
+}
 # postgres_database NAME: creates a database of its own in the cluster,
 # dropped at exit, and prints its URL, as --catalog takes it:
 #   catalog=$(postgres_database serve)

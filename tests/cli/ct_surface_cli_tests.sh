@@ -11,10 +11,7 @@ set -u
 VAKHUM=$(realpath "$VAKHUM")
 source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 PY=/usr/bin/python3
-if ! $PY -c 'import pydicom, numpy, meshio' 2>/dev/null; then
-  if [[ "${CI:-}" == true ]]; then echo "CI=true: /usr/bin/python3 lacks pydicom, numpy or meshio" >&2; exit 1; fi
-  echo "skipped: /usr/bin/python3 lacks pydicom, numpy or meshio"; exit 0
-fi
+require_python_modules pydicom numpy meshio
 json_number() {  # json_number JSON KEY: the first number after "KEY":
   sed -n "s/.*\"$2\": \([-0-9.e+]*\).*/\1/p" <<<"$1" | head -1
 }

@@ -12,10 +12,7 @@ set -u
 VAKHUM=$(realpath "$VAKHUM")
 source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 PY=/usr/bin/python3
-if ! $PY -c 'import numpy, nibabel' 2>/dev/null; then
-  if [[ "${CI:-}" == true ]]; then echo "CI=true: /usr/bin/python3 lacks numpy or nibabel" >&2; exit 1; fi
-  echo "skipped: /usr/bin/python3 lacks numpy or nibabel"; exit 0
-fi
+require_python_modules numpy nibabel
 
 TRUTH='
 import numpy as np
