@@ -60,6 +60,7 @@ void parallel_for(std::size_t count, std::size_t threads, const std::function<vo
           progress(++done, count);
         }
       } catch (...) {  // from work or progress
+        failed = true;  // first, so that the others stop taking indices at once
         const std::lock_guard lock(mutex);
         if (!first_error) first_error = std::current_exception();
         failed = true;

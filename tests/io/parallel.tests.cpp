@@ -55,6 +55,10 @@ TEST(ParallelFor, the_exception_of_one_index_reaches_the_caller_and_stops_the_re
   try {
     parallel_for(100000, 4, [&](std::size_t index, std::size_t) {
       if (index == 37) throw std::out_of_range("index 37 is bad");
+      // Work that takes time, so that "stopped" does not depend on how long
+      // the failing thread takes to unwind (under load, long enough for
+      // trivial work to finish every index).
+      std::this_thread::sleep_for(std::chrono::microseconds(100));
       ++ran;
     });
     FAIL() << "no exception";
@@ -131,7 +135,11 @@ TEST(ParallelOrdered, an_exception_in_consume_reaches_the_caller_and_stops_the_o
   std::atomic<std::size_t> computed{0};
   std::vector<std::size_t> order;
   EXPECT_THROW(parallel_ordered(
-                   100000, 4, [&](std::size_t, std::size_t) { ++computed; },
+                   100000, 4,
+                   [&](std::size_t, std::size_t) {
+                     std::this_thread::sleep_for(std::chrono::microseconds(100));  // as in ParallelFor's test
+                     ++computed;
+                   },
                    [&](std::size_t index, std::size_t) {
                      if (index == 20) throw std::runtime_error("disk full");
                      order.push_back(index);
