@@ -87,9 +87,10 @@ done
 "$VAKHUM" db index "$root" --catalog "$catalog" --quiet >"$work/index.out" &
 indexer=$!
 reader() {  # reader OUT: entry counts, one a line, while the indexer runs (and once after)
-  while :; do
+  local finished=0
+  while ((!finished)); do
+    kill -0 $indexer 2>/dev/null || finished=1  # before the query: the last one starts after the run
     "$VAKHUM" db ls "$root" --catalog "$catalog" | wc -l >>"$1"
-    kill -0 $indexer 2>/dev/null || break
   done
 }
 reader "$work/counts1" &
