@@ -1,13 +1,12 @@
 // An FE mesh's page: coloured by E with a colour bar (min below max), by
 // material with its swatches (or, for many materials, their E ramp), and the level switcher leads to the other levels.
-import { check, coverage, entryId, pixels, ready, run } from './support.mjs';
+import { check, coverage, entryId, ready, run, settledPixels } from './support.mjs';
 
 run('fe', async ({ page, url, shot }) => {
   const id = await entryId(page, url, 'subject=subject901&kind=fe&level=2');
   await page.goto(`${url}/entries/${id}`);
   await ready(page, '#preview');
-  await page.waitForTimeout(500);
-  check('the FE surface is drawn', coverage(await pixels(page, '#preview canvas')) > 0.02);
+  check('the FE surface is drawn', coverage(await settledPixels(page, '#preview canvas', (p) => coverage(p) > 0.02)) > 0.02);
   const bar = page.locator('#colour-bar');
   check('a colour bar is shown', await bar.isVisible());
   const labels = (await bar.locator('.labels span').allTextContents()).map(Number);

@@ -125,6 +125,22 @@ export async function pixels(page, selector, width = 160, height = 120) {
   }, [selector, width, height]);
 }
 
+/// The pixels of `selector` once `accept(pixels)` holds and two captures 100 ms
+/// apart are the same (the render has settled), polled for up to `timeout` ms:
+/// under load a render takes longer than any fixed wait. After the timeout,
+/// the last capture, so that the caller's check fails with its figure.
+export async function settledPixels(page, selector, accept = () => true, timeout = 20000) {
+  const deadline = Date.now() + timeout;
+  let last = await pixels(page, selector);
+  while (Date.now() < deadline) {
+    await page.waitForTimeout(100);
+    const next = await pixels(page, selector);
+    if (accept(next) && difference(last, next, 0) === 0) return next;
+    last = next;
+  }
+  return last;
+}
+
 /// The fraction of pixels that differ from the first (corner) pixel by more than `tolerance`.
 export function coverage(image, tolerance = 24) {
   const d = image.data;
