@@ -230,7 +230,8 @@ void write_bones(Tree& tree, const std::vector<BoneModel>& models, const std::st
       for (const Format f : {Format{"vakhum_stl", ".stl"}, Format{"vakhum_surf", ".surf"},
                              Format{"vakhum_vrml", ".wrl"}}) {
         const std::string member = name + f.extension;
-        std::string bytes = tree.through_file(member, [&](const fs::path& p) { write_mesh(*mesh, p); });
+        const TriMesh& model = *mesh;  // clang 14 cannot capture a structured binding
+        std::string bytes = tree.through_file(member, [&](const fs::path& p) { write_mesh(model, p); });
         tree.archive(fs::path("DATA") / f.section / (subj + "_" + name + "_" + resolution + ".zip"),
                      {{member, std::move(bytes), ZipMethod::deflate}});
       }
