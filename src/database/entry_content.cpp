@@ -19,8 +19,6 @@
 namespace vakhum {
 namespace {
 
-bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
-
 // Text: no NUL and few control bytes in the first 4 KiB.
 bool looks_like_text(std::string_view bytes) {
   const std::string_view head = bytes.substr(0, 4096);
@@ -139,14 +137,14 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
   const bool in_doc = facts.section == "doc";
   const bool in_dicom = facts.section == "vakhum_dicom";
 
-  if (starts_with(bytes, "%PDF-")) return {"doc", "pdf", nlohmann::json::object(), ""};
+  if (bytes.starts_with("%PDF-")) return {"doc", "pdf", nlohmann::json::object(), ""};
 
   // DICOM: a Part-10 file, or a bare data set (group 0002 or 0008 first,
   // little endian) as VAKHUM and scanner exports often are, or any binary
   // file of the vakhum_dicom section.
   const bool part10 = bytes.size() >= 132 && bytes.substr(128, 4) == "DICM";
-  const bool bare = bytes.size() >= 8 && (starts_with(bytes, std::string_view("\x08\x00", 2)) ||
-                                          starts_with(bytes, std::string_view("\x02\x00", 2)));
+  const bool bare = bytes.size() >= 8 && (bytes.starts_with(std::string_view("\x08\x00", 2)) ||
+                                          bytes.starts_with(std::string_view("\x02\x00", 2)));
   const bool text = looks_like_text(bytes);
   if (part10 || (!text && (bare || in_dicom))) {
     try {
@@ -158,7 +156,7 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
 
   // VRML: an H-Anim simulation (chapter I, vakhum_simulation: HANIMsimulation/)
   // or a bone surface.
-  if (starts_with(bytes, "#VRML") && (bytes.find("Humanoid") != std::string_view::npos ||
+  if (bytes.starts_with("#VRML") && (bytes.find("Humanoid") != std::string_view::npos ||
                                       bytes.find("TimeSensor") != std::string_view::npos)) {
     return {"simulation", "vrml", nlohmann::json::object(), ""};
   }
@@ -171,9 +169,9 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
     return bytes.size() >= size && bytes.size() - size < 50;
   }();
   std::string mesh_format;
-  if (starts_with(bytes, "#VRML") || (starts_with(bytes, "\x1f\x8b") && extension == ".gz")) mesh_format = "vrml";
-  else if (starts_with(bytes, "# HyperSurface")) mesh_format = "surf";
-  else if (starts_with(bytes, "ply\n") || starts_with(bytes, "ply\r\n")) mesh_format = "ply";
+  if (bytes.starts_with("#VRML") || (bytes.starts_with("\x1f\x8b") && extension == ".gz")) mesh_format = "vrml";
+  else if (bytes.starts_with("# HyperSurface")) mesh_format = "surf";
+  else if (bytes.starts_with("ply\n") || bytes.starts_with("ply\r\n")) mesh_format = "ply";
   else if (binary_stl || (text && first_lines(bytes, 1).size() == 1 && ascii_lower(first_lines(bytes, 1)[0].substr(0, 5)) == "solid")) mesh_format = "stl";
   else if (text && extension == ".obj") mesh_format = "obj";
   if (!mesh_format.empty()) {
@@ -189,7 +187,7 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
   // PGD: records that begin with '!' and a section tag (chapter VI).
   const std::vector<std::string_view> lines = first_lines(bytes, 200);
   const bool pgd = std::any_of(lines.begin(), lines.end(), [](std::string_view line) {
-    return starts_with(line, "!URP") || starts_with(line, "!DOF") || starts_with(line, "!CAL");
+    return line.starts_with("!URP") || line.starts_with("!DOF") || line.starts_with("!CAL");
   });
   if (pgd) {
     try {

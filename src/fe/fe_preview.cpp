@@ -1,7 +1,6 @@
 // The boundary of an FE mesh as a coloured glTF mesh, with its legend.
 #include "vakhum/fe/fe_preview.h"
 
-#include <cstdio>
 #include <limits>
 
 #include "vakhum/fe/fe_boundary_faces.h"
@@ -10,12 +9,6 @@
 
 namespace vakhum {
 namespace {
-
-std::string hex_colour(const Rgb& c) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", c[0], c[1], c[2]);
-  return text;
-}
 
 nlohmann::json legend(const FeColourKey& key, FeColouring colouring) {
   nlohmann::json out = {{"quantity", colouring == FeColouring::modulus    ? "E"

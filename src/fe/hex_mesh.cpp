@@ -31,10 +31,7 @@ constexpr std::size_t max_grid_cells = 50'000'000;
 constexpr int grid_padding = 2;
 constexpr double shallow_depth = 1.0 / 3.0;  // in cubes, see stage 1  // empty cubes around the box, so that stage 2 never reaches the border
 
-// The faces of a hexa8 (FeMesh order), each counter-clockwise seen from
-// outside, with the grid direction of its outward normal.
-constexpr int hexa8_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                   {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+// The grid direction of the outward normal of each of hexa8_faces (fe_mesh.h).
 constexpr int face_normal[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
 // The grid offset of each hexa8 corner from the cube's (i, j, k).
 constexpr int corner_offset[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},

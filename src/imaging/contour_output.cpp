@@ -1,7 +1,6 @@
 #include "vakhum/imaging/contour_output.h"
 #include "vakhum/io/xml_text.h"
 
-#include <cstdio>
 
 #include "vakhum/io/atomic_output.h"
 #include "vakhum/io/number_format.h"
@@ -14,12 +13,6 @@ std::string csv_field(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-std::string hex_colour(const Rgb& colour) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", colour[0], colour[1], colour[2]);
-  return text;
 }
 
 }  // namespace

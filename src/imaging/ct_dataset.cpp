@@ -10,6 +10,8 @@
 #include <numbers>
 #include <tuple>
 
+#include "vakhum/geometry/median.h"
+
 namespace vakhum {
 namespace {
 
@@ -44,12 +46,6 @@ std::string grid_text(const DicomSlice& s) {
 std::string series_name(const DicomSeries& series) {
   return "series " + std::to_string(series.series_number) +
          (series.description.empty() ? "" : " '" + series.description + "'") + " (" + series.series_uid + ")";
-}
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
-  return values[values.size() / 2];
 }
 
 // Keeps the largest group of slices that agree by `same`; reports the others.

@@ -16,8 +16,6 @@ namespace {
 constexpr std::array<std::string_view, 7> column_names = {"n", "x", "y", "z", "radius", "peak_hu", "voxels"};
 constexpr std::size_t absent = SIZE_MAX;
 
-std::string_view without_comment(std::string_view line) { return trim(line.substr(0, line.find('#'))); }
-
 }  // namespace
 
 std::vector<Fiducial> parse_fiducial_table(std::string_view text, const std::string& name) {

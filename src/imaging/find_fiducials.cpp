@@ -8,6 +8,7 @@
 #include <tuple>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
+#include "vakhum/geometry/median.h"
 #include "vakhum/io/parallel.h"
 #include "vakhum/io/number_format.h"
 #include "vakhum/io/parse_error.h"
@@ -282,13 +283,6 @@ struct BallModel : Eigen::DenseFunctor<double> {
     }
   }
 };
-
-double median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
-}
 
 // The voxels within reach of a sphere of radius `reach` about `region`,
 // each with the background around sphere (c, r), read outward along rays from c.

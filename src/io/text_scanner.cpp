@@ -31,6 +31,8 @@ std::string_view trim(std::string_view text) {
   return text.substr(b, e - b);
 }
 
+std::string_view without_comment(std::string_view line) { return trim(line.substr(0, line.find('#'))); }
+
 std::size_t split_fields(std::string_view line, std::string_view* fields, std::size_t capacity) {
   std::size_t count = 0;
   std::size_t i = 0;

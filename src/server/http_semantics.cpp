@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vakhum/io/gzip.h"
+#include "vakhum/io/text_scanner.h"
 
 namespace vakhum::server {
 
@@ -45,12 +46,6 @@ std::optional<std::uint64_t> parse_number(std::string_view text) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
   return value;
-}
-
-std::string_view trim(std::string_view text) {
-  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
-  return text;
 }
 
 bool accepts_gzip(std::string_view accept_encoding) {

@@ -20,8 +20,6 @@ namespace {
 // "0.000000" or "1.0000000001" through.
 constexpr double last_row_tolerance = 1e-9;
 
-std::string_view without_comment(std::string_view line) { return trim(line.substr(0, line.find('#'))); }
-
 }  // namespace
 
 Alignment parse_alignment(std::string_view text, const std::string& name) {

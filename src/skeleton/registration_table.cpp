@@ -19,8 +19,6 @@ namespace {
 // Table 3 prints 4 subjects; a wider table is fine, an absurd one is refused.
 constexpr std::size_t max_fields = 3 * 256 + 8;
 
-std::string_view without_comment(std::string_view line) { return trim(line.substr(0, line.find('#'))); }
-
 std::string segment_list() {
   std::string list;
   for (const auto s : table3_segments) {

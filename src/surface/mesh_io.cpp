@@ -26,8 +26,6 @@
 namespace vakhum {
 namespace {
 
-bool starts_with(std::string_view text, std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; }
-
 }  // namespace
 
 MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
@@ -44,9 +42,9 @@ MeshFormat mesh_format_from_extension(const std::filesystem::path& path) {
 
 MeshFormat detect_mesh_format(const std::filesystem::path& path) {
   const std::string head = read_file_head(path, 84);
-  if (starts_with(head, "\x1f\x8b") || starts_with(head, "#VRML")) return MeshFormat::vrml;
-  if (starts_with(head, "# HyperSurface")) return MeshFormat::surf;
-  if (starts_with(head, "ply\n") || starts_with(head, "ply\r\n")) return MeshFormat::ply;
+  if (head.starts_with("\x1f\x8b") || head.starts_with("#VRML")) return MeshFormat::vrml;
+  if (head.starts_with("# HyperSurface")) return MeshFormat::surf;
+  if (head.starts_with("ply\n") || head.starts_with("ply\r\n")) return MeshFormat::ply;
   const std::optional<std::uintmax_t> size = input_file_size(path);
   if (size && head.size() == 84) {  // the binary STL size rule (stl_reader.cpp)
     const std::uint64_t binary_size = 84 + std::uint64_t{load_le32(reinterpret_cast<const unsigned char*>(head.data()) + 80)} * 50;

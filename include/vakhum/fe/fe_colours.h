@@ -20,10 +20,10 @@
 #include <vector>
 
 #include "vakhum/fe/fe_mesh.h"
+#include "vakhum/imaging/rgb_image.h"
 
 namespace vakhum {
 
-using Rgb = std::array<std::uint8_t, 3>;
 
 enum class FeColouring {
   material,  ///< each material its own colour, ranked by E; one bone colour without materials

@@ -45,6 +45,11 @@ enum class ElementType {
   quad9,  ///< Patran's 9-node quadrilateral (corners, edge mid-nodes, centre)
 };
 
+/// The faces of a hexa8 in the order above, each counter-clockwise seen
+/// from outside: bottom, top, then the sides from the one through 0-1.
+inline constexpr int hexa8_faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                          {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
 /// The number of nodes of `type` (hexa8: 8).
 std::size_t node_count(ElementType type);
 /// The leading nodes of `type` that are corners (hexa20: 8; a linear type: all).

@@ -6,11 +6,15 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace vakhum {
 
 using Rgb = std::array<std::uint8_t, 3>;
+
+/// "#rrggbb", the colour as SVG, CSS and JSON write it.
+std::string hex_colour(const Rgb& colour);
 
 struct RgbImage {
   std::size_t width = 0;

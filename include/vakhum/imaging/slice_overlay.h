@@ -11,12 +11,12 @@
 #include <vector>
 
 #include "vakhum/imaging/reslice.h"
+#include "vakhum/imaging/rgb_image.h"
 #include "vakhum/surface/plane_section.h"
 #include "vakhum/surface/tri_mesh.h"
 
 namespace vakhum {
 
-using Rgb = std::array<std::uint8_t, 3>;
 
 /// A distinct colour for the index-th mesh (a palette of 8, then repeated).
 Rgb overlay_colour(std::size_t index);

@@ -36,6 +36,9 @@ class LineScanner {
 /// Removes leading and trailing spaces and tabs.
 std::string_view trim(std::string_view text);
 
+/// The line before its first '#' (a comment), trimmed.
+std::string_view without_comment(std::string_view line);
+
 /// Splits at runs of spaces and tabs. Stores at most `capacity` fields in `fields` and
 /// returns how many fields the line has (which may exceed `capacity`).
 std::size_t split_fields(std::string_view line, std::string_view* fields, std::size_t capacity);
