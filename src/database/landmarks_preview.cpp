@@ -15,7 +15,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json vector_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+json point_json(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 template <class T>
 json optional_json(const std::optional<T>& value) {
@@ -55,7 +55,7 @@ std::string landmarks_preview_json(const std::filesystem::path& root, const Land
                       {"name", row.name},
                       {"body", row.body},
                       {"status", row.status == no_status ? json(nullptr) : json(row.status)},
-                      {"position", vector_json(row.position)}});
+                      {"position", point_json(row.position)}});
   }
   json frames = json::array();
   json not_computed = json::array();

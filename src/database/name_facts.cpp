@@ -31,11 +31,11 @@ namespace {
 enum class Context { none, ct, fe, kinematics, landmarks };
 
 // chapter I, §1.2: the DATA section folders and the context each gives.
-struct Section {
+struct SectionWords {
   std::string_view name;
   Context context;
 };
-constexpr std::array<Section, 9> data_sections = {{
+constexpr std::array<SectionWords, 9> data_sections = {{
     {"vakhum_dicom", Context::ct},
     {"vakhum_landmarks", Context::landmarks},
     {"vakhum_stl", Context::none},
@@ -56,13 +56,13 @@ constexpr std::array<std::string_view, 46> extensions = {
     "nrrd", "nii",   "tar",  "tgz", "json", "xml", "bin",  "mat",  "c3d", "bz2"};
 
 // Separators remembered before a token.
-constexpr char start = '\0';  // first token of the component
+constexpr char no_separator = '\0';  // before the first token of the component
 constexpr char hump = '^';    // a camel-case hump: "RightFemur"
 constexpr char glued = '+';   // split off by a rule: "subj006|walking", "025|jump"
 
 struct Token {
   std::string text;  // lowercase letters and digits
-  char before = start;
+  char before = no_separator;
   bool used = false;
   bool table2 = false;           // claimed by the Table 2 rule, still readable by the bone rule
   bool follows_subject = false;  // the first token after the subject (and registered) number
@@ -125,7 +125,7 @@ std::string_view without_extensions(std::string_view name) {
 
 // A DICOM UID ("1.2.840.113619.2.55.3.604688119.969") or a numbered slice
 // with dots: only digits and dots, at least one dot.
-bool is_uid(std::string_view stem) {
+bool is_uid_stem(std::string_view stem) {
   return stem.find('.') != std::string_view::npos &&
          std::all_of(stem.begin(), stem.end(), [](unsigned char c) { return std::isdigit(c) != 0 || c == '.'; });
 }
@@ -133,7 +133,7 @@ bool is_uid(std::string_view stem) {
 // The tokens of a component stem, each with the separator before it.
 std::vector<Token> tokens_of(std::string_view stem) {
   std::vector<Token> tokens;
-  char separator = start;
+  char separator = no_separator;
   std::size_t i = 0;
   while (i < stem.size()) {
     if (std::isalnum(static_cast<unsigned char>(stem[i])) == 0) {
@@ -156,7 +156,7 @@ std::vector<Token> tokens_of(std::string_view stem) {
       tokens.push_back({std::move(word), first ? separator : hump});
       first = false;
     }
-    separator = start;
+    separator = no_separator;
     i = end;
   }
   return tokens;
@@ -653,14 +653,14 @@ std::string_view section_of(std::string_view stem) {
   std::replace(key.begin(), key.end(), '-', '_');
   std::replace(key.begin(), key.end(), ' ', '_');
   if (key == "doc") return "doc";
-  for (const Section& s : data_sections) {
+  for (const SectionWords& s : data_sections) {
     if (s.name == key) return s.name;
   }
   return {};
 }
 
 Context context_of_section(std::string_view section) {
-  for (const Section& s : data_sections) {
+  for (const SectionWords& s : data_sections) {
     if (s.name == section) return s.context;
   }
   return Context::none;
@@ -700,7 +700,7 @@ NameFacts name_facts(std::string_view path, std::string_view kind) {
   for (std::size_t c = 0; c < stems.size(); ++c) {
     const bool last = c + 1 == stems.size();
     const std::string_view stem = stems[c];
-    if (is_uid(stem)) continue;  // a DICOM UID names nothing of the database
+    if (is_uid_stem(stem)) continue;  // a DICOM UID names nothing of the database
     if (const std::string_view section = section_of(stem); !section.empty()) {
       facts.section = std::string(section);
       // chapter I, vakhum_pgd_invivo: "note that data are not smoothed".

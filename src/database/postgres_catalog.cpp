@@ -24,7 +24,7 @@ namespace vakhum {
 namespace {
 
 // Schema version 1: the SQLite catalog's (sqlite_catalog.cpp), in PostgreSQL's types.
-constexpr const char* schema_v1 = R"sql(
+constexpr const char* postgres_schema_v1 = R"sql(
 CREATE TABLE meta(key text PRIMARY KEY, value text NOT NULL);
 CREATE TABLE files(path text PRIMARY KEY, bytes bigint NOT NULL, mtime_ns bigint NOT NULL);
 CREATE TABLE entries(
@@ -45,9 +45,9 @@ CREATE INDEX entries_by_archive ON entries(archive);
 CREATE INDEX entries_search ON entries USING gin(search);
 )sql";
 
-// The migrations: migrations[v] takes a catalog from version v to v + 1.
-constexpr const char* migrations[] = {schema_v1};
-static_assert(std::size(migrations) == catalog_schema_version);
+// The migrations: postgres_migrations[v] takes a catalog from version v to v + 1.
+constexpr const char* postgres_migrations[] = {postgres_schema_v1};
+static_assert(std::size(postgres_migrations) == catalog_schema_version);
 
 // The advisory lock of the catalog's writers ("vakhum" in ASCII).
 constexpr const char* writer_lock = "SELECT pg_advisory_xact_lock(130117797197165)";
@@ -84,7 +84,7 @@ nlohmann::json json_of(const catalog_rows::Value& value) {
 }
 
 // The upsert of every changed entry from one JSON array of row objects.
-std::string upsert_sql() {
+std::string postgres_upsert_sql() {
   std::string names, record, updates;
   for (const catalog_rows::Column& c : catalog_rows::written_columns()) {
     names += std::string(c.name) + ", ";
@@ -233,7 +233,7 @@ class PostgresCatalog final : public Catalog {
           "WHERE k.path = e.path) AND NOT EXISTS (SELECT FROM jsonb_array_elements_text($2::jsonb) a(archive) "
           "WHERE a.archive = coalesce(e.archive, ''))",
           keep_paths.dump(), keep_archives.dump());
-      tx.exec_params(upsert_sql(), rows.dump());
+      tx.exec_params(postgres_upsert_sql(), rows.dump());
       tx.exec("DELETE FROM files");
       tx.exec_params(
           "INSERT INTO files(path, bytes, mtime_ns) SELECT path, bytes, mtime_ns "
@@ -273,7 +273,7 @@ class PostgresCatalog final : public Catalog {
                                                     : "catalog schema version " + std::to_string(version) +
                                                           " is older: run `vakhum db index` to migrate it"));
     }
-    for (int v = version; v < catalog_schema_version; ++v) tx.exec(migrations[v]);
+    for (int v = version; v < catalog_schema_version; ++v) tx.exec(postgres_migrations[v]);
     tx.exec_params(
         "INSERT INTO meta(key, value) VALUES ('schema_version', $1) ON CONFLICT (key) DO UPDATE SET value = $1",
         std::to_string(catalog_schema_version));

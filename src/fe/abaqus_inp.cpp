@@ -131,7 +131,7 @@ struct RawElement {
 };
 
 // Nodes, elements, sets and sections of one scope: a part, or the flat deck.
-struct Scope {
+struct AbaqusScope {
   std::vector<std::pair<std::int64_t, Eigen::Vector3d>> nodes;
   std::vector<std::size_t> node_lines;
   std::vector<RawElement> elements;
@@ -209,7 +209,7 @@ class AbaqusReader {
   [[noreturn]] void fail(const std::string& what) const { throw ParseError(file_, lines_.line_number(), what); }
   [[noreturn]] void fail_at(std::size_t line, const std::string& what) const { throw ParseError(file_, line, what); }
 
-  Scope& scope() { return part_.empty() ? top_ : parts_[part_]; }
+  AbaqusScope& scope() { return part_.empty() ? top_ : parts_[part_]; }
 
   double real(std::string_view field, std::size_t line, const char* what) const {
     if (field.empty()) return 0;
@@ -333,7 +333,7 @@ class AbaqusReader {
   }
 
   // Nodes of one scope, moved by an instance's transform.
-  void add_scope(const Scope& s, const Instance* instance, fe_text::FeMeshBuilder& builder,
+  void add_scope(const AbaqusScope& s, const Instance* instance, fe_text::FeMeshBuilder& builder,
                  const std::map<std::string, std::int64_t>& material_ids) {
     std::int64_t node_shift = 0, element_shift = 0;
     for (const auto& node : s.nodes) {
@@ -434,8 +434,8 @@ class AbaqusReader {
   std::size_t keyword_line_ = 0;
   std::string title_;
   std::string part_;
-  Scope top_;
-  std::map<std::string, Scope> parts_;
+  AbaqusScope top_;
+  std::map<std::string, AbaqusScope> parts_;
   std::vector<Instance> instances_;
   std::vector<MaterialDef> materials_;
   std::vector<FeExtra> extras_;

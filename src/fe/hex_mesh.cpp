@@ -118,7 +118,7 @@ std::array<int, 256> manifold_repairs() {
   return repair;
 }
 
-struct Grid {
+struct CubeGrid {
   Eigen::Vector3d origin;  // position of node (0, 0, 0)
   double h = 0;
   std::size_t nx = 0, ny = 0, nz = 0;  // cubes along each axis
@@ -203,7 +203,7 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   // 1. The grid, centred on the surface's box, and its cubes inside.
   Eigen::AlignedBox3d box;
   for (const auto& v : surface.vertices) box.extend(v);
-  Grid grid;
+  CubeGrid grid;
   grid.h = h;
   std::array<std::size_t, 3> n{};
   for (int axis = 0; axis < 3; ++axis) {

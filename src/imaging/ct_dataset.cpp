@@ -15,7 +15,7 @@
 namespace vakhum {
 namespace {
 
-std::string mm(double value) {
+std::string mm_text(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.6g mm", value);
   return text;
@@ -87,7 +87,7 @@ void sort_series(DicomSeries& series) {
   std::vector<DicomSlice> kept;
   for (auto& slice : series.slices) {
     if (!kept.empty() && std::abs(slice.position.dot(n) - kept.back().position.dot(n)) < 1e-3) {
-      series.problems.push_back(series_name(series) + ": duplicate position " + mm(slice.position.dot(n)) + ": " +
+      series.problems.push_back(series_name(series) + ": duplicate position " + mm_text(slice.position.dot(n)) + ": " +
                                 kept.back().file.string() + " and " + slice.file.string() + "; the second left out");
       continue;
     }
@@ -107,12 +107,12 @@ void sort_series(DicomSeries& series) {
   for (std::size_t k = 1; k < series.positions.size(); ++k) {
     const double step = series.positions[k] - series.positions[k - 1];
     if (step > 1.5 * series.spacing) {
-      series.problems.push_back(series_name(series) + ": gap of " + mm(step) + " between " +
-                                mm(series.positions[k - 1]) + " and " + mm(series.positions[k]) +
-                                " (slice spacing " + mm(series.spacing) + ")");
+      series.problems.push_back(series_name(series) + ": gap of " + mm_text(step) + " between " +
+                                mm_text(series.positions[k - 1]) + " and " + mm_text(series.positions[k]) +
+                                " (slice spacing " + mm_text(series.spacing) + ")");
     } else if (std::abs(step - series.spacing) > 0.1 * series.spacing) {
-      series.problems.push_back(series_name(series) + ": uneven step of " + mm(step) + " at " +
-                                mm(series.positions[k]) + " (slice spacing " + mm(series.spacing) + ")");
+      series.problems.push_back(series_name(series) + ": uneven step of " + mm_text(step) + " at " +
+                                mm_text(series.positions[k]) + " (slice spacing " + mm_text(series.spacing) + ")");
     }
   }
   if (series.slices.size() > 1) {
@@ -193,12 +193,12 @@ std::vector<CtDataset> group_ct_datasets(std::vector<DicomSlice> slices) {
       const DicomSeries& previous = dataset.series[i - 1];
       const double gap = series.positions.front() - previous.positions.back();
       if (gap > 1.5 * std::max(previous.spacing, series.spacing) && gap > 0) {
-        dataset.problems.push_back("gap of " + mm(gap) + " between " + series_name(previous) + " and " +
+        dataset.problems.push_back("gap of " + mm_text(gap) + " between " + series_name(previous) + " and " +
                                    series_name(series));
       }
     }
     if (dataset.coverage() > max_dataset_coverage) {
-      dataset.problems.push_back("coverage of " + mm(dataset.coverage()) +
+      dataset.problems.push_back("coverage of " + mm_text(dataset.coverage()) +
                                  " exceeds the 1000 mm of a VAKHUM dataset (guide Table 1): two datasets in one "
                                  "frame of reference?");
     }

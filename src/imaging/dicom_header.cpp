@@ -27,7 +27,7 @@
 namespace vakhum {
 namespace {
 
-const gdcm::Tag pixel_data_tag(0x7fe0, 0x0010);
+const gdcm::Tag gdcm_pixel_data_tag(0x7fe0, 0x0010);
 
 // GDCM reports to std::cerr by default; our messages say it better.
 void silence_gdcm() {
@@ -164,7 +164,7 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
   const DicomLayout layout = screen_dicom(*input, name);
   gdcm::Reader reader;
   reader.SetStream(*input);
-  if (!reader.ReadUpToTag(pixel_data_tag, {pixel_data_tag})) {
+  if (!reader.ReadUpToTag(gdcm_pixel_data_tag, {gdcm_pixel_data_tag})) {
     throw ParseError(name, 0, "GDCM cannot read the data set (transfer syntax " +
                                   (layout.transfer_syntax.empty() ? std::string("of a bare data set") : layout.transfer_syntax) + ")");
   }

@@ -28,18 +28,18 @@ namespace {
 
 constexpr std::uint32_t undefined_length = 0xffffffffu;
 
-struct Tag {
+struct ScreenTag {
   std::uint16_t group = 0;
   std::uint16_t element = 0;
-  bool operator==(const Tag&) const = default;
+  bool operator==(const ScreenTag&) const = default;
 };
 
-constexpr Tag item_tag{0xfffe, 0xe000};
-constexpr Tag item_end_tag{0xfffe, 0xe00d};
-constexpr Tag sequence_end_tag{0xfffe, 0xe0dd};
-constexpr Tag pixel_data_tag{0x7fe0, 0x0010};
+constexpr ScreenTag item_tag{0xfffe, 0xe000};
+constexpr ScreenTag item_end_tag{0xfffe, 0xe00d};
+constexpr ScreenTag sequence_end_tag{0xfffe, 0xe0dd};
+constexpr ScreenTag pixel_data_tag{0x7fe0, 0x0010};
 
-std::string tag_text(Tag tag) {
+std::string tag_text(ScreenTag tag) {
   std::array<char, 16> text{};
   std::snprintf(text.data(), text.size(), "(%04X,%04X)", tag.group, tag.element);
   return text.data();
@@ -144,24 +144,24 @@ class ByteWindow {
 };
 
 // What holds the bytes being walked: the file, an item, a sequence.
-struct Scope {
+struct ScreenScope {
   enum Kind { file, item, sequence, pixel_data } kind = file;
   std::uint64_t end = 0;     ///< its bytes end here
   std::uint64_t opened = 0;  ///< where its header starts
 };
 
-std::string describe(const Scope& scope) {
+std::string describe(const ScreenScope& scope) {
   switch (scope.kind) {
-    case Scope::item: return "the end of the item at byte " + std::to_string(scope.opened);
-    case Scope::sequence: return "the end of the sequence at byte " + std::to_string(scope.opened);
-    case Scope::pixel_data: return "the end of the Pixel Data at byte " + std::to_string(scope.opened);
-    case Scope::file: break;
+    case ScreenScope::item: return "the end of the item at byte " + std::to_string(scope.opened);
+    case ScreenScope::sequence: return "the end of the sequence at byte " + std::to_string(scope.opened);
+    case ScreenScope::pixel_data: return "the end of the Pixel Data at byte " + std::to_string(scope.opened);
+    case ScreenScope::file: break;
   }
   return "the end of the file";
 }
 
-struct Element {
-  Tag tag;
+struct ScreenElement {
+  ScreenTag tag;
   /// The VR in explicit VR, NUL-terminated; empty for items, delimiters and implicit VR.
   std::array<char, 3> vr{};
   std::uint32_t length = 0;
@@ -177,7 +177,7 @@ class Screen {
 
   DicomLayout run() {
     layout_.file_size = bytes_.size();
-    const Scope whole{Scope::file, bytes_.size(), 0};
+    const ScreenScope whole{ScreenScope::file, bytes_.size(), 0};
     std::uint64_t pos = 0;
     if (bytes_.size() >= 132 && std::memcmp(read(128, 4), "DICM", 4) == 0) {
       layout_.part10 = true;
@@ -225,7 +225,7 @@ class Screen {
 
   // A bare data set, or a Part-10 file without group 0002: the encoding of
   // its first element, as GDCM's ReadCompat guesses it.
-  Encoding guess_encoding(std::uint64_t pos, const Scope& whole) {
+  Encoding guess_encoding(std::uint64_t pos, const ScreenScope& whole) {
     if (whole.end - pos < 8) {
       if (layout_.part10) fail(pos, "the file ends after 'DICM': expected the File Meta Information (group 0002)");
       not_dicom();
@@ -251,13 +251,13 @@ class Screen {
   // elements of group 0002, whatever the data set's transfer syntax. Sets
   // the data set's encoding from its TransferSyntaxUID; returns the offset
   // just after the group.
-  std::uint64_t meta_group(std::uint64_t pos, const Scope& whole, Encoding& encoding) {
+  std::uint64_t meta_group(std::uint64_t pos, const ScreenScope& whole, Encoding& encoding) {
     const std::uint64_t start = pos;
     std::uint64_t syntax_at = 0;
     std::string syntax_value;
     bool has_syntax = false;
     while (whole.end - pos >= 4 && load_le16(read(pos, 2)) == 0x0002) {
-      const Element e = header(pos, whole, {true, false}, "the File Meta Information (group 0002) is explicit VR little endian");
+      const ScreenElement e = header(pos, whole, {true, false}, "the File Meta Information (group 0002) is explicit VR little endian");
       if (e.length == undefined_length || e.is("SQ")) {
         fail(e.start, tag_text(e.tag) + ": a sequence or an undefined length in the File Meta Information");
       }
@@ -299,14 +299,14 @@ class Screen {
 
   // The header of the element at `pos` (PS3.5 §7.1.2, §7.1.3): tag, VR in
   // explicit VR, value length. Items and delimiters (group FFFE) have no VR.
-  Element header(std::uint64_t pos, const Scope& scope, const Encoding& encoding, const char* explicit_expected = nullptr) {
+  ScreenElement header(std::uint64_t pos, const ScreenScope& scope, const Encoding& encoding, const char* explicit_expected = nullptr) {
     const std::uint64_t left = scope.end - pos;
     if (left < 8) {
       fail(pos, "a data element cut short: its header needs at least 8 bytes, " + std::to_string(left) + " left before " +
                     describe(scope));
     }
     const unsigned char* p = read(pos, 8);
-    Element e;
+    ScreenElement e;
     e.tag = {load16(p, encoding), load16(p + 2, encoding)};
     e.start = pos;
     if (e.tag.group == 0xfffe || !encoding.explicit_vr) {
@@ -338,13 +338,13 @@ class Screen {
   // The tag and the 4-byte length at `pos` (an item, a delimiter or a
   // fragment), checked to lie before scope.end; `what` names the container
   // whose end is missing when they do not.
-  Element item_header(std::uint64_t pos, const Scope& scope, const Encoding& encoding, const std::string& what) {
+  ScreenElement item_header(std::uint64_t pos, const ScreenScope& scope, const Encoding& encoding, const std::string& what) {
     if (scope.end - pos < 8) {
       fail(pos, what + " is not closed: " + std::to_string(scope.end - pos) + " bytes left before " + describe(scope) +
                     " where an item or a delimiter (8 bytes) belongs");
     }
     const unsigned char* p = read(pos, 8);
-    Element e;
+    ScreenElement e;
     e.tag = {load16(p, encoding), load16(p + 2, encoding)};
     e.length = load32(p + 4, encoding);
     e.start = pos;
@@ -356,12 +356,12 @@ class Screen {
   // file, an item of defined length), or, for an item of undefined length
   // (`open_item`, its header), up to and including its Item Delimitation,
   // which must come before scope.end. Returns the offset just after.
-  std::uint64_t data_set(std::uint64_t pos, const Scope& scope, const Encoding& encoding, std::size_t depth,
-                         const Element* open_item) {
+  std::uint64_t data_set(std::uint64_t pos, const ScreenScope& scope, const Encoding& encoding, std::size_t depth,
+                         const ScreenElement* open_item) {
     while (true) {
       // Up to 3 stray bytes after the last element of the file: no tag fits
       // there, and GDCM stops at them as at the end of the file.
-      if (scope.kind == Scope::file && depth == 0 && scope.end - pos < 4) return scope.end;
+      if (scope.kind == ScreenScope::file && depth == 0 && scope.end - pos < 4) return scope.end;
       if (pos == scope.end) {
         if (open_item != nullptr) {
           fail(pos, "the item of undefined length at byte " + std::to_string(open_item->start) +
@@ -369,7 +369,7 @@ class Screen {
         }
         return pos;
       }
-      const Element e = header(pos, scope, encoding);
+      const ScreenElement e = header(pos, scope, encoding);
       if (e.tag.group == 0xfffe) {
         // The delimiter's length, 0 by the standard, is not a value: GDCM reads none.
         if (e.tag == item_end_tag && open_item != nullptr) return e.value;
@@ -388,7 +388,7 @@ class Screen {
   // gdcm::Element): an explicit VR the dictionary does not allow, or a
   // binary value with fewer bytes than its VM needs, aborts the process.
   // Checked for every public element GDCM's dictionary knows.
-  void check_dictionary(const Element& e, const std::string& name) const {
+  void check_dictionary(const ScreenElement& e, const std::string& name) const {
     if (e.tag.group % 2 != 0 || e.length == undefined_length) return;
     const gdcm::DictEntry& entry = gdcm::Global::GetInstance().GetDicts().GetDictEntry(gdcm::Tag(e.tag.group, e.tag.element));
     const gdcm::VR dictionary_vr = entry.GetVR();
@@ -419,7 +419,7 @@ class Screen {
   }
 
   // Checks the value of element `e` and returns the offset just after it.
-  std::uint64_t element_value(const Element& e, const Scope& scope, const Encoding& encoding, std::size_t depth) {
+  std::uint64_t element_value(const ScreenElement& e, const ScreenScope& scope, const Encoding& encoding, std::size_t depth) {
     const std::string name = tag_text(e.tag) + (e.vr[0] != '\0' ? std::string(" ") + e.vr.data() : std::string());
     if (e.length == undefined_length) {
       if (e.tag == pixel_data_tag) {
@@ -452,22 +452,22 @@ class Screen {
         return sequence(e, scope, encoding, depth);
       }
       // GDCM's repairs that would read another length than the one declared.
-      if (e.tag == Tag{0x00ff, 0x4aa5}) fail(e.start, name + ": GDCM reads the rest of the file from here as Pixel Data");
+      if (e.tag == ScreenTag{0x00ff, 0x4aa5}) fail(e.start, name + ": GDCM reads the rest of the file from here as Pixel Data");
       if (e.is("UL") && e.length == 6 && e.tag.group == 0x0009) {
         fail(e.start, name + " of 6 bytes: GDCM would read 4 of them (a Siemens repair) and lose its place");
       }
     } else {
-      if (e.length == 13 && e.tag != Tag{0x0008, 0x0070} && e.tag != Tag{0x0008, 0x0080}) {
+      if (e.length == 13 && e.tag != ScreenTag{0x0008, 0x0070} && e.tag != ScreenTag{0x0008, 0x0080}) {
         fail(e.start, name + ": odd value length 13: GDCM would read 10 bytes (a repair for GE files) and lose its place");
       }
-      if (e.tag == Tag{0x031e, 0x0324} && e.length == 0x31f031cu) {
+      if (e.tag == ScreenTag{0x031e, 0x0324} && e.length == 0x31f031cu) {
         fail(e.start, name + ": GDCM would read 202 bytes of it (a Papyrus repair) and lose its place");
       }
       // A value that opens with an Item is a sequence of defined length,
       // which GDCM parses when its items are asked for.
       if (e.length >= 8 && e.tag != pixel_data_tag) {
         const unsigned char* p = read(e.value, 4);
-        if (Tag{load16(p, encoding), load16(p + 2, encoding)} == item_tag) return sequence(e, scope, encoding, depth);
+        if (ScreenTag{load16(p, encoding), load16(p + 2, encoding)} == item_tag) return sequence(e, scope, encoding, depth);
       }
     }
     if (depth == 0 && e.tag == pixel_data_tag && layout_.pixel_offset == 0) {
@@ -480,17 +480,17 @@ class Screen {
   // A sequence (PS3.5 §7.5): items of defined length or closed by an Item
   // Delimitation; of defined length it ends at its length exactly, of
   // undefined length with a Sequence Delimitation.
-  std::uint64_t sequence(const Element& e, const Scope& scope, const Encoding& encoding, std::size_t depth) {
+  std::uint64_t sequence(const ScreenElement& e, const ScreenScope& scope, const Encoding& encoding, std::size_t depth) {
     if (depth + 1 > dicom_max_nesting) {
       fail(e.start, "sequences nested deeper than " + std::to_string(dicom_max_nesting) + " levels");
     }
     const bool defined = e.length != undefined_length;
-    const Scope inside{defined ? Scope::sequence : scope.kind, defined ? e.value + e.length : scope.end,
+    const ScreenScope inside{defined ? ScreenScope::sequence : scope.kind, defined ? e.value + e.length : scope.end,
                        defined ? e.start : scope.opened};
     const std::string what = "the sequence " + tag_text(e.tag) + " at byte " + std::to_string(e.start);
     std::uint64_t pos = e.value;
     while (!defined || pos < inside.end) {
-      const Element item = item_header(pos, inside, encoding, what);
+      const ScreenElement item = item_header(pos, inside, encoding, what);
       if (!defined && item.tag == sequence_end_tag) return item.value;
       if (item.tag != item_tag) {
         fail(pos, "expected an Item (FFFE,E000)" + std::string(defined ? "" : " or a Sequence Delimitation (FFFE,E0DD)") +
@@ -503,7 +503,7 @@ class Screen {
           fail(pos, "the Item of " + std::to_string(item.length) + " bytes goes past " + describe(inside) + " (" +
                         std::to_string(inside.end - item.value) + " bytes left)");
         }
-        pos = data_set(item.value, {Scope::item, item.value + item.length, item.start}, encoding, depth + 1, nullptr);
+        pos = data_set(item.value, {ScreenScope::item, item.value + item.length, item.start}, encoding, depth + 1, nullptr);
       }
     }
     return pos;
@@ -511,7 +511,7 @@ class Screen {
 
   // Encapsulated Pixel Data (PS3.5 A.4): a Basic Offset Table item, fragment
   // items of defined length, a Sequence Delimitation.
-  std::uint64_t fragments(const Element& e, const Scope& scope, const Encoding& encoding, std::size_t depth) {
+  std::uint64_t fragments(const ScreenElement& e, const ScreenScope& scope, const Encoding& encoding, std::size_t depth) {
     const std::string what = "the encapsulated Pixel Data at byte " + std::to_string(e.start);
     std::uint64_t pos = e.value;
     std::size_t count = 0;
@@ -519,7 +519,7 @@ class Screen {
     std::uint64_t first_offset = 0;
     std::uint32_t first_length = 0;
     for (bool table = true;; table = false) {
-      const Element item = item_header(pos, scope, encoding, what);
+      const ScreenElement item = item_header(pos, scope, encoding, what);
       if (item.tag == sequence_end_tag && !table) {
         if (depth == 0 && layout_.pixel_offset == 0) {
           layout_.pixel_offset = e.value;

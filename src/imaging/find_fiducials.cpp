@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <tuple>
 #include <unsupported/Eigen/LevenbergMarquardt>
 
@@ -16,7 +17,6 @@
 namespace vakhum {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
 // Sub-samples of a voxel box on the sphere's edge: at most this far apart, mm.
 constexpr double subsample_step = 0.2;
 // Re-weighting rounds (each a Levenberg-Marquardt fit with the weights and
@@ -420,7 +420,7 @@ BallFit fit_ball(const Grid& grid, const Component& component, const FiducialSea
   start.hu = component.peak;
   const Volume& v = grid.volume;
   const double voxel_volume = v.column_spacing * v.row_spacing * grid.thickness[component.lo[2]];
-  const double detected = std::cbrt(3.0 * static_cast<double>(component.voxels) * voxel_volume / (4.0 * pi));
+  const double detected = std::cbrt(3.0 * static_cast<double>(component.voxels) * voxel_volume / (4.0 * std::numbers::pi));
   // Every fit is scored on the same voxels, those within max_radius of the first centre.
   const double reach = search.max_radius;
   BallFit best;

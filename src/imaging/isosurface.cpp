@@ -39,16 +39,16 @@ int edge_between(int a, int b) {
   throw std::logic_error("isosurface: corners " + std::to_string(a) + ", " + std::to_string(b) + " share no edge");
 }
 
-struct Face {
+struct CubeFace {
   std::array<int, 4> corner{};  ///< counter-clockwise seen from outside the cube
   std::array<int, 4> edge{};    ///< edge[i] joins corner[i] and corner[i + 1]
 };
 
-std::array<Face, 6> cube_faces() {
-  std::array<Face, 6> faces;
+std::array<CubeFace, 6> cube_faces() {
+  std::array<CubeFace, 6> faces;
   for (int axis = 0; axis < 3; ++axis) {
     for (int side = 0; side < 2; ++side) {
-      Face& face = faces[2 * axis + side];
+      CubeFace& face = faces[2 * axis + side];
       std::vector<int> corners;
       for (int c = 0; c < 8; ++c) {
         if (corner_xyz[c][axis] == side) corners.push_back(c);
@@ -74,11 +74,11 @@ std::array<Face, 6> cube_faces() {
 // outside the cube, and the facets made from them counter-clockwise seen
 // from the outside (lower HU). A shared face is seen from opposite sides by
 // its two cubes, so they use its segments in opposite directions.
-std::vector<std::vector<int>> case_loops(int mask, const std::array<Face, 6>& faces) {
+std::vector<std::vector<int>> case_loops(int mask, const std::array<CubeFace, 6>& faces) {
   std::array<int, 12> next;
   next.fill(-1);
   const auto inside = [mask](int corner) { return (mask >> corner) & 1; };
-  for (const Face& face : faces) {
+  for (const CubeFace& face : faces) {
     for (int i = 0; i < 4; ++i) {
       if (inside(face.corner[i]) || !inside(face.corner[(i + 1) % 4])) continue;  // not an entry
       for (int k = 1; k < 4; ++k) {
@@ -155,7 +155,7 @@ void triangulate_loop(const std::vector<int>& loop, const std::array<std::array<
 CaseTable build_case_table() {
   const auto faces = cube_faces();
   std::array<std::array<bool, 12>, 12> same_face{};
-  for (const Face& face : faces) {
+  for (const CubeFace& face : faces) {
     for (int a : face.edge) {
       for (int b : face.edge) same_face[a][b] = true;
     }

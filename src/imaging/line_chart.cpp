@@ -45,7 +45,7 @@ struct Path {
   double width = curve_width;
 };
 
-struct Layout {
+struct ChartLayout {
   std::vector<Rule> rules;  // drawn first
   std::vector<Path> paths;
   std::vector<TextItem> texts;
@@ -110,8 +110,8 @@ void extend(double& low, double& high, const std::vector<double>& values) {
   }
 }
 
-Layout lay_out_chart(const LineChart& chart) {
-  Layout layout;
+ChartLayout lay_out_chart(const LineChart& chart) {
+  ChartLayout layout;
   const double width = static_cast<double>(chart.width), height = static_cast<double>(chart.height);
   const std::size_t columns = std::max<std::size_t>(1, chart.columns);
   const std::size_t rows = (chart.panels.size() + columns - 1) / columns;
@@ -291,7 +291,7 @@ void draw_path(RgbImage& image, const Path& path, std::vector<float>& coverage) 
 }  // namespace
 
 std::string line_chart_svg(const LineChart& chart) {
-  const Layout layout = lay_out_chart(chart);
+  const ChartLayout layout = lay_out_chart(chart);
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
                     std::to_string(chart.width) + "\" height=\"" + std::to_string(chart.height) + "\" viewBox=\"0 0 " +
                     std::to_string(chart.width) + " " + std::to_string(chart.height) + "\">\n";
@@ -327,7 +327,7 @@ std::string line_chart_svg(const LineChart& chart) {
 }
 
 RgbImage line_chart_image(const LineChart& chart) {
-  const Layout layout = lay_out_chart(chart);
+  const ChartLayout layout = lay_out_chart(chart);
   RgbImage image(chart.width, chart.height, white);
   for (const Rule& r : layout.rules) fill_rectangle(image, r.x0, r.y0, r.x1 + 1, r.y1 + 1, r.colour);
   std::vector<float> coverage(chart.width * chart.height, 0.0f);

@@ -27,7 +27,7 @@ std::optional<Eigen::Vector3d> recipe_origin(const LandmarkTable& table, const F
   return 0.5 * (a->position + b->position);
 }
 
-std::string mm(double value) { return format_rounded(value, 1) + " mm"; }
+std::string mm_rounded(double value) { return format_rounded(value, 1) + " mm"; }
 
 // Whether one body is in its own AF, and a sentence saying what showed it.
 std::optional<std::pair<bool, std::string>> judge_body(const LandmarkTable& table, const FrameRecipe& recipe) {
@@ -38,7 +38,7 @@ std::optional<std::pair<bool, std::string>> judge_body(const LandmarkTable& tabl
     const double turn = (frame.anatomical_to_table.rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
     if (offset > origin_tolerance_mm) {
       return std::pair{false, body + ": its " + recipe.segment + " anatomical frame (Eq. 10-12) has its origin " +
-                                  mm(offset) + " from the table's origin"};
+                                  mm_rounded(offset) + " from the table's origin"};
     }
     if (turn > axis_tolerance) {
       return std::pair{false, body + ": the axes of its " + recipe.segment +
@@ -53,7 +53,7 @@ std::optional<std::pair<bool, std::string>> judge_body(const LandmarkTable& tabl
     if (const std::optional<Eigen::Vector3d> origin = recipe_origin(table, recipe)) {
       if (origin->norm() > origin_tolerance_mm) {
         return std::pair{false, body + ": its " + recipe.segment + " anatomical frame origin lies " +
-                                    mm(origin->norm()) + " from the table's origin"};
+                                    mm_rounded(origin->norm()) + " from the table's origin"};
       }
       return std::pair{true, std::string()};
     }
@@ -70,7 +70,7 @@ std::optional<std::pair<bool, std::string>> judge_body(const LandmarkTable& tabl
   if (count == 0) return std::nullopt;
   const double distance = (sum / count).norm();
   if (distance > centroid_limit_mm) {
-    return std::pair{false, body + ": the centroid of its landmarks lies " + mm(distance) +
+    return std::pair{false, body + ": the centroid of its landmarks lies " + mm_rounded(distance) +
                                 " from the table's origin, farther than any body's landmarks from its own AF origin"};
   }
   return std::nullopt;  // near the origin: no proof either way
@@ -91,7 +91,7 @@ LandmarkFrameEvidence landmark_table_frame(const LandmarkTable& table) {
   }
   if (bodies.empty()) return {LandmarkFrame::unknown, "no body holds the landmarks of its anatomical frame"};
   return {LandmarkFrame::anatomical, "bodies " + bodies + " each sit in their own anatomical frame, origin within " +
-                                         mm(origin_tolerance_mm) + " of 0 and axes along X Y Z"};
+                                         mm_rounded(origin_tolerance_mm) + " of 0 and axes along X Y Z"};
 }
 
 void require_landmark_frame(const LandmarkTable& table, LandmarkFrame expected, const std::string& name) {

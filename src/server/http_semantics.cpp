@@ -40,7 +40,7 @@ int hex_value(char c) {
   return -1;
 }
 
-std::optional<std::uint64_t> parse_number(std::string_view text) {
+std::optional<std::uint64_t> parse_byte_count(std::string_view text) {
   if (text.empty() || text.size() > 19) return std::nullopt;
   std::uint64_t value = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -127,7 +127,7 @@ std::optional<ByteRange> parse_range(std::string_view header, std::uint64_t leng
   const std::string_view b = trim(spec.substr(dash + 1));
   ByteRange range;
   if (a.empty()) {  // suffix range: the last n bytes
-    const auto n = parse_number(b);
+    const auto n = parse_byte_count(b);
     if (!n) return std::nullopt;
     if (*n == 0 || length == 0) {
       unsatisfiable = true;
@@ -137,11 +137,11 @@ std::optional<ByteRange> parse_range(std::string_view header, std::uint64_t leng
     range.last = length - 1;
     return range;
   }
-  const auto first = parse_number(a);
+  const auto first = parse_byte_count(a);
   if (!first) return std::nullopt;
   std::uint64_t last = length == 0 ? 0 : length - 1;
   if (!b.empty()) {
-    const auto parsed = parse_number(b);
+    const auto parsed = parse_byte_count(b);
     if (!parsed || *parsed < *first) return std::nullopt;  // invalid: ignored (§14.2)
     last = std::min(*parsed, last);
   }

@@ -88,7 +88,10 @@ std::string file_name(std::string_view path) {
 
 std::string download_zip_href(const std::vector<std::int64_t>& ids) {
   std::string href = "/api/download.zip?ids=";
-  for (std::size_t i = 0; i < ids.size(); ++i) href += (i ? "," : "") + std::to_string(ids[i]);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (i > 0) href += ',';
+    href += std::to_string(ids[i]);
+  }
   return href;
 }
 

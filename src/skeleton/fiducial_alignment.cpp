@@ -76,7 +76,7 @@ class Cliques {
   std::vector<std::vector<std::size_t>> found_;
 };
 
-struct Candidate {
+struct PairCandidate {
   std::vector<Node> nodes;  // by low index
   FiducialAlignment fit;
 };
@@ -166,11 +166,11 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
       }
     }
   }
-  std::vector<Candidate> candidates;
+  std::vector<PairCandidate> candidates;
   std::size_t largest_misfit = 0;  // the most balls that agree in distances but fit no rotation
   double misfit_residual = 0;
   for (const auto& clique : Cliques(adjacent, 3).all()) {
-    Candidate candidate;
+    PairCandidate candidate;
     for (const std::size_t n : clique) candidate.nodes.push_back(nodes[n]);
     std::sort(candidate.nodes.begin(), candidate.nodes.end(),
               [](const Node& a, const Node& b) { return a.low < b.low; });
@@ -187,7 +187,7 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
   const std::size_t best_size =
       candidates.empty()
           ? 0
-          : std::max_element(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+          : std::max_element(candidates.begin(), candidates.end(), [](const PairCandidate& a, const PairCandidate& b) {
               return a.nodes.size() < b.nodes.size();
             })->nodes.size();
   if (largest_misfit > best_size) {
@@ -202,10 +202,10 @@ FiducialAlignment align_fiducials_low_to_up(const std::vector<Fiducial>& low_bal
                                      : "no 3 balls of one dataset are placed as 3 of the other") +
                      " (within " + tolerance + "); " + needed);
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+  std::sort(candidates.begin(), candidates.end(), [](const PairCandidate& a, const PairCandidate& b) {
     return a.nodes.size() != b.nodes.size() ? a.nodes.size() > b.nodes.size() : a.fit.rms < b.fit.rms;
   });
-  const Candidate& best = candidates.front();
+  const PairCandidate& best = candidates.front();
   std::vector<Eigen::Vector3d> matched;
   for (const Node& node : best.nodes) matched.push_back(low[node.low]);
   const double off_line = distance_from_line(matched);

@@ -17,7 +17,7 @@ namespace vakhum {
 namespace {
 
 // Table 3 prints 4 subjects; a wider table is fine, an absurd one is refused.
-constexpr std::size_t max_fields = 3 * 256 + 8;
+constexpr std::size_t max_table3_fields = 3 * 256 + 8;
 
 std::string segment_list() {
   std::string list;
@@ -171,7 +171,7 @@ class Parser {
 
   LineScanner scanner_;
   std::string name_;
-  std::array<std::string_view, max_fields> fields_{};
+  std::array<std::string_view, max_table3_fields> fields_{};
   std::size_t count_ = 0;
   RegistrationTable table_;
   std::map<std::string, std::size_t> first_line_;

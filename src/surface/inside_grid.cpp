@@ -11,17 +11,17 @@ namespace vakhum {
 namespace {
 
 // A point of the y-z plane.
-struct Point2 {
+struct GridPoint {
   double y;
   double z;
 };
 
-bool lexicographically_less(const Point2& a, const Point2& b) { return a.y < b.y || (a.y == b.y && a.z < b.z); }
+bool lexicographically_less(const GridPoint& a, const GridPoint& b) { return a.y < b.y || (a.y == b.y && a.z < b.z); }
 
 // The sign (+1, -1, or 0 for a degenerate edge) of the orientation of
 // (a, b, p + (eps, eps^2)): det = (b.y-a.y)(p.z-a.z) - (b.z-a.z)(p.y-a.y)
 // plus eps (a.z - b.z) plus eps^2 (b.y - a.y).
-int perturbed_orientation_canonical(const Point2& a, const Point2& b, const Point2& p) {
+int perturbed_orientation_canonical(const GridPoint& a, const GridPoint& b, const GridPoint& p) {
   const double det = (b.y - a.y) * (p.z - a.z) - (b.z - a.z) * (p.y - a.y);
   if (det > 0) return 1;
   if (det < 0) return -1;
@@ -32,13 +32,13 @@ int perturbed_orientation_canonical(const Point2& a, const Point2& b, const Poin
 
 // The same with the edge in either direction: one canonical evaluation,
 // so that a shared edge gives both triangles opposite signs exactly.
-int perturbed_orientation(const Point2& a, const Point2& b, const Point2& p) {
+int perturbed_orientation(const GridPoint& a, const GridPoint& b, const GridPoint& p) {
   if (lexicographically_less(a, b)) return perturbed_orientation_canonical(a, b, p);
   return -perturbed_orientation_canonical(b, a, p);
 }
 
 // The plain orientation determinant (twice the signed area of a, b, p).
-double orientation(const Point2& a, const Point2& b, const Point2& p) {
+double orientation(const GridPoint& a, const GridPoint& b, const GridPoint& p) {
   return (b.y - a.y) * (p.z - a.z) - (b.z - a.z) * (p.y - a.y);
 }
 
@@ -63,13 +63,13 @@ std::vector<std::uint8_t> inside_grid(const TriMesh& surface, const Eigen::Vecto
     const Eigen::Vector3d& a = surface.vertices[t[0]];
     const Eigen::Vector3d& b = surface.vertices[t[1]];
     const Eigen::Vector3d& c = surface.vertices[t[2]];
-    const Point2 pa{a.y(), a.z()}, pb{b.y(), b.z()}, pc{c.y(), c.z()};
+    const GridPoint pa{a.y(), a.z()}, pb{b.y(), b.z()}, pc{c.y(), c.z()};
     std::size_t j0, j1, k0, k1;
     row_range(std::min({a.y(), b.y(), c.y()}), std::max({a.y(), b.y(), c.y()}), first.y(), ny, j0, j1);
     row_range(std::min({a.z(), b.z(), c.z()}), std::max({a.z(), b.z(), c.z()}), first.z(), nz, k0, k1);
     for (std::size_t k = k0; k < k1; ++k) {
       for (std::size_t j = j0; j < j1; ++j) {
-        const Point2 p{first.y() + spacing * static_cast<double>(j), first.z() + spacing * static_cast<double>(k)};
+        const GridPoint p{first.y() + spacing * static_cast<double>(j), first.z() + spacing * static_cast<double>(k)};
         const int s0 = perturbed_orientation(pb, pc, p);
         const int s1 = perturbed_orientation(pc, pa, p);
         const int s2 = perturbed_orientation(pa, pb, p);

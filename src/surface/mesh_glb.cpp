@@ -15,8 +15,6 @@
 namespace vakhum {
 namespace {
 
-constexpr double metres_per_mm = 0.001;  // glTF §3.4: metres
-
 // The sRGB transfer function inverted: an 8-bit sRGB value as linear light.
 float linear_from_srgb(std::uint8_t value) {
   const double c = value / 255.0;

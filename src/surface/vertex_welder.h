@@ -8,8 +8,6 @@
 // array; for double keys a slot holds a 32-bit tag of the hash and the
 // index (8 bytes, not 32), and a tag match is confirmed on the vertex.
 
-#include <sys/mman.h>
-
 #include <Eigen/Core>
 #include <bit>
 #include <cstdint>
@@ -18,22 +16,9 @@
 #include <type_traits>
 #include <vector>
 
-namespace vakhum {
+#include "vakhum/io/mapped_file.h"  // advise_huge_pages
 
-/// Asks Linux to back a large allocation not yet written to with 2 MiB
-/// pages: one page fault where there would be 512, which in a virtual
-/// machine costs more than the welding itself. A hint; nothing else changes.
-inline void advise_huge_pages(const void* data, std::size_t bytes) {
-#ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t page = 4096;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
-  const auto end = reinterpret_cast<std::uintptr_t>(data) + bytes;
-  if (end > begin + (std::uintptr_t{1} << 21)) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#else
-  (void)data;
-  (void)bytes;
-#endif
-}
+namespace vakhum {
 
 template <class Scalar>
 class VertexWelder {

@@ -47,7 +47,7 @@ bool parse_vrml_number(std::string_view token, double& value) {
 }
 
 // 'text' (built by appending: GCC 12 warns falsely, -Wrestrict, on "'" + string).
-std::string quoted(std::string_view text) {
+std::string quoted_token(std::string_view text) {
   std::string out(1, '\'');
   out += text;
   out += '\'';
@@ -58,7 +58,7 @@ std::string describe(const VrmlToken& token) {
   switch (token.kind) {
     case VrmlTokenKind::end: return "the end of the file";
     case VrmlTokenKind::string: return "a string";
-    default: return quoted(token.text);
+    default: return quoted_token(token.text);
   }
 }
 
@@ -105,7 +105,7 @@ class SceneParser {
         case VrmlTokenKind::close_brace:
         case VrmlTokenKind::close_bracket: --depth; break;
         case VrmlTokenKind::end:
-          fail(open.line, quoted(open.text) + " opened here is never closed (end of file reached)");
+          fail(open.line, quoted_token(open.text) + " opened here is never closed (end of file reached)");
         default: break;
       }
     }

@@ -2,7 +2,7 @@
 // The stages, in the order of the guide's chapters, each writing its
 // section's archives: the CT (II), the bone models (III), the landmark
 // files (V, VII), the FE meshes (IV), the trials (VI) and their simulations,
-// then DOC/truth.json and DOC/dataset_description.json.
+// then DOC/truth.ordered_json and DOC/dataset_description.ordered_json.
 #include "vakhum/synthetic/write_subject.h"
 
 #include <fstream>
@@ -42,7 +42,7 @@ namespace vakhum::synthetic {
 namespace {
 
 namespace fs = std::filesystem;
-using json = nlohmann::ordered_json;
+using ordered_json = nlohmann::ordered_json;
 
 /// "subj901": the short form the guide's file names use.
 std::string short_name(std::string_view subject) { return "subj" + std::string(subject.substr(7)); }
@@ -111,10 +111,10 @@ class Tree {
   SubjectSummary& summary_;
 };
 
-json vector_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+ordered_json ordered_vector_json(const Eigen::Vector3d& v) { return ordered_json::array({v.x(), v.y(), v.z()}); }
 
-json transform_json(const RigidTransform& t) {
-  json rows = json::array();
+ordered_json transform_json(const RigidTransform& t) {
+  ordered_json rows = ordered_json::array();
   for (int r = 0; r < 3; ++r) {
     rows.push_back({t.rotation(r, 0), t.rotation(r, 1), t.rotation(r, 2), t.translation(r)});
   }
@@ -123,7 +123,7 @@ json transform_json(const RigidTransform& t) {
 }
 
 /// The bone model's name in the files: "femur_r".
-std::string model_name(Bone bone, Side side) {
+std::string bone_model_name(Bone bone, Side side) {
   return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
 }
 
@@ -223,7 +223,7 @@ void write_bones(Tree& tree, const std::vector<BoneModel>& models, const std::st
     const char* extension;
   };
   for (const BoneModel& m : models) {
-    const std::string name = model_name(m.bone, m.side);
+    const std::string name = bone_model_name(m.bone, m.side);
     for (const auto& [resolution, mesh] : {std::pair<const char*, const TriMesh*>{"full", &m.full},
                                            {"medium", &m.medium},
                                            {"small", &m.small}}) {
@@ -258,10 +258,10 @@ void write_landmarks(Tree& tree, const std::vector<CtDatasetPlan>& plans, const 
 
 // ---- chapter IV ------------------------------------------------------------
 
-json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const SubjectOptions& options,
+ordered_json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const SubjectOptions& options,
               const std::string& subj) {
   std::vector<ZipOutputMember> members;
-  json levels = json::array();
+  ordered_json levels = ordered_json::array();
   for (int level : options.fe_levels) {
     HexMeshOptions hex;
     hex.level = level;
@@ -289,7 +289,7 @@ json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const Subjec
 std::vector<PosedBone> posed_bones(const std::vector<BoneModel>& models, const RegistrationTable& registration) {
   std::vector<PosedBone> posed;
   for (const BoneModel& m : models) {
-    const std::string name = model_name(m.bone, m.side);
+    const std::string name = bone_model_name(m.bone, m.side);
     const std::string segment = table3_segment_of(*find_bone(name));
     const RigidTransform ct_to_reference = ct_to_kinematics(registration, subject_name, segment);  // Eq. 9
     PosedBone bone{name, pgd_segment_of(segment), m.small};
@@ -343,7 +343,7 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   write_landmarks(tree, plans, registration, subj);
 
   // Chapter IV: the right femur's hexahedral meshes with materials from dataset1.
-  json fe_levels = json::array();
+  ordered_json fe_levels = ordered_json::array();
   if (!options.fe_levels.empty()) {
     const auto femur = std::find_if(models.begin(), models.end(), [](const BoneModel& m) {
       return m.bone == Bone::femur && m.side == Side::right;
@@ -385,17 +385,17 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   }
   tree.archive(fs::path("DATA/vakhum_simulation") / (subj + "_simulation.zip"), simulations);
 
-  // DOC/truth.json: every generating parameter.
-  json truth;
+  // DOC/truth.ordered_json: every generating parameter.
+  ordered_json truth;
   truth["subject"] = subject_name;
   truth["registered_to"] = registered_subject_name;
   truth["registered_scale"] = registered_scale;
   truth["frames"] = {{"standing", "y up, x anterior, z right, mm; the ground at y = -10 (ERRATA, Reference frames)"},
                      {"ct", "DICOM patient coordinates (LPS), mm, one frame per dataset"}};
   truth["seeds"] = {{"ct_noise", options.ct.seed}, {"marker_noise", options.seed}};
-  json datasets = json::array();
+  ordered_json datasets = ordered_json::array();
   for (const CtDatasetPlan& plan : plans) {
-    json sequences = json::array();
+    ordered_json sequences = ordered_json::array();
     for (const CtSequence& s : plan.sequences) {
       sequences.push_back({{"sequence", s.number},
                            {"description", s.description},
@@ -415,8 +415,8 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   truth["ct"] = datasets;
   const RigidTransform c = low_to_up();
   truth["low_to_up"] = {{"matrix", transform_json(c)},
-                        {"rotation_vector_deg", vector_json(rotation_vector_from_matrix(c.rotation) * 180.0 / M_PI)},
-                        {"translation_mm", vector_json(c.translation)}};
+                        {"rotation_vector_deg", ordered_vector_json(rotation_vector_from_matrix(c.rotation) * 180.0 / M_PI)},
+                        {"translation_mm", ordered_vector_json(c.translation)}};
   truth["hu"] = {{"air", -1000}, {"fat", -100}, {"muscle", 40}, {"marrow", "25 to 50"},
                  {"trabecular", "150 to 600, rising toward the epiphyses"}, {"cortical", "1900 to 1300"},
                  {"aluminium", 2500}, {"pin", 1400}};
@@ -424,36 +424,36 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   truth["hu_to_density"] = {{"law", "rho_QCT = a + b HU (g/cm^3), E = b_E rho^c_E (MPa): BONEMAT's defaults"},
                             {"a", law.calibration.a}, {"b", law.calibration.b},
                             {"b_E", law.elasticity.relations[0].b}, {"c_E", law.elasticity.relations[0].c}};
-  json landmarks;
-  for (const auto& [name, p] : standing_landmarks()) landmarks[name] = vector_json(p);
+  ordered_json landmarks;
+  for (const auto& [name, p] : standing_landmarks()) landmarks[name] = ordered_vector_json(p);
   truth["landmarks_standing"] = landmarks;
-  json balls = json::array();
+  ordered_json balls = ordered_json::array();
   for (const FiducialBall& f : fiducials()) {
-    json ball = {{"name", f.name}, {"bone", bone_word(f.bone)}, {"radius_mm", f.radius},
-                 {"standing", vector_json(f.centre)}};
+    ordered_json ball = {{"name", f.name}, {"bone", bone_word(f.bone)}, {"radius_mm", f.radius},
+                 {"standing", ordered_vector_json(f.centre)}};
     for (const CtDatasetPlan& plan : plans) {
       const Eigen::Vector3d ct = plan.standing_to_ct(f.centre);
       if (ct.z() > plan.slice_z.front() + f.radius && ct.z() < plan.slice_z.back() - f.radius) {
-        ball["dataset" + std::to_string(plan.number)] = vector_json(ct);
+        ball["dataset" + std::to_string(plan.number)] = ordered_vector_json(ct);
       }
     }
     balls.push_back(ball);
   }
   truth["fiducials"] = balls;
-  json registration_json = json::array();
+  ordered_json registration_json = ordered_json::array();
   for (const SegmentRegistration& r : registration.entries) {
     registration_json.push_back(
-        {{"segment", r.segment}, {"theta_deg", vector_json(r.theta)}, {"d_mm", vector_json(r.translation)}});
+        {{"segment", r.segment}, {"theta_deg", ordered_vector_json(r.theta)}, {"d_mm", ordered_vector_json(r.translation)}});
   }
   truth["registration"] = registration_json;
   truth["fe_levels"] = fe_levels;
   const auto angle_curves = [](const GaitTruth& t) {
-    json sides;
+    ordered_json sides;
     for (Side side : {Side::right, Side::left}) {
-      json joints;
+      ordered_json joints;
       const char* joint_names[] = {"hip", "knee", "ankle"};
       for (std::size_t j = 0; j < 3; ++j) {
-        json flexion = json::array(), adduction = json::array(), rotation = json::array();
+        ordered_json flexion = ordered_json::array(), adduction = ordered_json::array(), rotation = ordered_json::array();
         for (const Eigen::Vector3d& a : t.joint_angles[static_cast<std::size_t>(side)][j]) {
           flexion.push_back(a.x());
           adduction.push_back(a.y());
@@ -465,7 +465,7 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
     }
     return sides;
   };
-  truth["trials"] = json::array({{{"file", "DATA/vakhum_pgd_invivo/" + subj + "_pgd_invivo.zip/" + walking_name + ".pgd"},
+  truth["trials"] = ordered_json::array({{{"file", "DATA/vakhum_pgd_invivo/" + subj + "_pgd_invivo.zip/" + walking_name + ".pgd"},
                                    {"task", "walking"}, {"frames", walking.truth.frame_count},
                                    {"interval_s", walking.truth.interval_s}, {"marker_noise_mm", options.marker_noise_mm},
                                    {"seed", walking_options.seed}},
@@ -477,9 +477,9 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   truth["joint_angles"] = angle_curves(walking.truth);
   tree.file("DOC/truth.json", truth.dump(1) + "\n");
 
-  // DOC/dataset_description.json: the licence and how to cite, shaped like a
-  // BIDS dataset_description.json (the website's subject page shows it).
-  const json description = {
+  // DOC/dataset_description.ordered_json: the licence and how to cite, shaped like a
+  // BIDS dataset_description.ordered_json (the website's subject page shows it).
+  const ordered_json description = {
       {"Name", "VAKHUM synthetic subject " + std::string(subject_name)},
       {"BIDSVersion", "1.9.0"},
       {"DatasetType", "raw"},

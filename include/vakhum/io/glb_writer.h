@@ -24,6 +24,9 @@
 
 namespace vakhum {
 
+/// glTF 2.0 (§3.4) and H-Anim 1.1 give positions in metres; vakhum works in mm.
+inline constexpr double metres_per_mm = 0.001;
+
 /// What a buffer view is bound to (§3.6.1: bufferView.target); none for
 /// animation data, which no vertex attribute reads.
 enum class GltfTarget { none = 0, array_buffer = 34962, element_array_buffer = 34963 };

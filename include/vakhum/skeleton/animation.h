@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "vakhum/geometry/rigid_transform.h"
+#include "vakhum/io/glb_writer.h"  // metres_per_mm: the simulation files are in metres
 #include "vakhum/kinematics/anatomical_segment.h"
 #include "vakhum/kinematics/trial.h"
 #include "vakhum/skeleton/posed_bone.h"
@@ -98,8 +99,6 @@ RigidTransform joint_local_motion(const Animation& animation, std::size_t joint,
 /// (flat, red right and blue left) or bones (smooth, bone-white).
 enum class AnimationStyle { segments, bones };
 
-/// The simulation files are in metres (H-Anim 1.1 and glTF 2.0 both say so).
-inline constexpr double metres_per_mm = 0.001;
 
 /// The fields of a VRML/X3D Transform or H-Anim Joint with centre c that
 /// give the local motion p -> R p + t (ISO/IEC 14772-1 §6.52: P' = T C R -C P):
