@@ -23,6 +23,7 @@ set_target_properties(vakhum_python PROPERTIES
 target_link_libraries(vakhum_python PRIVATE vakhum::vakhum)
 target_include_directories(vakhum_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 vakhum_strict_warnings(vakhum_python)
+target_precompile_headers(vakhum_python PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h>)
 
 # The pure-Python files of the package, copied next to the module.
 set(VAKHUM_PYTHON_FILES __init__.py __init__.pyi py.typed)

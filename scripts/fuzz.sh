@@ -62,6 +62,8 @@ build() {
   scripts/setup.sh --fuzz
   local launcher=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Hits with precompiled headers (docs/building.md).
+  export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
   # -O1 and line tables only: a third faster to compile than -O2 -g, stacks
   # still name file and line. No NDEBUG: assertions (Eigen's too) stay on.
   cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++-14 -DVAKHUM_FUZZ=ON \

@@ -113,7 +113,27 @@ target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
 vakhum_strict_warnings(vakhum_tests)
-gtest_discover_tests(vakhum_tests DISCOVERY_TIMEOUT 60)
+target_precompile_headers(vakhum_tests PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <gtest/gtest.h>)
+# One CTest test per GoogleTest case; under the sanitizers (VAKHUM_FUZZ) a
+# process takes about half a second to start, so there the cases run in
+# shards of one process each instead (GoogleTest's GTEST_TOTAL_SHARDS).
+function(vakhum_gtest_tests target shards)
+  if(VAKHUM_FUZZ)
+    math(EXPR last "${shards} - 1")
+    foreach(shard RANGE ${last})
+      add_test(NAME ${target}_shard_${shard} COMMAND ${target})
+      set_tests_properties(${target}_shard_${shard} PROPERTIES ${ARGN} TIMEOUT 1800
+                           ENVIRONMENT "GTEST_TOTAL_SHARDS=${shards};GTEST_SHARD_INDEX=${shard}")
+    endforeach()
+  else()
+    if(ARGN)
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ${ARGN})
+    else()
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+    endif()
+  endif()
+endfunction()
+vakhum_gtest_tests(vakhum_tests 6)
 
 # Files from other projects (../shared/reference, see its SOURCES.md); the
 # tests skip themselves when it is absent, and fail instead when CI=true
@@ -135,7 +155,8 @@ target_compile_definitions(vakhum_conformance_tests PRIVATE
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"
   VAKHUM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
 vakhum_strict_warnings(vakhum_conformance_tests)
-gtest_discover_tests(vakhum_conformance_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS conformance)
+target_precompile_headers(vakhum_conformance_tests PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <gtest/gtest.h>)
+vakhum_gtest_tests(vakhum_conformance_tests 2 LABELS conformance)
 
 # The command line, driven as a user drives it.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
@@ -157,9 +178,6 @@ add_test(NAME cli_serve_previews COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET
 add_test(NAME cli_serve_postgres COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          VAKHUM_TEST_CATALOG=postgres bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_cli_tests.sh)
 set_tests_properties(cli_serve_postgres PROPERTIES SKIP_RETURN_CODE 77)
-add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
-set_tests_properties(cli_demo PROPERTIES TIMEOUT 900)
 add_test(NAME cli_mesh_info_quick COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_info_quick_cli_tests.sh)
 set_tests_properties(cli_mesh_info_quick PROPERTIES SKIP_RETURN_CODE 77)
@@ -207,6 +225,11 @@ foreach(page home search download mesh fe ct trial landmarks skeleton)
   set_tests_properties(browser_${page} PROPERTIES FIXTURES_REQUIRED browser_tree LABELS browser
                        SKIP_RETURN_CODE 77 RESOURCE_LOCK vakhum_browser TIMEOUT 300)
 endforeach()
+
+# vakhum demo on the subject of browser_tree (a copy), which it also writes once more.
+add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
+         VAKHUM_TREE=${VAKHUM_BROWSER_TREE} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
+set_tests_properties(cli_demo PROPERTIES FIXTURES_REQUIRED browser_tree TIMEOUT 900)
 
 # The Python module (issue 12, docs/python.md): pytest, one CTest test per
 # file, against build/python/vakhum. Without the module (no pybind11-dev or
