@@ -3,9 +3,15 @@
 # them, with independent readers: pydicom reads every DICOM file (IPP,
 # spacing, thickness against truth.json), meshio every STL, tovrmlx3d
 # (view3dscene's parser) the VRML; the catalog recovers every name's facts.
-# $VAKHUM is the binary. Prints "N passed, N failed"; non-zero on a failure.
+# $VAKHUM is the binary; $VAKHUM_TREE the subject that the CTest fixture
+# browser_tree wrote with `demo --subject --fe-levels 1,2,3`
+# (tests/browser/write_tree.sh): this script checks a copy of it, and writes
+# the subject once more with the same options, which must give the same
+# bytes. (Writing a subject is the suite's costliest step, so it is done
+# twice, not four times.) Prints "N passed, N failed"; non-zero on a failure.
 set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
+: "${VAKHUM_TREE:?set VAKHUM_TREE to the subject of tests/browser/write_tree.sh}"
 VAKHUM=$(realpath "$VAKHUM")
 source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 PY=/usr/bin/python3
@@ -15,9 +21,15 @@ peer() {  # peer NAME MODULE: true if MODULE imports; under CI=true a missing pe
   return 1
 }
 
-# The database only.
-check "demo --subject exits 0" exits 0 "$VAKHUM" --quiet demo --subject -o "$work/subject"
+# The database only: the fixture's subject, copied without its catalog, and
+# the same subject written again here.
 subject="$work/subject"
+mkdir "$subject"
+cp -r "$VAKHUM_TREE/DOC" "$VAKHUM_TREE/DATA" "$subject/"
+check "demo --subject exits 0" exits 0 "$VAKHUM" --quiet demo --subject --fe-levels 1,2,3 -o "$work/again"
+check "two runs are bit-identical" diff -r "$subject" "$work/again"
+check "no scratch left behind" test ! -e "$work/again/.scratch"
+check "a second --subject into a foreign folder exits 2" exits 2 "$VAKHUM" demo --subject -o "$work"
 check "it writes DOC/truth.json" test -s "$subject/DOC/truth.json"
 check "six DICOM sequences" test "$(ls "$subject"/DATA/vakhum_dicom/subj901_dataset?_sequence?.zip | wc -l)" -eq 6
 check "16 bones x 3 resolutions of STL" test "$(ls "$subject"/DATA/vakhum_stl/*.zip | wc -l)" -eq 48
@@ -26,13 +38,6 @@ check "the trials" test -s "$subject/DATA/vakhum_pgd_invivo/subj901_pgd_invivo.z
 check "the registered trials" test -s "$subject/DATA/vakhum_pgd_register/subj901-902_pgd_register.zip"
 check "the simulations" test -s "$subject/DATA/vakhum_simulation/subj901_simulation.zip"
 check "the FE meshes" test -s "$subject/DATA/vakhum_fem/subj901_fem.zip"
-check "no scratch left behind" test ! -e "$subject/.scratch"
-
-# Deterministic: the same options give the same bytes.
-"$VAKHUM" --quiet demo --subject --fe-levels 1 -o "$work/again" >/dev/null
-"$VAKHUM" --quiet demo --subject --fe-levels 1 -o "$work/again2" >/dev/null
-check "two runs are bit-identical" diff -r "$work/again" "$work/again2"
-check "a second --subject into a foreign folder exits 2" exits 2 "$VAKHUM" demo --subject -o "$work"
 
 # Chapter I: the catalog understands every file.
 check "db index exits 0" exits 0 "$VAKHUM" --quiet db index "$subject"
