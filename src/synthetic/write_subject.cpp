@@ -2,7 +2,7 @@
 // The stages, in the order of the guide's chapters, each writing its
 // section's archives: the CT (II), the bone models (III), the landmark
 // files (V, VII), the FE meshes (IV), the trials (VI) and their simulations,
-// then DOC/truth.ordered_json and DOC/dataset_description.ordered_json.
+// then DOC/truth.json and DOC/dataset_description.json.
 #include "vakhum/synthetic/write_subject.h"
 
 #include <fstream>
@@ -385,7 +385,7 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   }
   tree.archive(fs::path("DATA/vakhum_simulation") / (subj + "_simulation.zip"), simulations);
 
-  // DOC/truth.ordered_json: every generating parameter.
+  // DOC/truth.json: every generating parameter.
   ordered_json truth;
   truth["subject"] = subject_name;
   truth["registered_to"] = registered_subject_name;
@@ -477,8 +477,8 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   truth["joint_angles"] = angle_curves(walking.truth);
   tree.file("DOC/truth.json", truth.dump(1) + "\n");
 
-  // DOC/dataset_description.ordered_json: the licence and how to cite, shaped like a
-  // BIDS dataset_description.ordered_json (the website's subject page shows it).
+  // DOC/dataset_description.json: the licence and how to cite, shaped like a
+  // BIDS dataset_description.json (the website's subject page shows it).
   const ordered_json description = {
       {"Name", "VAKHUM synthetic subject " + std::string(subject_name)},
       {"BIDSVersion", "1.9.0"},
