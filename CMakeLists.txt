@@ -79,8 +79,9 @@ find_file(VAKHUM_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
 # batch (2.3 times faster at -O3); hence no two sources may give one name to
 # different things, even inside an anonymous namespace.
 # -DVAKHUM_UNITY_BUILD=OFF compiles source by source.
-option(VAKHUM_UNITY_BUILD "Compile the library's sources in batches of 16 (a unity build)" ON)
-# The other targets (CLI, tests, Python module) use precompiled headers: the
+option(VAKHUM_UNITY_BUILD "Compile the sources in batches (16 for the library, 8 for the CLI and the tests)" ON)
+# The CLI and the tests are unity builds too, 8 sources a batch, under the
+# same rule. They, and the Python module, also use precompiled headers: the
 # standard, Eigen and JSON headers that most of their sources include are
 # parsed once per target. -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON builds without.
 set(VAKHUM_PRECOMPILED_HEADERS
@@ -357,6 +358,7 @@ set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)
 vakhum_strict_warnings(vakhum_cli)
 target_precompile_headers(vakhum_cli PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <CLI/CLI.hpp>)
+set_target_properties(vakhum_cli PROPERTIES UNITY_BUILD ${VAKHUM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 
 # cmake --install: the command on PATH, and what `vakhum serve` reads at run
 # time from $prefix/share/vakhum (server/site.h): the front end with the npm

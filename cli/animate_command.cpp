@@ -20,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Options {
+struct AnimateOptions {
   std::string trial;
   std::string registration;
   std::string subject;
@@ -39,7 +39,7 @@ struct Options {
 
 // The output file: -o itself when it names a .wrl/.x3d/.glb file, else
 // DIR/HANIMsimulation/<trial>_<seg|bon>[_sm].<format> (the guide's names).
-fs::path output_path(const Options& o, bool bones) {
+fs::path output_path(const AnimateOptions& o, bool bones) {
   return simulation_output_path(o.output, fs::path(o.trial).stem().string(),
                                 bones ? AnimationStyle::bones : AnimationStyle::segments, o.smooth_hz > 0.0, o.format);
 }
@@ -54,7 +54,7 @@ struct Outputs {
   BakeFormat bake_format = BakeFormat::binary_float32;
 };
 
-void add_outputs(const Options& o, const fs::path& output, Outputs& outputs) {
+void add_outputs(const AnimateOptions& o, const fs::path& output, Outputs& outputs) {
   if (output != fs::path(o.output)) {  // -o FOLDER: made if its parent exists, as the guide's tree below it
     check_output_dir(o.output, o.mkdir);
     outputs.animation = add_output(outputs.set, output, {.create_parents = true});
@@ -77,7 +77,7 @@ void add_outputs(const Options& o, const fs::path& output, Outputs& outputs) {
                             true);
 }
 
-void animate(const Options& o, const Globals& globals) {
+void animate(const AnimateOptions& o, const Globals& globals) {
   const bool bones = !o.meshes.empty();
   if (bones != !o.registration.empty()) throw CLI::ValidationError("--bones and --mesh go together");
   if (!o.bake.empty() && !bones) throw CLI::ValidationError("--bake needs the bones: --bones REGISTRATION --mesh FILES...");
@@ -143,7 +143,7 @@ void animate(const Options& o, const Globals& globals) {
 }  // namespace
 
 void add_animate_command(CLI::App& app, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<AnimateOptions>();
   CLI::App* command = app.add_subcommand(
       "animate",
       "A PGD trial in motion (guide chapter VI, §6.4) as the simulations of vakhum_simulation: the §6.1\n"

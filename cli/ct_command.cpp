@@ -235,12 +235,12 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
                     fixed(n.x(), 3) + ", " + fixed(n.y(), 3) + ", " + fixed(n.z(), 3) + ")");
 }
 
-struct ExportOptions {
+struct CtExportOptions {
   std::string folder, output, spacing;
   std::size_t dataset = 1;
 };
 
-void run_export(const Globals& globals, const ExportOptions& o) {
+void run_ct_export(const Globals& globals, const CtExportOptions& o) {
   const std::string name = o.output;
   const bool nifti = name.ends_with(".nii") || name.ends_with(".nii.gz");
   if (!nifti && !name.ends_with(".nrrd")) {
@@ -363,7 +363,7 @@ void add_ct_slice_command(CLI::App& ct, const Globals& globals, Action& run) {
 }
 
 void add_ct_export_command(CLI::App& ct, const Globals& globals, Action& run) {
-  auto e = std::make_shared<ExportOptions>();
+  auto e = std::make_shared<CtExportOptions>();
   CLI::App* export_command = ct.add_subcommand(
       "export", "The stacked dataset as NRRD (3D Slicer) or NIfTI-1 (.nii, .nii.gz), geometry in the CT frame.\n"
                 "Unevenly spaced slices (1 mm and 3 mm sequences) are resampled along the normal at the finest\n"
@@ -372,7 +372,7 @@ void add_ct_export_command(CLI::App& ct, const Globals& globals, Action& run) {
   add_ct_input_options(*export_command, e->folder, &e->dataset);
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
   export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
-  export_command->callback([e, &globals, &run] { run = [e, &globals] { run_export(globals, *e); }; });
+  export_command->callback([e, &globals, &run] { run = [e, &globals] { run_ct_export(globals, *e); }; });
 }
 
 }  // namespace

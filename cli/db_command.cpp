@@ -15,7 +15,7 @@
 namespace vakhum::cli {
 namespace {
 
-struct Options {
+struct DbOptions {
   std::string root, catalog, path, output;
   bool json = false;
   EntryFilter filter;
@@ -23,18 +23,18 @@ struct Options {
 
 // The catalog's location: --catalog (a file, or a PostgreSQL URL or
 // connection string), else ROOT/.vakhum/catalog.sqlite.
-std::string catalog_location(const Options& o) {
+std::string catalog_location(const DbOptions& o) {
   return o.catalog.empty() ? default_catalog_path(o.root).string() : o.catalog;
 }
 
-IndexOptions index_options(const Options& o, const Globals& globals, const char* label) {
+IndexOptions index_options(const DbOptions& o, const Globals& globals, const char* label) {
   return {catalog_location(o), 0, progress_reporter(globals, label)};
 }
 
 // The catalog file that ls, show, get and check read: a missing one is a
 // command-line mistake (a mistyped --catalog, or a tree never indexed). A
 // PostgreSQL catalog says itself when it is not one (exit 4).
-void check_catalog_exists(const Options& o) {
+void check_catalog_exists(const DbOptions& o) {
   if (is_postgres_location(o.catalog)) return;
   const std::filesystem::path path = catalog_location(o);
   std::error_code error;
@@ -46,7 +46,7 @@ void check_catalog_exists(const Options& o) {
 
 // The catalog file that index writes: an explicit --catalog in an existing
 // folder; the default one in ROOT/.vakhum/, made if needed.
-void check_catalog_output(const Options& o) {
+void check_catalog_output(const DbOptions& o) {
   if (is_postgres_location(o.catalog)) return;
   if (o.catalog.empty()) {
     check_output(default_catalog_path(o.root), {.create_parents = true});
@@ -55,7 +55,7 @@ void check_catalog_output(const Options& o) {
   }
 }
 
-void print_index(const Options& o, const Globals& globals) {
+void print_index(const DbOptions& o, const Globals& globals) {
   check_catalog_output(o);
   const IndexSummary s = index_repository(o.root, index_options(o, globals, "reading"));
   if (o.json) {
@@ -96,7 +96,7 @@ std::string facts_text(const nlohmann::json& e) {
   return out;
 }
 
-void print_list(const Options& o) {
+void print_list(const DbOptions& o) {
   const EntryFilter filter = option_value("", [&] { return normalised_filter(o.filter); });
   check_catalog_exists(o);
   const std::unique_ptr<const Catalog> catalog = open_catalog(catalog_location(o), true);
@@ -118,7 +118,7 @@ void print_list(const Options& o) {
   }
 }
 
-CatalogEntry find_entry(const Options& o) {
+CatalogEntry find_entry(const DbOptions& o) {
   check_catalog_exists(o);
   const std::unique_ptr<const Catalog> catalog = open_catalog(catalog_location(o), true);
   std::optional<CatalogEntry> entry = catalog->entry(std::filesystem::path(o.path).generic_string());
@@ -126,7 +126,7 @@ CatalogEntry find_entry(const Options& o) {
   return *entry;
 }
 
-void print_show(const Options& o) {
+void print_show(const DbOptions& o) {
   const nlohmann::json j = entry_json(find_entry(o));
   if (o.json) {
     std::cout << j.dump(2) << '\n';
@@ -139,14 +139,14 @@ void print_show(const Options& o) {
   }
 }
 
-void get_member(const Options& o, const Globals& globals) {
+void get_member(const DbOptions& o, const Globals& globals) {
   check_output(o.output);  // before any input is read
   const std::string bytes = read_entry(o.root, find_entry(o));
   write_file_atomically(o.output, bytes);
   note(globals, "wrote " + o.output + " (" + std::to_string(bytes.size()) + " bytes)");
 }
 
-void run_check(const Options& o, const Globals& globals) {
+void run_check(const DbOptions& o, const Globals& globals) {
   check_catalog_exists(o);
   const std::vector<CheckProblem> problems = check_repository(o.root, index_options(o, globals, "checking"));
   if (o.json) {
@@ -164,7 +164,7 @@ void run_check(const Options& o, const Globals& globals) {
 }
 
 // The tree and its catalog, as every db command takes them.
-void add_root_options(CLI::App* command, Options& o) {
+void add_root_options(CLI::App* command, DbOptions& o) {
   command->add_option("root", o.root, "The repository tree (the folder holding DOC/ and DATA/)")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -174,7 +174,7 @@ void add_root_options(CLI::App* command, Options& o) {
 }
 
 void add_index_command(CLI::App& db, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DbOptions>();
   CLI::App* index = db.add_subcommand(
       "index",
       "Builds or updates the catalog: one entry per file and archive member, its kind and figures from its\n"
@@ -187,7 +187,7 @@ void add_index_command(CLI::App& db, const Globals& globals, Action& run) {
 }
 
 void add_ls_command(CLI::App& db, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DbOptions>();
   CLI::App* ls = db.add_subcommand(
       "ls",
       "Lists the catalog's entries, filtered by the facts of their names and the kinds of their content.\n"
@@ -214,7 +214,7 @@ void add_ls_command(CLI::App& db, Action& run) {
 }
 
 void add_show_command(CLI::App& db, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DbOptions>();
   CLI::App* show = db.add_subcommand(
       "show", "One entry of the catalog.\nExample: vakhum db show vakhum/ DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl");
   add_root_options(show, *o);
@@ -224,7 +224,7 @@ void add_show_command(CLI::App& db, Action& run) {
 }
 
 void add_get_command(CLI::App& db, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DbOptions>();
   CLI::App* get = db.add_subcommand(
       "get",
       "Writes one entry (a loose file or an archive member) to a plain file, after checking its sha256.\n"
@@ -236,7 +236,7 @@ void add_get_command(CLI::App& db, const Globals& globals, Action& run) {
 }
 
 void add_check_command(CLI::App& db, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DbOptions>();
   CLI::App* check = db.add_subcommand(
       "check",
       "Re-reads every entry completely and checks its sha256. Lists every problem (unreadable, changed since\n"

@@ -13,7 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Options {
+struct DemoOptions {
   std::string output = "vakhum_demo";
   std::string subject_dir;
   bool subject_only = false;
@@ -25,7 +25,7 @@ struct Options {
   bool json = false;
 };
 
-synthetic::SubjectOptions subject_options(const Options& o, const Globals& globals) {
+synthetic::SubjectOptions subject_options(const DemoOptions& o, const Globals& globals) {
   synthetic::SubjectOptions options;
   options.ct.full_size = o.full_size;
   options.marker_noise_mm = o.noise;
@@ -53,14 +53,14 @@ void note_subject(const Globals& globals, const fs::path& folder, const syntheti
 
 /// The subject of these options in `folder` (empty: its cache folder),
 /// written there first if missing (synthetic/subject_folder.h).
-fs::path subject_folder(const fs::path& folder, const Options& o, const Globals& globals) {
+fs::path subject_folder(const fs::path& folder, const DemoOptions& o, const Globals& globals) {
   return synthetic::synthetic_subject_folder(folder, subject_options(o, globals),
                                              [&](const fs::path& root, const synthetic::SubjectSummary& summary) {
                                                note_subject(globals, root, summary);
                                              });
 }
 
-void demo(const Options& o, const Globals& globals) {
+void demo(const DemoOptions& o, const Globals& globals) {
   check_output_dir(o.output, o.mkdir);
   if (o.subject_only) {
     note_subject(globals, o.output, synthetic::write_subject_folder(o.output, subject_options(o, globals), o.mkdir));
@@ -99,10 +99,10 @@ void demo(const Options& o, const Globals& globals) {
 
 }  // namespace
 
-fs::path default_synthetic_subject(const Globals& globals) { return subject_folder({}, Options{}, globals); }
+fs::path default_synthetic_subject(const Globals& globals) { return subject_folder({}, DemoOptions{}, globals); }
 
 void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DemoOptions>();
   CLI::App* demo_app = app.add_subcommand(
       "demo",
       "Every chapter of the guide on the synthetic subject (docs/synthetic-subject.md): writes the\n"

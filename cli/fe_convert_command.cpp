@@ -12,14 +12,14 @@
 namespace vakhum::cli {
 namespace {
 
-struct Options {
+struct FeConvertOptions {
   std::string input;
   std::string output;
   std::string format;  // empty: from the output's extension
   bool json = false;
 };
 
-void convert(const Options& o, const Globals& globals) {
+void convert_fe_mesh(const FeConvertOptions& o, const Globals& globals) {
   const std::optional<FeFormat> format = o.format.empty() ? std::nullopt : fe_format_from_name(o.format);
   // A format and a folder, before reading: with --format any name will do.
   check_output(o.output, {.extensions = format ? std::vector<std::string>{} : fe_extensions});
@@ -61,7 +61,7 @@ void convert(const Options& o, const Globals& globals) {
 }  // namespace
 
 void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<FeConvertOptions>();
   CLI::App* command = fe.add_subcommand(
       "convert",
       "Converts an FE model between Patran 2.5 neutral (.neu), NASTRAN bulk data (.bdf .nas .dat),\n"
@@ -83,7 +83,7 @@ void add_fe_convert_command(CLI::App& fe, const Globals& globals, Action& run) {
   command->add_flag("--json", o->json,
                     "Machine-readable summary (keys: input, input_format, output, output_format, nodes, elements, "
                     "element_types, materials, kept_cards)");
-  command->callback([o, &globals, &run] { run = [o, &globals] { convert(*o, globals); }; });
+  command->callback([o, &globals, &run] { run = [o, &globals] { convert_fe_mesh(*o, globals); }; });
 }
 
 }  // namespace vakhum::cli

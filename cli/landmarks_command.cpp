@@ -78,7 +78,7 @@ void write_table(const LandmarkTable& table, const std::string& output) {
 }
 
 // What a landmarks command takes.
-struct Options {
+struct LandmarksOptions {
   std::string file;
   std::string global;
   std::string output;
@@ -98,7 +98,7 @@ void add_protocol_option(CLI::App* command, std::string& protocol) {
 }
 
 void add_frames_command(CLI::App& landmarks, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<LandmarksOptions>();
   CLI::App* frames = landmarks.add_subcommand(
       "frames", "Origin and axes X, Y, Z (the columns of Rot_AF, Eq. 10-12 and the §7.3 recipes) of every\n"
                 "segment's anatomical frame, in the table's frame.\n"
@@ -116,7 +116,7 @@ void add_frames_command(CLI::App& landmarks, Action& run) {
 }
 
 void add_reframe_command(CLI::App& landmarks, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<LandmarksOptions>();
   CLI::App* reframe = landmarks.add_subcommand(
       "reframe", "Every landmark re-expressed in its segment's anatomical frame, p_AF = Rot_AF^T (p - origin):\n"
                  "Table 6 -> Table 7 (virtual palpation), Table 4 -> Table 5 (manual palpation). N, Name, B\n"
@@ -140,7 +140,7 @@ void add_reframe_command(CLI::App& landmarks, Action& run) {
 }
 
 void add_reorder_command(CLI::App& landmarks, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<LandmarksOptions>();
   CLI::App* reorder = landmarks.add_subcommand(
       "reorder", "Table 7 -> Table 8: a virtual-palpation table in anatomical frames reordered into the 7-body\n"
                  "layout of Table 4 with an S column (status 1 measured, 0 midpoint of the two previous rows,\n"

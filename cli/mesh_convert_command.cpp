@@ -15,7 +15,7 @@
 namespace vakhum::cli {
 namespace {
 
-struct Options {
+struct MeshConvertOptions {
   std::string input;
   std::string output;
   bool ascii = false;
@@ -36,7 +36,7 @@ struct Target {
   std::string unnamed;  // the file name that names no bone (no --bone): the patches must
 };
 
-std::optional<Target> requested_target(const Options& o) {
+std::optional<Target> requested_target(const MeshConvertOptions& o) {
   if (o.facets) return Target{*o.facets, "--facets", std::nullopt, ""};
   if (o.resolution.empty()) return std::nullopt;
   try {
@@ -73,7 +73,7 @@ std::vector<ShellTarget> resolution_shell_targets(const TriMesh& input, const Ta
   }
 }
 
-void convert(const Options& o, const Globals& globals) {
+void convert_mesh(const MeshConvertOptions& o, const Globals& globals) {
   const std::optional<Target> target = requested_target(o);
   check_output(o.output, {.extensions = surface_extensions});  // a format and a folder, before reading
   const TriMesh input = read_mesh(o.input);
@@ -160,7 +160,7 @@ void convert(const Options& o, const Globals& globals) {
 // A command with the options `convert` and `decimate` share: the input,
 // the output (positional or -o), the target and the output format.
 CLI::App* add_command(CLI::App& mesh, const std::string& name, const std::string& help,
-                      const std::string& output_flag, Options& o) {
+                      const std::string& output_flag, MeshConvertOptions& o) {
   CLI::App* command = mesh.add_subcommand(name, help);
   command->add_option("input", o.input, "Surface file to read: STL, SURF, VRML, OBJ, PLY")
       ->required()
@@ -191,7 +191,7 @@ CLI::App* add_command(CLI::App& mesh, const std::string& name, const std::string
 }  // namespace
 
 void add_mesh_convert_command(CLI::App& mesh, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<MeshConvertOptions>();
   CLI::App* command = add_command(
       mesh, "convert",
       "Converts a surface model between STL, SURF, VRML (.wrl, .wrl.gz), OBJ and PLY, the output format\n"
@@ -199,11 +199,11 @@ void add_mesh_convert_command(CLI::App& mesh, const Globals& globals, Action& ru
       "Examples: vakhum mesh convert femur_r.stl femur_r.wrl\n"
       "          vakhum mesh convert femur_r.stl femur_r_small.surf --resolution small --bone femur",
       "output", *o);
-  command->callback([o, &globals, &run] { run = [o, &globals] { convert(*o, globals); }; });
+  command->callback([o, &globals, &run] { run = [o, &globals] { convert_mesh(*o, globals); }; });
 }
 
 void add_mesh_decimate_command(CLI::App& mesh, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<MeshConvertOptions>();
   CLI::App* command = add_command(
       mesh, "decimate",
       "Reduces a surface model to fewer facets (guide §3.3: the medium and small resolutions of Table 2)\n"
@@ -222,7 +222,7 @@ void add_mesh_decimate_command(CLI::App& mesh, const Globals& globals, Action& r
   command->callback([o, &globals, &run] {
     if (!o->facets && o->resolution.empty())
       throw CLI::ValidationError("mesh decimate needs --facets N or --resolution medium|small");
-    run = [o, &globals] { convert(*o, globals); };
+    run = [o, &globals] { convert_mesh(*o, globals); };
   });
 }
 

@@ -11,14 +11,14 @@
 namespace vakhum::cli {
 namespace {
 
-struct ExportOptions {
+struct PgdExportOptions {
   std::string file, output, assign;
   std::string landmarks = "all";
   bool json = false;
   bool allow_missing = false;
 };
 
-void run_export(const Globals& globals, const ExportOptions& o) {
+void run_pgd_export(const Globals& globals, const PgdExportOptions& o) {
   const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o.assign); });
   check_output(o.output, {.extensions = {".trc"}});
   const Trial trial = read_pgd(o.file);
@@ -50,7 +50,7 @@ void run_export(const Globals& globals, const ExportOptions& o) {
 }  // namespace
 
 void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run) {
-  auto o = std::make_shared<ExportOptions>();
+  auto o = std::make_shared<PgdExportOptions>();
   CLI::App* command = pgd.add_subcommand(
       "export",
       "Every landmark of every segment at every frame (Eq. 1 then Eq. 4, the numbers of `pgd simulate`)\n"
@@ -63,7 +63,7 @@ void add_pgd_export_command(CLI::App& pgd, const Globals& globals, Action& run) 
   command->add_flag("--json", o->json,
                     "Print a summary as JSON: frames, rate, units, markers, segments, and what was left out");
   add_landmark_simulation_options(*command, o->landmarks, o->allow_missing, o->assign);
-  command->callback([o, &globals, &run] { run = [o, &globals] { run_export(globals, *o); }; });
+  command->callback([o, &globals, &run] { run = [o, &globals] { run_pgd_export(globals, *o); }; });
 }
 
 }  // namespace vakhum::cli

@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Options {
+struct ServeOptions {
   std::string root;
   std::string catalog;
   server::ServerOptions server;
@@ -23,7 +23,7 @@ struct Options {
   double request_timeout_s = 10.0;
 };
 
-void serve(Options o, const Globals& globals) {
+void serve(ServeOptions o, const Globals& globals) {
   o.server.limits.request_timeout = std::chrono::milliseconds(static_cast<long>(o.request_timeout_s * 1000.0));
   o.server.threads = default_thread_count();  // the global --threads, VAKHUM_THREADS or one per core
   const fs::path root = o.root.empty() ? default_synthetic_subject(globals) : fs::path(o.root);
@@ -53,7 +53,7 @@ void serve(Options o, const Globals& globals) {
 }  // namespace
 
 void add_serve_command(CLI::App& app, const Globals& globals, Action& run) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<ServeOptions>();
   CLI::App* serve_app = app.add_subcommand(
       "serve",
       "The repository website of a VAKHUM tree: browse, search, preview and download (guide chapter I).\n"

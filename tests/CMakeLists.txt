@@ -114,6 +114,10 @@ target_compile_definitions(vakhum_tests PRIVATE
   VAKHUM_CLI="$<TARGET_FILE:vakhum_cli>")
 vakhum_strict_warnings(vakhum_tests)
 target_precompile_headers(vakhum_tests PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <gtest/gtest.h>)
+# A unity build, as the library's and the CLI's (8 sources a batch: 38 s
+# instead of 75 s for 8 of them at -O3), so no two test sources give one
+# name to different things (docs/building.md).
+set_target_properties(vakhum_tests PROPERTIES UNITY_BUILD ${VAKHUM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 # One CTest test per GoogleTest case; under the sanitizers (VAKHUM_FUZZ) a
 # process takes about half a second to start, so there the cases run in
 # shards of one process each instead (GoogleTest's GTEST_TOTAL_SHARDS).
@@ -156,6 +160,7 @@ target_compile_definitions(vakhum_conformance_tests PRIVATE
   VAKHUM_REFERENCE_DIR="${CMAKE_SOURCE_DIR}/../shared/reference")
 vakhum_strict_warnings(vakhum_conformance_tests)
 target_precompile_headers(vakhum_conformance_tests PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <gtest/gtest.h>)
+set_target_properties(vakhum_conformance_tests PROPERTIES UNITY_BUILD ${VAKHUM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
 vakhum_gtest_tests(vakhum_conformance_tests 2 LABELS conformance)
 
 # The command line, driven as a user drives it.

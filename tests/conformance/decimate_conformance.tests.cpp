@@ -19,6 +19,7 @@
 
 #include "../test_support/guide_data.h"
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/surface/decimate.h"
 #include "vakhum/surface/decimate_shells.h"
 #include "vakhum/surface/mesh_checks.h"
@@ -30,7 +31,7 @@
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 struct Case {
   const char* path;  // under reference_dir

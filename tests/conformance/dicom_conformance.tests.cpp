@@ -1,6 +1,6 @@
 // DICOM files from other projects (../shared/reference/dicom, SOURCES.md):
 // pydicom's CT_small.dcm (Part-10, explicit VR) and three GE CT slices from
-// ALBA without preamble or meta header (implicit VR). Expected values are
+// ALBA without preamble or meta header (implicit VR). ExpectedSeries values are
 // pydicom 2.3.1's (SOURCES.md), and, where python3-pydicom is installed,
 // every pixel is compared with what pydicom decodes now.
 #include <gtest/gtest.h>
@@ -33,18 +33,18 @@ std::vector<std::int16_t> decode(const DicomSlice& slice) {
   return hu;
 }
 
-struct Expected {
+struct ExpectedSeries {
   const char* file;
   unsigned size;
   double spacing, z, thickness;
   long stored_min, stored_max, stored_sum, first;
 };
 
-class DicomConformance : public testing::TestWithParam<Expected> {};
+class DicomConformance : public testing::TestWithParam<ExpectedSeries> {};
 
 TEST_P(DicomConformance, header_and_pixels_agree_with_pydicom_2_3_1) {
   REQUIRE_REFERENCE();
-  const Expected& e = GetParam();
+  const ExpectedSeries& e = GetParam();
   const DicomSlice slice = read_dicom_header(dicom_dir / e.file);
   EXPECT_EQ(slice.rows, e.size);
   EXPECT_EQ(slice.columns, e.size);
@@ -65,12 +65,12 @@ TEST_P(DicomConformance, header_and_pixels_agree_with_pydicom_2_3_1) {
 
 INSTANTIATE_TEST_SUITE_P(
     Reference, DicomConformance,
-    testing::Values(Expected{"CT_small.dcm", 128, 0.661468, -75.699997, 5.0, 128, 2191, 14826310, 175},
-                    Expected{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.698", 512, 0.742188, -36.5,
+    testing::Values(ExpectedSeries{"CT_small.dcm", 128, 0.661468, -75.699997, 5.0, 128, 2191, 14826310, 175},
+                    ExpectedSeries{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.698", 512, 0.742188, -36.5,
                              3.0, -2000, 2723, 8192993, -2000},
-                    Expected{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.699", 512, 0.742188, -38.5,
+                    ExpectedSeries{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.699", 512, 0.742188, -38.5,
                              3.0, -2000, 2635, 7832032, -2000},
-                    Expected{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.700", 512, 0.742188, -40.5,
+                    ExpectedSeries{"alba_ge_ct/1.2.840.113619.2.30.1.1762288646.2052.1034313897.700", 512, 0.742188, -40.5,
                              3.0, -2000, 2626, 7535284, -2000}));
 
 TEST(DicomConformanceStack, the_three_ge_slices_without_meta_header_stack_by_position_2_mm_apart) {

@@ -8,12 +8,13 @@
 #include <gtest/gtest.h>
 
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/io/input_file.h"
 
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 struct ReferenceKind {
   const char* file;  // under ../shared/reference

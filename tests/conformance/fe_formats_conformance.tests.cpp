@@ -19,6 +19,7 @@
 #include "../fe/fe_test_support.h"
 #include "../test_support/scratch.h"
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/nastran.h"
 #include "vakhum/io/input_file.h"
@@ -27,10 +28,10 @@
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 constexpr std::size_t any = static_cast<std::size_t>(-1);
 
-struct Expected {
+struct ExpectedFeFile {
   const char* path;  // under reference_dir
   FeFormat format;   // what detect_fe_format finds
   std::size_t nodes;
@@ -40,7 +41,7 @@ struct Expected {
   bool meshio;            // meshio reads it (SOURCES.md)
 };
 
-const Expected expected_files[] = {
+const ExpectedFeFile expected_fe_files[] = {
     {"nastran/static_solid_shell_bar.bdf", FeFormat::nastran, 25, 5, 1, "hexa8:1 tetra4:2 wedge6:2", true},
     {"nastran/cantilevered_plate_3D.bdf", FeFormat::nastran, 312, 125, any, "hexa8:125", true},
     {"nastran/nx_composite_solids_test.bdf", FeFormat::nastran, 36, 12, any, "hexa8:12", true},
@@ -91,13 +92,13 @@ std::optional<std::string> meshio_python() {
   return std::nullopt;
 }
 
-struct MeshioResult {
+struct MeshioFeMesh {
   std::map<std::string, std::size_t> cells;  // meshio type -> count
   std::vector<double> points;                // x y z per point
 };
 
 // meshio's reading of `path` (as `format`): "TYPE COUNT ..." then "points N x y z ...".
-std::optional<MeshioResult> run_meshio(const std::string& python, const std::filesystem::path& path, const char* format) {
+std::optional<MeshioFeMesh> run_meshio(const std::string& python, const std::filesystem::path& path, const char* format) {
   const std::string command = python + R"( -c "
 import sys, meshio
 m = meshio.read(sys.argv[1], file_format=sys.argv[2])
@@ -116,7 +117,7 @@ print(' '.join('%s %d' % kv for kv in sorted(cells.items())), 'points', len(m.po
     return std::nullopt;
   }
   std::istringstream in(output);
-  MeshioResult r;
+  MeshioFeMesh r;
   std::string word;
   while (in >> word && word != "points") in >> r.cells[word];
   std::size_t n = 0;
@@ -127,7 +128,7 @@ print(' '.join('%s %d' % kv for kv in sorted(cells.items())), 'points', len(m.po
 }
 
 // meshio's cell counts, of the types we read, and points must be ours.
-void expect_meshio_agrees(const FeMesh& mesh, const MeshioResult& r, const std::string& what, double tolerance) {
+void expect_meshio_agrees(const FeMesh& mesh, const MeshioFeMesh& r, const std::string& what, double tolerance) {
   std::map<std::string, std::size_t> ours;
   for (const FeElement& e : mesh.elements) ++ours[meshio_types.at(std::string(element_type_name(e.type)))];
   for (const auto& [type, count] : ours) EXPECT_EQ(r.cells.count(type) ? r.cells.at(type) : 0, count) << what << ": " << type;
@@ -140,10 +141,10 @@ void expect_meshio_agrees(const FeMesh& mesh, const MeshioResult& r, const std::
   }
 }
 
-class FeFormatsConformance : public ::testing::TestWithParam<Expected> {};
+class FeFormatsConformance : public ::testing::TestWithParam<ExpectedFeFile> {};
 
 TEST_P(FeFormatsConformance, reads_the_counts_that_sources_md_gives) {
-  const Expected& e = GetParam();
+  const ExpectedFeFile& e = GetParam();
   const auto path = reference_dir / e.path;
   if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   EXPECT_EQ(detect_fe_format(path), e.format);
@@ -160,7 +161,7 @@ TEST_P(FeFormatsConformance, reads_the_counts_that_sources_md_gives) {
 }
 
 TEST_P(FeFormatsConformance, round_trips_through_every_writer_that_can_hold_it) {
-  const Expected& e = GetParam();
+  const ExpectedFeFile& e = GetParam();
   const auto path = reference_dir / e.path;
   if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const FeMesh mesh = read_fe_mesh(path);
@@ -188,7 +189,7 @@ TEST_P(FeFormatsConformance, round_trips_through_every_writer_that_can_hold_it) 
 }
 
 TEST_P(FeFormatsConformance, meshio_reads_the_file_and_what_we_write_of_it_alike) {
-  const Expected& e = GetParam();
+  const ExpectedFeFile& e = GetParam();
   const auto path = reference_dir / e.path;
   if (!std::filesystem::exists(path)) VAKHUM_SKIP_OR_FAIL(path << " is absent (../shared/reference)");
   const std::optional<std::string> python = meshio_python();
@@ -223,8 +224,8 @@ TEST_P(FeFormatsConformance, meshio_reads_the_file_and_what_we_write_of_it_alike
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ReferenceFiles, FeFormatsConformance, ::testing::ValuesIn(expected_files),
-                         [](const ::testing::TestParamInfo<Expected>& param) {
+INSTANTIATE_TEST_SUITE_P(ReferenceFiles, FeFormatsConformance, ::testing::ValuesIn(expected_fe_files),
+                         [](const ::testing::TestParamInfo<ExpectedFeFile>& param) {
                            std::string name = std::filesystem::path(param.param.path).stem().string();
                            for (char& c : name) {
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/fe/hex_mesh.h"
 #include "vakhum/fe/mesh_quality.h"
 #include "vakhum/surface/stl.h"
@@ -15,7 +16,7 @@
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 TEST(FeMeshConformance, the_s6_femur_at_level_4_meets_the_volume_distance_and_shape_goals) {
   const std::filesystem::path path = reference_dir / "bones/vakhum_s6/femur_r.stl";

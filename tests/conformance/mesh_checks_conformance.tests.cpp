@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/surface/mesh_checks.h"
 #include "vakhum/surface/mesh_distance.h"
 #include "vakhum/surface/stl.h"
@@ -15,7 +16,7 @@
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 struct Bone {
   const char* path;  // under reference_dir
@@ -25,7 +26,7 @@ struct Bone {
   std::size_t duplicates;  // facets repeating another's three vertices
 };
 
-const Bone bones[] = {
+const Bone reference_bones[] = {
     {"bones/vakhum_s6/femur_r.stl", 168162, 1, 428665, 0}, {"bones/vakhum_s6/tibia_r.stl", 152152, 2, 314439, 0},
     {"bones/vakhum_s6/talus_r.stl", 24216, 1, 33237.5, 0}, {"bones/vakhum_s6/patella_r.stl", 12748, 1, 15147.6, 0},
     {"bones/tlem2/femur_r.stl", 75486, 1, 456032, 0},
@@ -54,7 +55,7 @@ TEST_P(BoneChecks, a_bone_is_closed_manifold_oriented_with_the_components_and_vo
   EXPECT_NEAR(report.signed_volume, bone.signed_volume, 1e-3 * bone.signed_volume);  // 0.1 %
 }
 
-INSTANTIATE_TEST_SUITE_P(ReferenceBones, BoneChecks, testing::ValuesIn(bones), [](const auto& test) {
+INSTANTIATE_TEST_SUITE_P(ReferenceBones, BoneChecks, testing::ValuesIn(reference_bones), [](const auto& test) {
   std::string name = test.param.path;
   name = name.substr(name.find('/') + 1);
   for (char& c : name) {

@@ -16,12 +16,13 @@
 #include <sstream>
 
 #include "../test_support/skip.h"
+#include "reference_dir.h"
 #include "vakhum/surface/stl.h"
 
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 struct Expected {
   const char* path;  // under reference_dir

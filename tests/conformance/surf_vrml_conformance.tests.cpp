@@ -11,6 +11,7 @@
 
 #include "../test_support/skip.h"
 #include "../test_support/scratch.h"
+#include "reference_dir.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/surf.h"
 #include "vakhum/surface/vrml.h"
@@ -18,7 +19,7 @@
 namespace vakhum {
 namespace {
 
-const std::filesystem::path reference_dir = VAKHUM_REFERENCE_DIR;
+using test::reference_dir;
 
 #define SKIP_WITHOUT_REFERENCE()                                                  \
   if (!std::filesystem::is_directory(reference_dir)) {                            \

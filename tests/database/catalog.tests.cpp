@@ -34,7 +34,7 @@ namespace vakhum {
 namespace {
 namespace fs = std::filesystem;
 
-TriMesh tetrahedron() {
+TriMesh corner_tetrahedron() {
   TriMesh mesh;
   mesh.vertices = {{0, 0, 0}, {10, 0, 0}, {0, 20, 0}, {0, 0, 30}};
   mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
@@ -79,16 +79,16 @@ std::string python_sha256(const ScratchDirectory& scratch, const fs::path& file)
 }
 
 // A small tree laid out as chapter I describes it.
-struct Tree {
+struct FixtureTree {
   ScratchDirectory scratch;
   fs::path root = scratch / "vakhum";
   fs::path staging = scratch / "staging";
 
-  Tree() {
+  FixtureTree() {
     fs::create_directories(root / "DOC");
     write_file_atomically(root / "DOC" / "VAKHUM-0-How-To-Use.pdf", "%PDF-1.4\n%fake but a PDF by its magic\n");
     fs::create_directories(staging / "stl");
-    write_stl(tetrahedron(), staging / "stl" / "femur_r.stl");
+    write_stl(corner_tetrahedron(), staging / "stl" / "femur_r.stl");
     zip_folder(scratch, staging / "stl", root / "DATA/vakhum_stl/subj006_femur_r_full.zip");
     fs::create_directories(staging / "pgd" / "smoothed");
     write_file_atomically(staging / "pgd" / "smoothed" / "vakhum_subj006-025jump.pgd", example_trial_text());
@@ -126,16 +126,16 @@ class CatalogOn : public ::testing::TestWithParam<std::string> {
     database_.emplace();
   }
   bool postgres() const { return GetParam() == "postgres"; }
-  std::string location(const Tree& tree) const {
+  std::string location(const FixtureTree& tree) const {
     return postgres() ? database_->location() : default_catalog_path(tree.root).string();
   }
-  IndexOptions options(const Tree& tree) const {
+  IndexOptions options(const FixtureTree& tree) const {
     IndexOptions options;
     options.catalog = location(tree);
     return options;
   }
-  IndexSummary index(const Tree& tree) const { return index_repository(tree.root, options(tree)); }
-  std::unique_ptr<Catalog> open(const Tree& tree, bool read_only = true) const {
+  IndexSummary index(const FixtureTree& tree) const { return index_repository(tree.root, options(tree)); }
+  std::unique_ptr<Catalog> open(const FixtureTree& tree, bool read_only = true) const {
     return open_catalog(location(tree), read_only);
   }
 
@@ -146,7 +146,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, CatalogOn, ::testing::Values("sqlite", "postg
                          [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
 
 TEST_P(CatalogOn, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_kind_facts_and_figures) {
-  Tree tree;
+  FixtureTree tree;
   const IndexSummary summary = index(tree);
   EXPECT_EQ(summary.entries, 5u);
   EXPECT_EQ(summary.read, 5u);
@@ -219,9 +219,9 @@ TEST_P(CatalogOn, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_k
 }
 
 TEST_P(CatalogOn, the_kind_comes_from_the_content_wherever_the_file_sits) {
-  Tree tree;
+  FixtureTree tree;
   fs::create_directories(tree.root / "DATA" / "vakhum_pgd_invivo");
-  write_stl(tetrahedron(), tree.root / "DATA" / "vakhum_pgd_invivo" / "subj006_notes.txt", StlEncoding::ascii);
+  write_stl(corner_tetrahedron(), tree.root / "DATA" / "vakhum_pgd_invivo" / "subj006_notes.txt", StlEncoding::ascii);
   index(tree);
   const auto entry = open(tree)->entry("DATA/vakhum_pgd_invivo/subj006_notes.txt");
   ASSERT_TRUE(entry);
@@ -231,7 +231,7 @@ TEST_P(CatalogOn, the_kind_comes_from_the_content_wherever_the_file_sits) {
 }
 
 TEST(Catalog, a_catalog_file_given_elsewhere_leaves_the_tree_untouched) {
-  Tree tree;
+  FixtureTree tree;
   const fs::path elsewhere = tree.scratch / "catalogs" / "vakhum.sqlite";
   IndexOptions options;
   options.catalog = elsewhere;
@@ -242,7 +242,7 @@ TEST(Catalog, a_catalog_file_given_elsewhere_leaves_the_tree_untouched) {
 }
 
 TEST_P(CatalogOn, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   const auto before = open(tree)->entries();
   const IndexSummary again = index(tree);
@@ -258,7 +258,7 @@ TEST_P(CatalogOn, an_unchanged_re_index_reads_nothing_and_keeps_the_ids) {
 }
 
 TEST_P(CatalogOn, a_re_index_after_one_member_changes_reads_only_that_member_and_keeps_its_id) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   const std::string path = "DATA/vakhum_landmarks/subj006.zip/vakhum_subj006_landmarks_right.txt";
   const auto before = open(tree)->entry(path);
@@ -276,7 +276,7 @@ TEST_P(CatalogOn, a_re_index_after_one_member_changes_reads_only_that_member_and
 }
 
 TEST_P(CatalogOn, a_removed_file_leaves_the_catalog) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   fs::remove(tree.root / "DATA/vakhum_stl/subj006_femur_r_full.zip");
   const IndexSummary summary = index(tree);
@@ -289,7 +289,7 @@ TEST_P(CatalogOn, a_removed_file_leaves_the_catalog) {
 }
 
 TEST_P(CatalogOn, an_unreadable_file_is_recorded_as_a_problem_and_the_index_goes_on) {
-  Tree tree;
+  FixtureTree tree;
   write_file_atomically(tree.root / "DATA/vakhum_stl/subj006_tibia_r_full.zip", "PK\x03\x04 this archive is cut short");
   write_file_atomically(tree.root / "DATA/vakhum_stl/subj006_patella_r_full.stl", "solid broken\n facet normal 0 0\n");
   const IndexSummary summary = index(tree);
@@ -307,8 +307,8 @@ TEST_P(CatalogOn, an_unreadable_file_is_recorded_as_a_problem_and_the_index_goes
 }
 
 TEST_P(CatalogOn, a_data_file_without_a_subject_is_a_name_not_understood) {
-  Tree tree;
-  write_stl(tetrahedron(), tree.root / "DATA/vakhum_stl/femur_r.stl");
+  FixtureTree tree;
+  write_stl(corner_tetrahedron(), tree.root / "DATA/vakhum_stl/femur_r.stl");
   const IndexSummary summary = index(tree);
   ASSERT_EQ(summary.problems.size(), 1u);
   EXPECT_NE(summary.problems[0].find("DATA/vakhum_stl/femur_r.stl: name not understood: no subject"), std::string::npos)
@@ -316,7 +316,7 @@ TEST_P(CatalogOn, a_data_file_without_a_subject_is_a_name_not_understood) {
 }
 
 TEST_P(CatalogOn, check_finds_changed_vanished_and_unindexed_files) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   EXPECT_TRUE(check_repository(tree.root, options(tree)).empty());
   // Same size, other bytes: only the hash can tell.
@@ -334,7 +334,7 @@ TEST_P(CatalogOn, check_finds_changed_vanished_and_unindexed_files) {
 }
 
 TEST(Catalog, read_entry_gives_a_members_bytes_and_refuses_a_file_changed_since_the_index) {
-  Tree tree;
+  FixtureTree tree;
   index_repository(tree.root);
   const auto catalog = open_catalog(default_catalog_path(tree.root).string(), true);
   const auto member = catalog->entry("DATA/vakhum_landmarks/subj006.zip/vakhum_subj006_landmarks_right.txt");
@@ -363,7 +363,7 @@ std::vector<std::string> found(const Catalog& catalog, const std::string& query)
 }
 
 TEST_P(CatalogOn, filters_take_the_spellings_of_names_and_the_full_text_search_finds_a_task) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   const auto catalog = open(tree);
   EntryFilter filter;
@@ -410,8 +410,8 @@ TEST_P(CatalogOn, filters_take_the_spellings_of_names_and_the_full_text_search_f
 
 TEST(CatalogPostgres, the_full_text_search_finds_what_sqlite_fts5_finds) {
   if (!test::postgres_available()) VAKHUM_SKIP_OR_FAIL(test::postgres_missing);
-  Tree tree;
-  write_stl(tetrahedron(), tree.root / "DATA/vakhum_stl/subj006_tibia_l_medium.stl");
+  FixtureTree tree;
+  write_stl(corner_tetrahedron(), tree.root / "DATA/vakhum_stl/subj006_tibia_l_medium.stl");
   const test::PostgresDatabase database;
   IndexOptions postgres;
   postgres.catalog = database.location();
@@ -466,7 +466,7 @@ TEST_P(CatalogOn, a_catalog_of_a_newer_schema_or_not_a_catalog_is_refused) {
 // Readers on the threads of one process beside a writer: every read sees
 // the catalog before the index run or after it, never between.
 TEST_P(CatalogOn, readers_on_many_threads_see_the_catalog_before_or_after_a_write) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   for (int i = 0; i < 300; ++i) {
     write_file_atomically(tree.root / "DOC" / ("note" + std::to_string(i) + ".txt"), "a note\n");
@@ -510,7 +510,7 @@ bool writing_now(const std::string& location, bool postgres) {
 // back (SQLite: the hot journal, at the next open; PostgreSQL: the server,
 // when the connection drops), and the catalog is the previous one, whole.
 TEST_P(CatalogOn, an_index_killed_midway_leaves_the_previous_catalog_intact) {
-  Tree tree;
+  FixtureTree tree;
   index(tree);
   const std::size_t before = open(tree)->entries().size();
   // Enough new files that writing them takes a while.
@@ -570,9 +570,9 @@ TEST(Catalog, a_location_is_a_postgresql_url_or_connection_string_or_else_a_file
   EXPECT_FALSE(is_postgres_location(""));
 }
 
-// A Tree indexed into a database of its own.
+// A FixtureTree indexed into a database of its own.
 struct IndexedOnPostgres {
-  Tree tree;
+  FixtureTree tree;
   test::PostgresDatabase database;
   IndexedOnPostgres() {
     IndexOptions options;

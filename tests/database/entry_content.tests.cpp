@@ -12,13 +12,13 @@ namespace vakhum {
 namespace {
 
 // The bundled example: 12 nodes, two 10 mm hexahedra, two MAT1 cards.
-const std::filesystem::path example = std::filesystem::path(VAKHUM_SOURCE_DIR) / "data/example/vakhum_example-hexa.bdf";
+const std::filesystem::path example_bdf = std::filesystem::path(VAKHUM_SOURCE_DIR) / "data/example/vakhum_example-hexa.bdf";
 
 TEST(EntryContent, an_fe_deck_has_its_counts_and_the_level_of_its_name) {
   NameFacts facts;
   facts.section = "vakhum_fem";
   facts.level = 3;
-  const EntryContent content = read_entry_content(example, read_file(example), facts);
+  const EntryContent content = read_entry_content(example_bdf, read_file(example_bdf), facts);
   EXPECT_EQ(content.kind, "fe");
   EXPECT_EQ(content.format, "nastran");
   EXPECT_EQ(content.problem, "");

@@ -62,14 +62,14 @@ std::string bone_file(Bone bone, Side side) {
   return std::string(synthetic::bone_word(bone)) + (side == Side::right ? "_r" : "_l");
 }
 
-struct Tree {
+struct PreviewTree {
   ScratchDirectory scratch;
   fs::path root = scratch / "tree";
   std::vector<synthetic::CtDatasetPlan> plans = synthetic::plan_ct_datasets({});
   synthetic::GaitTrial walking;
   std::unique_ptr<Catalog> catalog;
 
-  Tree() {
+  PreviewTree() {
     const auto archive = [&](const std::string& relative, const std::vector<ZipOutputMember>& members) {
       fs::create_directories((root / relative).parent_path());
       write_zip_archive(root / relative, members);
@@ -122,8 +122,8 @@ struct Tree {
   CatalogEntry walk() const { return entry("DATA/vakhum_pgd_invivo/subj901_pgd_invivo.zip/vakhum_subj901walking.pgd"); }
 };
 
-const Tree& tree() {
-  static const Tree t;
+const PreviewTree& preview_tree() {
+  static const PreviewTree t;
   return t;
 }
 
@@ -136,7 +136,7 @@ struct VtkScene {
 };
 
 std::optional<VtkScene> vtk_scene(const std::string& glb, double time_s, const std::string& name) {
-  const fs::path folder = tree().scratch / ("vtk_" + name);
+  const fs::path folder = preview_tree().scratch / ("vtk_" + name);
   fs::create_directories(folder);
   write_file_atomically(folder / "scene.glb", glb);
   std::ostringstream script;
@@ -178,7 +178,7 @@ double nearest(const std::vector<V>& centres, const V& p) {
 }
 
 TEST(SubjectInputs, one_mesh_per_bone_at_the_resolution_asked_and_the_subjects_tables) {
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   for (const std::string resolution : {"small", "medium"}) {
     const std::vector<CatalogEntry> meshes = subject_bone_meshes(*t.catalog, "subject901", {resolution, "full"});
     ASSERT_EQ(meshes.size(), 16u);
@@ -202,7 +202,7 @@ TEST(SubjectInputs, one_mesh_per_bone_at_the_resolution_asked_and_the_subjects_t
 }
 
 TEST(TrialPreview, bones_of_a_registered_trial_need_its_morphologys_tables) {
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const CatalogEntry registered =
       t.entry("DATA/vakhum_pgd_register/subj901-902_pgd_register.zip/raw/vakhum_subj901-902walking.pgd");
   try {
@@ -223,7 +223,7 @@ TEST(TrialPreview, bones_of_a_registered_trial_need_its_morphologys_tables) {
 // of that frame (Eq. 5 from the URP and DOF numbers) carries its centre.
 TEST(TrialPreview, animation_glb_moves_the_small_bones_by_eq_5_as_vtk_reads_it) {
   if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (Debian python3-vtk9)");
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const TrialPreviewInputs inputs = trial_preview_inputs(*t.catalog, t.root, t.walk(), true);
   ASSERT_EQ(inputs.bones.size(), 16u);
   for (const CatalogEntry& b : inputs.bones) EXPECT_EQ(b.facts.resolution, "small") << b.path;
@@ -256,7 +256,7 @@ TEST(TrialPreview, animation_glb_moves_the_small_bones_by_eq_5_as_vtk_reads_it) 
 
 TEST(TrialPreview, segments_animation_and_smoothing_read_in_vtk) {
   if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (Debian python3-vtk9)");
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const TrialPreviewInputs inputs = trial_preview_inputs(*t.catalog, t.root, t.walk(), false);
   const std::string raw = trial_animation_glb(t.root, inputs, 0.0);
   const std::string smoothed = trial_animation_glb(t.root, inputs, 6.0);
@@ -270,7 +270,7 @@ TEST(TrialPreview, segments_animation_and_smoothing_read_in_vtk) {
 // angles.json: the same numbers as the `pgd angles` CSV of the trial, and
 // within 0.01 degrees of the generator's exact curves (noise-free trial).
 TEST(TrialPreview, angles_json_matches_the_csv_and_the_generators_truth) {
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const json doc = json::parse(trial_angles_json(t.root, t.walk()));
   EXPECT_EQ(doc["units"], "degrees");
   EXPECT_EQ(doc["file"], t.walk().path);
@@ -319,7 +319,7 @@ V unit(const V& v) { return v.normalized(); }
 // own points: P1 RLE, P2 RME, P3 RFH, P4 RMI = mid(RME, RLE), P5 RFH; origin
 // RMI; Rot+ = Rot_X(-90).
 TEST(LandmarksPreview, points_frames_by_eq_10_to_12_and_the_bones_of_that_dataset_and_side) {
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const CatalogEntry entry =
       t.entry("DATA/vakhum_landmarks/subj901_landmarks.zip/subj901_dataset1_landmarks_right.txt");
   const json doc = json::parse(landmarks_preview_json(t.root, landmarks_preview_inputs(*t.catalog, entry)));
@@ -376,7 +376,7 @@ TEST(LandmarksPreview, points_frames_by_eq_10_to_12_and_the_bones_of_that_datase
 // vector between any two bones is the vector between their interior points.
 TEST(SkeletonPreview, aligned_skeleton_stands_as_the_subject_does_in_vtk) {
   if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (Debian python3-vtk9)");
-  const Tree& t = tree();
+  const PreviewTree& t = preview_tree();
   const SkeletonPreviewInputs inputs = skeleton_preview_inputs(*t.catalog, "subj901");
   EXPECT_TRUE(inputs.alignment.has_value());
   ASSERT_EQ(inputs.bones.size(), 16u);

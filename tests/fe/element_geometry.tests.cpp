@@ -4,15 +4,10 @@
 
 #include <Eigen/LU>  // determinant()
 
+#include "../test_support/hexa8_shapes.h"
+
 namespace vakhum {
 namespace {
-
-// A square frustum: bottom a x a at z = 0, top b x b at z = h, centred.
-Hexa8Corners frustum(double a, double b, double h) {
-  const double p = a / 2, q = b / 2;
-  return {Eigen::Vector3d(-p, -p, 0), {p, -p, 0}, {p, p, 0}, {-p, p, 0},
-          Eigen::Vector3d(-q, -q, h), {q, -q, h}, {q, q, h}, {-q, q, h}};
-}
 
 TEST(ElementGeometry, shape_functions_sum_to_one_and_pick_their_corner) {
   const std::array<double, 8> n = hexa8_shape({0.3, 0.7, 0.2});
@@ -24,7 +19,7 @@ TEST(ElementGeometry, shape_functions_sum_to_one_and_pick_their_corner) {
 }
 
 TEST(ElementGeometry, a_cube_of_side_h_has_det_j_h_cubed_everywhere) {
-  const Hexa8Corners cube = frustum(2.5, 2.5, 2.5);
+  const Hexa8Corners cube = test::frustum(2.5, 2.5, 2.5);
   EXPECT_NEAR(hexa8_jacobian(cube, {0.1, 0.9, 0.4}).determinant(), 2.5 * 2.5 * 2.5, 1e-12);
   EXPECT_NEAR(hexa8_volume(cube), 2.5 * 2.5 * 2.5, 1e-12);
   EXPECT_TRUE(hexa8_point(cube, {0.5, 0.5, 0.5}).isApprox(Eigen::Vector3d(0, 0, 1.25)));
@@ -32,11 +27,11 @@ TEST(ElementGeometry, a_cube_of_side_h_has_det_j_h_cubed_everywhere) {
 
 TEST(ElementGeometry, the_volume_of_a_frustum_is_the_prismatoid_formula) {
   // V = h/3 (a^2 + ab + b^2), the frustum of a square pyramid.
-  EXPECT_NEAR(hexa8_volume(frustum(4, 2, 3)), 3.0 / 3.0 * (16 + 8 + 4), 1e-12);
+  EXPECT_NEAR(hexa8_volume(test::frustum(4, 2, 3)), 3.0 / 3.0 * (16 + 8 + 4), 1e-12);
 }
 
 TEST(ElementGeometry, an_inverted_hexahedron_has_a_negative_volume) {
-  Hexa8Corners cube = frustum(1, 1, 1);
+  Hexa8Corners cube = test::frustum(1, 1, 1);
   std::swap(cube[1], cube[3]);
   std::swap(cube[5], cube[7]);
   EXPECT_NEAR(hexa8_volume(cube), -1.0, 1e-12);

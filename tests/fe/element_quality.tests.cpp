@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../imaging/python_check.h"
+#include "../test_support/hexa8_shapes.h"
 #include "../test_support/skip.h"
 
 namespace vakhum {
@@ -18,13 +19,6 @@ namespace {
 Hexa8Corners box(double a, double b, double c) {
   return {Eigen::Vector3d(0, 0, 0), {a, 0, 0}, {a, b, 0}, {0, b, 0},
           Eigen::Vector3d(0, 0, c), {a, 0, c}, {a, b, c}, {0, b, c}};
-}
-
-// A square frustum: bottom a x a at z = 0, top b x b at z = h, centred.
-Hexa8Corners frustum(double a, double b, double h) {
-  const double p = a / 2, q = b / 2;
-  return {Eigen::Vector3d(-p, -p, 0), {p, -p, 0}, {p, p, 0}, {-p, p, 0},
-          Eigen::Vector3d(-q, -q, h), {q, -q, h}, {q, q, h}, {-q, q, h}};
 }
 
 TEST(HexScaledJacobian, a_unit_cube_and_any_cuboid_score_one) {
@@ -43,8 +37,8 @@ TEST(HexScaledJacobian, a_sheared_cube_scores_the_cosine_of_its_shear_angle) {
 TEST(HexScaledJacobian, a_frustum_scores_its_corner_value_by_hand) {
   // At corner 0 the edges are (a,0,0), (0,a,0), (d,d,h) with d = (a-b)/2:
   // a^2 h / (a a sqrt(2 d^2 + h^2)); the centre frame is a cuboid's (1).
-  // frustum(4, 2, 3): 3 / sqrt(11).
-  EXPECT_NEAR(hexa8_scaled_jacobian(frustum(4, 2, 3)), 3.0 / std::sqrt(11.0), 1e-14);
+  // test::frustum(4, 2, 3): 3 / sqrt(11).
+  EXPECT_NEAR(hexa8_scaled_jacobian(test::frustum(4, 2, 3)), 3.0 / std::sqrt(11.0), 1e-14);
 }
 
 TEST(HexScaledJacobian, a_mirrored_cube_scores_minus_one_and_a_collapsed_edge_zero) {
@@ -73,10 +67,10 @@ TEST(HexScaledJacobian, the_corner_determinant_is_that_of_the_trilinear_jacobian
 // VTK's vtkMeshQuality (Verdict inside) on the same hexahedra.
 TEST(HexScaledJacobian, agrees_with_vtk_mesh_quality_on_distorted_hexahedra) {
   if (!test::python_has("vtk")) VAKHUM_SKIP_OR_FAIL("/usr/bin/python3 has no vtk (python3-vtk9)");
-  std::vector<Hexa8Corners> hexes = {box(1, 1, 1), frustum(4, 2, 3), box(2, 0.5, 1)};
+  std::vector<Hexa8Corners> hexes = {box(1, 1, 1), test::frustum(4, 2, 3), box(2, 0.5, 1)};
   // A twisted hexahedron: the top face turned by 40 degrees, where the
   // centre's principal axes differ from every corner frame.
-  Hexa8Corners twisted = frustum(2, 2, 1.5);
+  Hexa8Corners twisted = test::frustum(2, 2, 1.5);
   const double angle = 40.0 * 3.14159265358979323846 / 180.0;
   for (int k = 4; k < 8; ++k) {
     const Eigen::Vector3d p = twisted[k];

@@ -5,16 +5,12 @@
 #include <Eigen/LU>
 #include <random>
 
+#include "../test_support/rotation_checks.h"
 #include "vakhum/geometry/axis_rotation.h"
 #include "vakhum/geometry/quaternion.h"
 
 namespace vakhum {
 namespace {
-
-void expect_matrix_near(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected, double tolerance) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(actual(i, j), expected(i, j), tolerance) << "entry " << i << "," << j;
-}
 
 Eigen::Vector3d degrees(double x, double y, double z) {
   return {degrees_to_radians(x), degrees_to_radians(y), degrees_to_radians(z)};
@@ -26,13 +22,13 @@ TEST(RotationVector, guide_section_6_2_urprth_matches_the_printed_matrix) {
   const Eigen::Vector3d theta = degrees(1.057835, -13.833795, 2.395315);
   // ERRATA: the third radian component is +0.0418 (the guide prints -0.0418).
   EXPECT_NEAR(theta.z(), 0.0418, 5e-5);
-  expect_matrix_near(rotation_matrix_from_vector(theta), printed, 1e-4);
+  test::expect_matrix_near(rotation_matrix_from_vector(theta), printed, 1e-4);
 }
 
 TEST(RotationVector, guide_section_6_3_dofrth174_matches_the_printed_matrix) {
   Eigen::Matrix3d printed;  // ERRATA: entry [1][0] is -0.1080
   printed << 0.9817, 0.0890, -0.1686, -0.1080, 0.9884, -0.1069, 0.1571, 0.1231, 0.9799;
-  expect_matrix_near(rotation_matrix_from_vector(degrees(6.644667, -9.409499, -5.690935)), printed, 1e-4);
+  test::expect_matrix_near(rotation_matrix_from_vector(degrees(6.644667, -9.409499, -5.690935)), printed, 1e-4);
 }
 
 TEST(RotationVector, guide_section_6_4_r_ct_of_subject006) {
@@ -41,7 +37,7 @@ TEST(RotationVector, guide_section_6_4_r_ct_of_subject006) {
   Eigen::Matrix3d expected;
   const double e = 2.93e-6;
   expected << -e, -1, e, -e, -e, -1, 1, -e, -e;
-  expect_matrix_near(r, expected, 1e-5);
+  test::expect_matrix_near(r, expected, 1e-5);
   EXPECT_NEAR(r(0, 0), -2.93e-6, 0.01e-6);
 }
 
@@ -91,9 +87,9 @@ TEST(RotationVector, random_vectors_round_trip_to_1e_12) {
 
 TEST(RotationVector, agrees_with_axis_rotations) {
   for (double a : {-2.5, -0.3, 0.7, 3.0}) {
-    expect_matrix_near(rotation_matrix_from_vector({a, 0, 0}), rotation_about_x(a), 1e-15);
-    expect_matrix_near(rotation_matrix_from_vector({0, a, 0}), rotation_about_y(a), 1e-15);
-    expect_matrix_near(rotation_matrix_from_vector({0, 0, a}), rotation_about_z(a), 1e-15);
+    test::expect_matrix_near(rotation_matrix_from_vector({a, 0, 0}), rotation_about_x(a), 1e-15);
+    test::expect_matrix_near(rotation_matrix_from_vector({0, a, 0}), rotation_about_y(a), 1e-15);
+    test::expect_matrix_near(rotation_matrix_from_vector({0, 0, a}), rotation_about_z(a), 1e-15);
   }
 }
 
@@ -117,7 +113,7 @@ TEST(Quaternion, round_trips_and_handles_every_branch) {
   }
   // 180 degrees about each axis (trace -1): the non-trace branches.
   for (const Eigen::Matrix3d& r : {rotation_about_x(pi), rotation_about_y(pi), rotation_about_z(pi)}) {
-    expect_matrix_near(matrix_from_quaternion(quaternion_from_matrix(r)), r, 1e-15);
+    test::expect_matrix_near(matrix_from_quaternion(quaternion_from_matrix(r)), r, 1e-15);
   }
 }
 

@@ -5,7 +5,6 @@
 // byte; each must become a ParseError naming the file and the byte (or
 // line), and, for DICOM, one listed problem of the scan.
 #include <gtest/gtest.h>
-#include <zip.h>
 
 #include <algorithm>
 #include <bit>
@@ -18,6 +17,7 @@
 #include <string_view>
 #include <vector>
 
+#include "../test_support/libzip_writer.h"
 #include "../test_support/scratch.h"
 #include "synthetic_ct.h"
 #include "vakhum/imaging/dicom_header.h"
@@ -392,19 +392,6 @@ TEST(DicomPixels, a_jpeg2000_codestream_that_contradicts_the_header_is_refused_b
   EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)), "the JPEG 2000 codestream holds 3 component(s)");
 }
 
-/// Writes the members into the zip archive `file` (deflated).
-void write_zip(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& members) {
-  int code = 0;
-  zip_t* zip = zip_open(file.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
-  ASSERT_NE(zip, nullptr);
-  for (const auto& [name, bytes] : members) {
-    zip_source_t* source = zip_source_buffer(zip, bytes.data(), bytes.size(), 0);
-    ASSERT_NE(source, nullptr);
-    ASSERT_GE(zip_file_add(zip, name.c_str(), source, ZIP_FL_ENC_UTF_8), 0);
-  }
-  ASSERT_EQ(zip_close(zip), 0);
-}
-
 // The files that killed `ct info DIR` become one listed problem each.
 TEST(DicomScan, each_malformed_file_is_one_listed_problem_and_the_good_slices_are_still_read) {
   ScratchDirectory scratch;
@@ -421,9 +408,10 @@ TEST(DicomScan, each_malformed_file_is_one_listed_problem_and_the_good_slices_ar
   };
   for (const auto& [name, bytes] : bad) scratch.write("ct/" + name, bytes);
   // And the same inside an archive, with a good slice of its own.
-  std::vector<std::pair<std::string, std::string>> members = bad;
-  members.emplace_back("good", ct_slice());
-  write_zip(scratch / "ct" / "more.zip", members);
+  std::vector<test::ZipEntry> members;
+  for (const auto& [name, bytes] : bad) members.push_back(test::deflated(name, bytes));
+  members.push_back(test::deflated("good", ct_slice()));
+  test::write_zip(scratch / "ct" / "more.zip", members);
 
   const DicomScan scan = scan_dicom(scratch / "ct", 2);
   EXPECT_EQ(scan.slices.size(), 4u);  // 3 synthetic + the good member

@@ -43,7 +43,7 @@ using Members = std::vector<std::pair<std::string, std::string>>;  // name, byte
 /// Writes the members, in this order, into the zip archive `file`
 /// (test_support/libzip_writer.h); every other file member is stored, the
 /// rest deflated. A name ending in '/' with no bytes is a folder entry.
-void write_zip(const fs::path& file, const Members& members) {
+void write_mixed_zip(const fs::path& file, const Members& members) {
   std::vector<test::ZipEntry> entries;
   bool store = false;
   for (const auto& [name, bytes] : members) {
@@ -90,7 +90,7 @@ struct Archive {
   std::string femur = "solid femur\nendsolid femur\n";
   Archive() {
     scratch.write("loose.txt", "loose");
-    write_zip(zip, {{"femur.stl", femur},
+    write_mixed_zip(zip, {{"femur.stl", femur},
                     {"dir/", ""},
                     {"dir/a.txt", "aaa"},
                     {"implicit/deeper/b.txt", "bbbb"},
@@ -221,7 +221,7 @@ TEST(InputFile, a_member_reads_as_the_file_it_was) {
 
 TEST(InputFile, an_empty_member_reads_as_an_empty_file) {
   const ScratchDirectory dir;
-  write_zip(dir / "e.zip", {{"x", "1"}, {"empty.txt", ""}});
+  write_mixed_zip(dir / "e.zip", {{"x", "1"}, {"empty.txt", ""}});
   EXPECT_EQ(read_file(dir / "e.zip" / "empty.txt"), "");
   EXPECT_EQ(read_file_head(dir / "e.zip" / "empty.txt", 84), "");
   EXPECT_EQ(input_file_size(dir / "e.zip" / "empty.txt"), 0u);
@@ -276,7 +276,7 @@ TEST(InputFile, dot_dot_through_an_archive_never_reaches_the_file_system_outside
   fs::create_directories(dir / "top/sub");
   dir.write("top/x", "outside");
   dir.write("top/sub/x", "outside too");
-  write_zip(dir / "top/sub/A.zip", {{"../../x", "escaped"}, {"../x", "escaped"}, {"x", "inside"}});
+  write_mixed_zip(dir / "top/sub/A.zip", {{"../../x", "escaped"}, {"../x", "escaped"}, {"x", "inside"}});
   const auto before = snapshot(dir / "");
   const fs::path archive = dir / "top/sub/A.zip";
   for (const std::string tail : {"/../../x", "/../x", "/./x", "/sub/../x"}) {
@@ -308,10 +308,10 @@ TEST(InputFile, a_folder_lists_its_loose_files_and_the_members_of_its_archives_s
   fs::create_directories(dir / "data/sub");
   dir.write("data/b.txt", "b");
   dir.write("data/sub/c.txt", "c");
-  write_zip(dir / "data/a.zip", {{"z.stl", "z"}, {"dir/", ""}, {"dir/m.stl", "m"}, {"inner.zip", "inner"}});
-  write_zip(dir / "data/sub/d.ZIP", {{"1", "one"}});
+  write_mixed_zip(dir / "data/a.zip", {{"z.stl", "z"}, {"dir/", ""}, {"dir/m.stl", "m"}, {"inner.zip", "inner"}});
+  write_mixed_zip(dir / "data/sub/d.ZIP", {{"1", "one"}});
   dir.write("data/bad.zip", "not a zip");
-  write_zip(dir / "data/evil.zip", {{"../../x", "x"}, {"/etc/x", "x"}, {"a/../b", "x"}, {"C:\\x", "x"},
+  write_mixed_zip(dir / "data/evil.zip", {{"../../x", "x"}, {"/etc/x", "x"}, {"a/../b", "x"}, {"C:\\x", "x"},
                                     {"a\\b", "x"}, {"a//b", "x"}, {"ok/b.stl", "ok"}});
   const fs::path data = dir / "data";
   const InputListing listing = list_input_files(data);
@@ -381,7 +381,7 @@ TEST(InputFile, every_mesh_format_reads_the_same_from_an_archive_as_loose) {
   fs::copy_file(loose / "mesh.wrl", loose / "scene/part.wrl");
   write_file_atomically(loose / "scene/scene.wrl",
                         "#VRML V2.0 utf8\nTransform { translation 0 0 10 children [ Inline { url \"part.wrl\" } ] }\n");
-  write_zip(dir / "meshes.zip", members_of_folder(loose));
+  write_mixed_zip(dir / "meshes.zip", members_of_folder(loose));
 
   const std::vector<std::string> names = {"binary.stl", "ascii.stl", "binary.surf", "ascii.surf", "mesh.obj",
                                           "binary.ply", "ascii.ply", "mesh.wrl",    "mesh.wrl.gz", "scene/scene.wrl"};
@@ -406,7 +406,7 @@ TEST(InputFile, every_mesh_format_reads_the_same_from_an_archive_as_loose) {
 
 TEST(InputFile, a_damaged_mesh_member_is_reported_with_the_archive_and_the_member) {
   const ScratchDirectory dir;
-  write_zip(dir / "m.zip", {{"empty.stl", ""}, {"broken.stl", "solid broken\n facet normal 0 0 1\n  outer loop\n"}});
+  write_mixed_zip(dir / "m.zip", {{"empty.stl", ""}, {"broken.stl", "solid broken\n facet normal 0 0 1\n  outer loop\n"}});
   const std::string message = test::parse_error_message([&] { read_mesh(dir / "m.zip" / "broken.stl"); });
   EXPECT_EQ(message.rfind((dir / "m.zip" / "broken.stl").string() + ":", 0), 0u) << message;
   EXPECT_EQ(test::parse_error_message([&] { read_mesh(dir / "m.zip" / "empty.stl"); }),
@@ -433,7 +433,7 @@ TEST(InputFile, text_tables_and_trials_read_the_same_from_an_archive_as_loose) {
   write_file_atomically(loose / "C.txt", alignment);
   write_file_atomically(loose / "table3.txt", registration);
   write_file_atomically(loose / std::string(example_trial_name), pgd);
-  write_zip(dir / "subj006.zip", {{"landmarks/table6.tsv", table},
+  write_mixed_zip(dir / "subj006.zip", {{"landmarks/table6.tsv", table},
                                   {"C.txt", alignment},
                                   {"table3.txt", registration},
                                   {"pgd/" + std::string(example_trial_name), pgd}});
@@ -453,7 +453,7 @@ TEST(InputFile, text_tables_and_trials_read_the_same_from_an_archive_as_loose) {
 
 TEST(InputFile, a_malformed_table_in_an_archive_names_the_member_and_the_line) {
   const ScratchDirectory dir;
-  write_zip(dir / "t.zip", {{"table6.tsv", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t132.053\n2\tLAS\t1\tx\t0\t0\n"},
+  write_mixed_zip(dir / "t.zip", {{"table6.tsv", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t132.053\n2\tLAS\t1\tx\t0\t0\n"},
                             {"C.txt", "from low to up\n1 0 0\n"}});
   const std::string table = test::parse_error_message([&] { read_landmark_table(dir / "t.zip" / "table6.tsv"); });
   EXPECT_EQ(table.rfind((dir / "t.zip" / "table6.tsv").string() + ":3: ", 0), 0u) << table;
@@ -470,7 +470,7 @@ struct ZippedCt {
   ZippedCt() {
     study.size = 24;
     test::write_two_sequences(loose, study);
-    write_zip(zip, members_of_folder(loose));
+    write_mixed_zip(zip, members_of_folder(loose));
   }
 };
 
@@ -525,7 +525,7 @@ TEST(InputFile, a_damaged_dicom_member_is_left_out_with_the_archive_and_member_n
   Members members = members_of_folder(ct.loose);
   members[0].second.resize(members[0].second.size() / 2);  // pixel data cut short
   members.emplace_back("README.txt", "not DICOM");
-  write_zip(ct.scratch / "cut.zip", members);
+  write_mixed_zip(ct.scratch / "cut.zip", members);
   const DicomScan scan = scan_dicom(ct.scratch / "cut.zip", 2);
   EXPECT_EQ(scan.files, 41u + 29u + 1u);
   EXPECT_EQ(scan.slices.size(), 41u + 29u - 1u);

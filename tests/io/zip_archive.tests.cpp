@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 #include <zip.h>
-#include <zlib.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -86,11 +85,6 @@ std::string sample_bytes(std::size_t size) {
   return bytes;
 }
 
-std::uint32_t crc_of(const std::string& bytes) {
-  return static_cast<std::uint32_t>(
-      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
-}
-
 // The message of the ParseError that `read` throws ("" if it throws none).
 TEST(ZipArchive, stored_and_deflated_members_read_back_byte_for_byte_in_central_directory_order) {
   const ScratchDirectory dir;
@@ -106,13 +100,13 @@ TEST(ZipArchive, stored_and_deflated_members_read_back_byte_for_byte_in_central_
   EXPECT_EQ(members[0].method, ZIP_CM_STORE);
   EXPECT_EQ(members[0].size, text.size());
   EXPECT_EQ(members[0].compressed_size, text.size());
-  EXPECT_EQ(members[0].crc, crc_of(text));
+  EXPECT_EQ(members[0].crc, test::zlib_crc32(text));
   EXPECT_FALSE(members[0].is_folder());
   EXPECT_TRUE(members[1].is_folder());
   EXPECT_EQ(members[2].method, ZIP_CM_DEFLATE);
   EXPECT_EQ(members[2].size, binary.size());
   EXPECT_LT(members[2].compressed_size, binary.size());
-  EXPECT_EQ(members[2].crc, crc_of(binary));
+  EXPECT_EQ(members[2].crc, test::zlib_crc32(binary));
   EXPECT_FALSE(members[2].encrypted);
   EXPECT_GT(members[2].mtime, 0);
 

@@ -1,7 +1,6 @@
 #include "vakhum/io/zip_writer.h"
 
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include <vector>
 
 #include "../imaging/python_check.h"
+#include "../test_support/libzip_writer.h"
 #include "../test_support/scratch.h"
 #include "../test_support/skip.h"
 #include "vakhum/io/input_file.h"
@@ -42,11 +42,6 @@ std::vector<ZipOutputMember> sample_members() {
           {"empty", "", ZipMethod::deflate}};
 }
 
-std::uint32_t crc_of(const std::string& bytes) {  // zlib's CRC-32, not libzip's
-  return static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()),
-                                          static_cast<uInt>(bytes.size())));
-}
-
 TEST(ZipWriter, our_reader_lists_the_members_in_order_with_methods_sizes_and_crcs_and_reads_them) {
   ScratchDirectory scratch;
   const fs::path archive = scratch / "subject_dataset1_sequence1.zip";
@@ -58,7 +53,7 @@ TEST(ZipWriter, our_reader_lists_the_members_in_order_with_methods_sizes_and_crc
     SCOPED_TRACE(members[i].name);
     EXPECT_EQ(listed[i].name, members[i].name);
     EXPECT_EQ(listed[i].size, members[i].bytes.size());
-    EXPECT_EQ(listed[i].crc, crc_of(members[i].bytes));
+    EXPECT_EQ(listed[i].crc, test::zlib_crc32(members[i].bytes));
     const bool stored = members[i].method == ZipMethod::store || members[i].name.back() == '/';
     EXPECT_EQ(listed[i].method, stored ? 0 : 8);
     if (!listed[i].is_folder()) {

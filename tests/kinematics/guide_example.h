@@ -9,7 +9,7 @@
 
 #include "../test_support/guide_data.h"
 
-namespace vakhum::testing {
+namespace vakhum::test {
 
 inline std::string guide_example_pgd() {
   const test::GuideQuantities& example = test::guide_example_6_2_6_3();
@@ -47,4 +47,4 @@ inline std::string guide_example_pgd() {
   return text;
 }
 
-}  // namespace vakhum::testing
+}  // namespace vakhum::test

@@ -94,7 +94,7 @@ TEST(OpenSimStorage, reads_the_header_of_opensim_4_tables) {
   EXPECT_EQ(s.value(0, 0), 0.25);
 }
 
-std::size_t error_line(const std::string& text, const std::string& expected_words) {
+std::size_t mot_error_line(const std::string& text, const std::string& expected_words) {
   return test::parse_error_line([&] { parse_opensim_storage(text, "bad.mot"); }, "bad.mot", expected_words);
 }
 
@@ -105,15 +105,15 @@ TEST(OpenSimStorage, errors_name_the_line_and_what_was_expected) {
     text.replace(text.find(from), from.size(), to);
     return text;
   };
-  EXPECT_EQ(error_line("time\ta\n0\t1\n", "endheader"), 2u);
-  EXPECT_EQ(error_line(replaced("nRows=2", "nRows=two"), "nRows"), 3u);
-  EXPECT_EQ(error_line(replaced("nRows=2", "nRows=3"), "nRows is 3 but the file has 2"), 3u);
-  EXPECT_EQ(error_line(replaced("nColumns=3", "nColumns=4"), "nColumns is 4"), 4u);
-  EXPECT_EQ(error_line(replaced("inDegrees=yes", "inDegrees=maybe"), "inDegrees"), 5u);
-  EXPECT_EQ(error_line(replaced("time\t", "frame\t"), "'time'"), 7u);
-  EXPECT_EQ(error_line(replaced("\t-2.250000", ""), "expected 3 numbers"), 8u);
-  EXPECT_EQ(error_line(replaced("1.500000", "1.5deg"), "hip_flexion_r"), 8u);
-  EXPECT_EQ(error_line(good.substr(0, good.find("time")), "column labels"), 7u);
+  EXPECT_EQ(mot_error_line("time\ta\n0\t1\n", "endheader"), 2u);
+  EXPECT_EQ(mot_error_line(replaced("nRows=2", "nRows=two"), "nRows"), 3u);
+  EXPECT_EQ(mot_error_line(replaced("nRows=2", "nRows=3"), "nRows is 3 but the file has 2"), 3u);
+  EXPECT_EQ(mot_error_line(replaced("nColumns=3", "nColumns=4"), "nColumns is 4"), 4u);
+  EXPECT_EQ(mot_error_line(replaced("inDegrees=yes", "inDegrees=maybe"), "inDegrees"), 5u);
+  EXPECT_EQ(mot_error_line(replaced("time\t", "frame\t"), "'time'"), 7u);
+  EXPECT_EQ(mot_error_line(replaced("\t-2.250000", ""), "expected 3 numbers"), 8u);
+  EXPECT_EQ(mot_error_line(replaced("1.500000", "1.5deg"), "hip_flexion_r"), 8u);
+  EXPECT_EQ(mot_error_line(good.substr(0, good.find("time")), "column labels"), 7u);
 }
 
 TEST(OpenSimStorage, the_writer_refuses_what_the_format_cannot_hold) {

@@ -14,7 +14,7 @@
 namespace vakhum {
 namespace {
 
-const std::string canonical =
+const std::string canonical_pgd =
     "VAKHUM example header line, kept verbatim\n"
     "!CALRIT -3 -2\n"
     "95.600000 -46.400000 290.500000\n"
@@ -33,12 +33,12 @@ const std::string canonical =
     " 0.000000 0.000000 0.000000 0.123456789 0.000000 0.000000\n";
 
 TEST(Pgd, canonical_file_round_trips_byte_for_byte) {
-  const Trial trial = parse_pgd(canonical, "canonical.pgd");
-  EXPECT_EQ(format_pgd(trial), canonical);
+  const Trial trial = parse_pgd(canonical_pgd, "canonical.pgd");
+  EXPECT_EQ(format_pgd(trial), canonical_pgd);
 }
 
 TEST(Pgd, reads_sections_and_keeps_unknown_fields) {
-  const Trial trial = parse_pgd(canonical, "canonical.pgd");
+  const Trial trial = parse_pgd(canonical_pgd, "canonical.pgd");
   ASSERT_EQ(trial.preamble.size(), 1u);
   ASSERT_EQ(trial.records.size(), 7u);
   const auto& cal = std::get<CalRecord>(trial.records[0]);
@@ -101,47 +101,47 @@ TEST(Pgd, full_precision_values_are_never_rounded_away) {
   EXPECT_EQ(std::get<CalRecord>(back.records[0]).position, std::get<CalRecord>(trial.records[0]).position);
 }
 
-struct Malformed {
+struct BadPgd {
   const char* name;
   std::string text;
   std::size_t line;
   const char* message_part;
 };
 
-class MalformedPgd : public ::testing::TestWithParam<Malformed> {};
+class MalformedPgd : public ::testing::TestWithParam<BadPgd> {};
 
 TEST_P(MalformedPgd, gets_an_error_with_file_line_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadPgd& m = GetParam();
   test::expect_parse_error([&] { parse_pgd(m.text, "bad.pgd"); }, "bad.pgd", m.line, m.message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Pgd, MalformedPgd,
     ::testing::Values(
-        Malformed{"truncated_dof", "!DOFRTH -3 -2;3; 0.010; 3.020\n 1 2 3 4 5 6\n 1 2 3 4 5 6\n", 1, "only 2 rows"},
-        Malformed{"count_larger_than_rows", "!DOFRTH;5; 0.01; 0\n 1 2 3 4 5 6\n!CALRIT\n1 2 3\n", 1, "declares 5 frames"},
-        Malformed{"more_rows_than_count", "!DOFRTH;1; 0.01; 0\n 1 2 3 4 5 6\n 1 2 3 4 5 6\n", 3, "more rows follow"},
-        Malformed{"short_row", "!DOFRTH;2; 0.01; 0\n 1 2 3 4 5 6\n 1 2 3 4 5\n", 3, "expected 6 numbers"},
-        Malformed{"non_numeric", "!URPRTH -3 -2\n1 2 x3 4 5 6\n", 2, "field 3 'x3' is not a finite number"},
-        Malformed{"nan", "!DOFRTH;1; 0.01; 0\n 1 2 3 nan 5 6\n", 2, "'nan' is not a finite number"},
-        Malformed{"infinity", "!CALRIT\n1 inf 3\n", 2, "'inf' is not a finite number"},
-        Malformed{"duplicated_urp", "!URPRTH\n1 2 3 4 5 6\n!URPRTH\n1 2 3 4 5 6\n", 3, "duplicate record !URPRTH"},
-        Malformed{"urp_and_popurp", "!URPRTH\n1 2 3 4 5 6\n!POPURPRTH\n1 2 3 4 5 6\n", 3, "duplicate record"},
-        Malformed{"duplicated_dof", "!DOFRTH;0; 0.01; 0\n!DOFRTH;0; 0.01; 0\n", 2, "first defined at line 1"},
-        Malformed{"duplicated_cal", "!CALRIT\n1 2 3\n!CALRIT\n1 2 3\n", 3, "duplicate record !CALRIT"},
-        Malformed{"missing_urp_numbers", "!URPRTH\n!CALRIT\n1 2 3\n", 1, "expected a line of 6 numbers"},
-        Malformed{"bad_count", "!DOFRTH;-4; 0.01; 0\n", 1, "frame count '-4'"},
-        Malformed{"bad_header", "!DOFRTH -3 -2;174; 0.010\n", 1, ";count; interval; t"},
-        Malformed{"huge_count", "!DOFRTH;999999999999; 0.01; 0\n 1 2 3 4 5 6\n", 1, "only 1 rows"},
-        Malformed{"extra_cal_line", "!CALRIT\n1 2 3\n4 5 6\n", 3, "unexpected extra data line"},
+        BadPgd{"truncated_dof", "!DOFRTH -3 -2;3; 0.010; 3.020\n 1 2 3 4 5 6\n 1 2 3 4 5 6\n", 1, "only 2 rows"},
+        BadPgd{"count_larger_than_rows", "!DOFRTH;5; 0.01; 0\n 1 2 3 4 5 6\n!CALRIT\n1 2 3\n", 1, "declares 5 frames"},
+        BadPgd{"more_rows_than_count", "!DOFRTH;1; 0.01; 0\n 1 2 3 4 5 6\n 1 2 3 4 5 6\n", 3, "more rows follow"},
+        BadPgd{"short_row", "!DOFRTH;2; 0.01; 0\n 1 2 3 4 5 6\n 1 2 3 4 5\n", 3, "expected 6 numbers"},
+        BadPgd{"non_numeric", "!URPRTH -3 -2\n1 2 x3 4 5 6\n", 2, "field 3 'x3' is not a finite number"},
+        BadPgd{"nan", "!DOFRTH;1; 0.01; 0\n 1 2 3 nan 5 6\n", 2, "'nan' is not a finite number"},
+        BadPgd{"infinity", "!CALRIT\n1 inf 3\n", 2, "'inf' is not a finite number"},
+        BadPgd{"duplicated_urp", "!URPRTH\n1 2 3 4 5 6\n!URPRTH\n1 2 3 4 5 6\n", 3, "duplicate record !URPRTH"},
+        BadPgd{"urp_and_popurp", "!URPRTH\n1 2 3 4 5 6\n!POPURPRTH\n1 2 3 4 5 6\n", 3, "duplicate record"},
+        BadPgd{"duplicated_dof", "!DOFRTH;0; 0.01; 0\n!DOFRTH;0; 0.01; 0\n", 2, "first defined at line 1"},
+        BadPgd{"duplicated_cal", "!CALRIT\n1 2 3\n!CALRIT\n1 2 3\n", 3, "duplicate record !CALRIT"},
+        BadPgd{"missing_urp_numbers", "!URPRTH\n!CALRIT\n1 2 3\n", 1, "expected a line of 6 numbers"},
+        BadPgd{"bad_count", "!DOFRTH;-4; 0.01; 0\n", 1, "frame count '-4'"},
+        BadPgd{"bad_header", "!DOFRTH -3 -2;174; 0.010\n", 1, ";count; interval; t"},
+        BadPgd{"huge_count", "!DOFRTH;999999999999; 0.01; 0\n 1 2 3 4 5 6\n", 1, "only 1 rows"},
+        BadPgd{"extra_cal_line", "!CALRIT\n1 2 3\n4 5 6\n", 3, "unexpected extra data line"},
         // Not a PGD file at all: the first record decides.
-        Malformed{"empty_file", "", 1, "not a PGD file: expected a '!' record, found an empty file"},
-        Malformed{"blank_lines_only", "\n  \n\t\n", 1, "not a PGD file: expected a '!' record"},
-        Malformed{"plain_text", "hello world\n", 1, "not a PGD file: expected a '!' record (!CAL, !URP, !DOF ...), "
+        BadPgd{"empty_file", "", 1, "not a PGD file: expected a '!' record, found an empty file"},
+        BadPgd{"blank_lines_only", "\n  \n\t\n", 1, "not a PGD file: expected a '!' record"},
+        BadPgd{"plain_text", "hello world\n", 1, "not a PGD file: expected a '!' record (!CAL, !URP, !DOF ...), "
                                                      "found 'hello world'"},
-        Malformed{"binary", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), 2, "not a PGD file: binary data (byte 0x1a)"},
-        Malformed{"binary_after_text", std::string("text\n\x7f" "ELF\x02\x01\n!CALRIT\n1 2 3\n"), 2, "binary data (byte 0x7f)"},
-        Malformed{"first_tag_not_a_word", "!<arch>\ndebian-binary\n", 1, "record tag of letters and digits"}),
+        BadPgd{"binary", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16), 2, "not a PGD file: binary data (byte 0x1a)"},
+        BadPgd{"binary_after_text", std::string("text\n\x7f" "ELF\x02\x01\n!CALRIT\n1 2 3\n"), 2, "binary data (byte 0x7f)"},
+        BadPgd{"first_tag_not_a_word", "!<arch>\ndebian-binary\n", 1, "record tag of letters and digits"}),
     [](const auto& test) { return std::string(test.param.name); });
 
 TEST(Pgd, a_preamble_of_text_before_the_first_record_is_kept) {
@@ -151,7 +151,7 @@ TEST(Pgd, a_preamble_of_text_before_the_first_record_is_kept) {
 }
 
 TEST(Pgd, a_gzip_compressed_file_reads_as_the_plain_one) {
-  const std::string plain = testing::guide_example_pgd();
+  const std::string plain = test::guide_example_pgd();
   const Trial trial = parse_pgd(gzip_compress(plain), "guide.pgd.gz");
   EXPECT_EQ(format_pgd(trial), format_pgd(parse_pgd(plain, "guide.pgd")));
   std::string damaged = gzip_compress(plain);
@@ -163,7 +163,7 @@ TEST(Pgd, write_is_atomic_and_read_names_a_missing_file) {
   const auto folder = std::filesystem::temp_directory_path() / ("vakhum_pgd_write_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
-  const Trial trial = parse_pgd(testing::guide_example_pgd(), "guide.pgd");
+  const Trial trial = parse_pgd(test::guide_example_pgd(), "guide.pgd");
   write_pgd(trial, folder / "out.pgd");
   EXPECT_EQ(format_pgd(read_pgd(folder / "out.pgd")), format_pgd(trial));
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 1);  // no temporary left
@@ -189,7 +189,7 @@ TEST(Pgd, a_trial_built_from_numbers_writes_in_the_files_order) {
 }
 
 TEST(Pgd, setting_a_record_again_replaces_it_and_keeps_its_header) {
-  Trial trial = parse_pgd(canonical, "t.pgd");
+  Trial trial = parse_pgd(canonical_pgd, "t.pgd");
   const std::size_t records = trial.records.size();
   set_dof(trial, "RTH", 0.02, std::vector<double>(12, 1.5));
   set_calibration_landmark(trial, "RXX", {7, 8, 9});

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support/rotation_checks.h"
 #include "../test_support/guide_data.h"
 #include "guide_example.h"
 #include "vakhum/geometry/rotation_vector.h"
@@ -13,14 +14,9 @@
 namespace vakhum {
 namespace {
 
-void expect_matrix_near(const Eigen::Matrix3d& actual, const Eigen::Matrix3d& expected, double tolerance) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(actual(i, j), expected(i, j), tolerance) << "entry " << i << "," << j;
-}
-
 class GuideExample : public ::testing::Test {
  protected:
-  Trial trial = parse_pgd(testing::guide_example_pgd(), "guide_example.pgd");
+  Trial trial = parse_pgd(test::guide_example_pgd(), "guide_example.pgd");
 };
 
 // The printed values of §6.2-6.3 come from tests/data/guide_example_6_2_6_3.tsv
@@ -35,7 +31,7 @@ TEST_F(GuideExample, theta_and_r_urprth_of_section_6_2) {
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(theta_rad[k], printed.vector("theta_URPRTH_rad")[k], printed.tolerance("theta_URPRTH_rad")) << k;
   }
-  expect_matrix_near(reference_pose(trial, "RTH").rotation, printed.matrix("R_URPRTH"), printed.tolerance("R_URPRTH"));
+  test::expect_matrix_near(reference_pose(trial, "RTH").rotation, printed.matrix("R_URPRTH"), printed.tolerance("R_URPRTH"));
   EXPECT_EQ(reference_pose(trial, "RTH").translation, printed.vector("d_URPRTH"));
 }
 
@@ -46,7 +42,7 @@ TEST_F(GuideExample, r_dofrth174_and_r_rthigh174_d_rthigh174_of_section_6_3) {
   ASSERT_EQ(dof->frame_count(), 174u);
   const RigidTransform dof174 = technical_to_global(dof->rows.data() + 6 * 173);
   // ERRATA: [1][0] is -0.1080 (printed -0.0180 and -0.01080).
-  expect_matrix_near(dof174.rotation, printed.matrix("R_DOFRTH174"), printed.tolerance("R_DOFRTH174"));
+  test::expect_matrix_near(dof174.rotation, printed.matrix("R_DOFRTH174"), printed.tolerance("R_DOFRTH174"));
   EXPECT_EQ(dof174.translation, printed.vector("d_DOFRTH174"));
   const double* row174 = dof->rows.data() + 6 * 173;
   const Eigen::Vector3d theta_rad = Eigen::Vector3d(row174[0], row174[1], row174[2]) * degrees_to_radians(1.0);
@@ -55,7 +51,7 @@ TEST_F(GuideExample, r_dofrth174_and_r_rthigh174_d_rthigh174_of_section_6_3) {
   }
 
   const RigidTransform pose = segment_motion(trial, "RTH", 173);  // frame #174
-  expect_matrix_near(pose.rotation, printed.matrix("R_rthigh174"), printed.tolerance("R_rthigh174"));
+  test::expect_matrix_near(pose.rotation, printed.matrix("R_rthigh174"), printed.tolerance("R_rthigh174"));
   // ERRATA: (1821.202924, -0.063822, 25.479140) in double precision (printed 1821.202923, -0.063823, 25.479136).
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(pose.translation[k], printed.vector("d_rthigh174")[k], printed.tolerance("d_rthigh174")) << k;
@@ -88,7 +84,7 @@ TEST_F(GuideExample, missing_segment_and_frame_out_of_range_name_the_segment) {
 }
 
 TEST(Simulation, landmarks_follow_eq4_and_equal_the_dof_pose) {
-  const std::string text = testing::guide_example_pgd() + "!CALRLE\n10 20 30\n!CALRME\n-5 400 2\n";
+  const std::string text = test::guide_example_pgd() + "!CALRLE\n10 20 30\n!CALRME\n-5 400 2\n";
   const Trial trial = parse_pgd(text, "with_landmarks.pgd");
   const LandmarkSet at174 = landmarks_at_frame(trial, "RTH", 173, SegmentLandmarks::all);
   ASSERT_EQ(at174.names, (std::vector<std::string>{"RLE", "RME"}));  // §6.1 order: LE before ME

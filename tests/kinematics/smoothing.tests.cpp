@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "../imaging/python_check.h"
+#include "../test_support/rotation_checks.h"
 #include "../test_support/skip.h"
 #include "../test_support/scratch.h"
 #include "vakhum/geometry/rotation_vector.h"
@@ -139,10 +140,6 @@ Eigen::Matrix3d dof_rotation(const DofRecord& dof, std::size_t n) {
                                      (pi / 180.0));
 }
 
-double angle_between_degrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return radians_to_degrees(rotation_vector_from_matrix(a.transpose() * b).norm());
-}
-
 // A spin of 540 deg about a fixed oblique axis in 3 s (the rotation vector
 // flips from +180 deg u to -180 deg u twice), with a 25 Hz wobble of 2 deg
 // about another axis and 25 Hz jitter on the translation. Smoothed at 6 Hz,
@@ -185,9 +182,9 @@ TEST(SmoothTrial, a_spin_through_180_degrees_and_beyond_is_smoothed_without_glit
     const double t = static_cast<double>(n) * 0.01;
     const Eigen::Vector3d theta(dof.rows[6 * n], dof.rows[6 * n + 1], dof.rows[6 * n + 2]);
     EXPECT_LE(theta.norm(), 180.0 + 1e-9) << "frame " << n << ": rotation vectors keep the angle in [0, 180]";
-    if (n > 0) worst_step = std::max(worst_step, angle_between_degrees(dof_rotation(dof, n), dof_rotation(dof, n - 1)));
+    if (n > 0) worst_step = std::max(worst_step, test::angle_between_degrees(dof_rotation(dof, n), dof_rotation(dof, n - 1)));
     if (n < settle || n + settle >= frames) continue;
-    worst_angle = std::max(worst_angle, angle_between_degrees(dof_rotation(dof, n), spin(t)));
+    worst_angle = std::max(worst_angle, test::angle_between_degrees(dof_rotation(dof, n), spin(t)));
     EXPECT_NEAR(dof.rows[6 * n + 3], 1000.0 * t, 0.01) << "frame " << n;
     EXPECT_NEAR(dof.rows[6 * n + 4], -500.0, 1e-9);
     EXPECT_NEAR(dof.rows[6 * n + 5], 80.0, 1e-9);
@@ -223,7 +220,7 @@ TEST(SmoothTrial, filters_translations_with_butterworth_filtfilt_and_keeps_the_o
     }
     // Walking rotations change little at 6 Hz: within a few degrees of the raw ones.
     for (std::size_t n = 0; n < before->frame_count(); ++n) {
-      EXPECT_LT(angle_between_degrees(dof_rotation(*after, n), dof_rotation(*before, n)), 3.0)
+      EXPECT_LT(test::angle_between_degrees(dof_rotation(*after, n), dof_rotation(*before, n)), 3.0)
           << before->segment << " frame " << n;
     }
   }

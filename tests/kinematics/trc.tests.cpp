@@ -107,7 +107,7 @@ TEST(Trc, reads_the_layout_opensim_writes) {
   EXPECT_EQ(t.positions(1, 3), 0.91);
 }
 
-std::size_t error_line(const std::string& text, const std::string& expected_words) {
+std::size_t trc_error_line(const std::string& text, const std::string& expected_words) {
   return test::parse_error_line([&] { parse_trc(text, "bad.trc"); }, "bad.trc", expected_words);
 }
 
@@ -118,17 +118,17 @@ TEST(Trc, errors_name_the_line_and_what_was_expected) {
     text.replace(text.find(from), from.size(), to);
     return text;
   };
-  EXPECT_EQ(error_line("hello\n", "PathFileType"), 1u);
-  EXPECT_EQ(error_line("", "PathFileType"), 1u);
-  EXPECT_EQ(error_line(replaced("CameraRate", "Camera"), "header keys"), 2u);
-  EXPECT_EQ(error_line(replaced("100\t100\t2", "100\t100\ttwo"), "NumFrames"), 3u);
-  EXPECT_EQ(error_line(replaced("100\t100\t2", "0\t100\t2"), "DataRate"), 3u);
-  EXPECT_EQ(error_line(replaced("\tRAS\t\t", ""), "names 1 markers"), 4u);
-  EXPECT_EQ(error_line(replaced("X2", "X3"), "X2"), 5u);
-  EXPECT_EQ(error_line(replaced("\t1234.567800", ""), "expected 8 cells"), 7u);
-  EXPECT_EQ(error_line(replaced("-2.500000", "-2.5x"), "Y1 (RIT)"), 7u);
-  EXPECT_EQ(error_line(good + "3\t0.02\t1\t2\t3\t4\t5\t6\n", "NumFrames is 2 but the file has 3"), 3u);
-  EXPECT_EQ(error_line(good.substr(0, good.find("Frame#")), "marker names"), 4u);
+  EXPECT_EQ(trc_error_line("hello\n", "PathFileType"), 1u);
+  EXPECT_EQ(trc_error_line("", "PathFileType"), 1u);
+  EXPECT_EQ(trc_error_line(replaced("CameraRate", "Camera"), "header keys"), 2u);
+  EXPECT_EQ(trc_error_line(replaced("100\t100\t2", "100\t100\ttwo"), "NumFrames"), 3u);
+  EXPECT_EQ(trc_error_line(replaced("100\t100\t2", "0\t100\t2"), "DataRate"), 3u);
+  EXPECT_EQ(trc_error_line(replaced("\tRAS\t\t", ""), "names 1 markers"), 4u);
+  EXPECT_EQ(trc_error_line(replaced("X2", "X3"), "X2"), 5u);
+  EXPECT_EQ(trc_error_line(replaced("\t1234.567800", ""), "expected 8 cells"), 7u);
+  EXPECT_EQ(trc_error_line(replaced("-2.500000", "-2.5x"), "Y1 (RIT)"), 7u);
+  EXPECT_EQ(trc_error_line(good + "3\t0.02\t1\t2\t3\t4\t5\t6\n", "NumFrames is 2 but the file has 3"), 3u);
+  EXPECT_EQ(trc_error_line(good.substr(0, good.find("Frame#")), "marker names"), 4u);
 }
 
 TEST(Trc, the_writer_refuses_what_the_format_cannot_hold) {
@@ -148,7 +148,7 @@ TEST(Trc, the_writer_refuses_what_the_format_cannot_hold) {
 // one off it, placed by the rotation the guide prints for frame 174.
 TEST(LandmarkTrajectories, the_guide_example_at_frame_174) {
   const test::GuideQuantities& printed = test::guide_example_6_2_6_3();
-  const Trial trial = parse_pgd(testing::guide_example_pgd() + "!CALRLE\n0 0 0\n!CALRME\n10 20 30\n", "example.pgd");
+  const Trial trial = parse_pgd(test::guide_example_pgd() + "!CALRLE\n0 0 0\n!CALRME\n10 20 30\n", "example.pgd");
   const LandmarkSimulation simulation = landmark_simulation(trial, SegmentLandmarks::all);
   const MarkerTrajectories t = landmark_trajectories(simulation);
   ASSERT_EQ(t.names, (std::vector<std::string>{"RLE", "RME"}));
@@ -191,7 +191,7 @@ TEST(LandmarkTrajectories, the_markers_are_the_csv_rows_of_each_frame) {
 
 TEST(LandmarkTrajectories, a_shorter_segment_is_not_seen_after_its_frames_and_other_intervals_are_refused) {
   const std::string shank = "!URPRSH\n0 0 0 0 0 0\n!DOFRSH -3 -2;1; 0.010; 0\n 0 0 0 1 2 3\n!CALRTT\n1 1 1\n";
-  const Trial trial = parse_pgd(testing::guide_example_pgd() + "!CALRLE\n0 0 0\n" + shank, "example.pgd");
+  const Trial trial = parse_pgd(test::guide_example_pgd() + "!CALRLE\n0 0 0\n" + shank, "example.pgd");
   const MarkerTrajectories t = landmark_trajectories(landmark_simulation(trial, SegmentLandmarks::all));
   ASSERT_EQ(t.names, (std::vector<std::string>{"RLE", "RTT"}));
   EXPECT_LT((t.positions.col(1) - Eigen::Vector3d(2, 3, 4)).norm(), 1e-12);
@@ -200,7 +200,7 @@ TEST(LandmarkTrajectories, a_shorter_segment_is_not_seen_after_its_frames_and_ot
 
   std::string other = shank;
   other.replace(other.find("0.010"), 5, "0.020");
-  const Trial mixed = parse_pgd(testing::guide_example_pgd() + "!CALRLE\n0 0 0\n" + other, "mixed.pgd");
+  const Trial mixed = parse_pgd(test::guide_example_pgd() + "!CALRLE\n0 0 0\n" + other, "mixed.pgd");
   try {
     landmark_trajectories(landmark_simulation(mixed, SegmentLandmarks::all));
     FAIL() << "expected InputError";

@@ -63,8 +63,8 @@ TEST(AnatomicalFrame, eq_10_to_12_builds_x_normal_to_the_plane_and_y_across_r) {
 }
 
 TEST(AnatomicalFrame, table_6_reframed_reproduces_table_7_for_all_78_landmarks) {
-  const LandmarkTable table6 = testing::guide_table(6);
-  const LandmarkTable table7 = testing::guide_table(7);
+  const LandmarkTable table6 = test::guide_table(6);
+  const LandmarkTable table7 = test::guide_table(7);
   ASSERT_EQ(table6.rows.size(), 78u);
   ASSERT_EQ(table7.rows.size(), 78u);
   ASSERT_EQ(infer_protocol(table6), Protocol::virtual_palpation);
@@ -88,7 +88,7 @@ TEST(AnatomicalFrame, table_6_reframed_reproduces_table_7_for_all_78_landmarks) 
 }
 
 TEST(AnatomicalFrame, patella_frames_put_p1_p2_in_the_x0_plane_and_p3_on_the_y_axis) {
-  const LandmarkTable ours = reframe_landmarks(testing::guide_table(6), Protocol::virtual_palpation);
+  const LandmarkTable ours = reframe_landmarks(test::guide_table(6), Protocol::virtual_palpation);
   for (const auto& [side, body] : {std::pair{std::string("R"), 5}, std::pair{std::string("L"), 9}}) {
     const Eigen::Vector3d p1 = row_named(ours, side + "P1", body).position;
     const Eigen::Vector3d p2 = row_named(ours, side + "P2", body).position;
@@ -104,7 +104,7 @@ TEST(AnatomicalFrame, patella_frames_put_p1_p2_in_the_x0_plane_and_p3_on_the_y_a
 }
 
 TEST(AnatomicalFrame, table_4_frames_are_orthonormal_and_right_handed) {
-  const LandmarkTable table4 = testing::guide_table(4);
+  const LandmarkTable table4 = test::guide_table(4);
   ASSERT_EQ(infer_protocol(table4), Protocol::manual_palpation);
   const auto frames = anatomical_frames(table4, Protocol::manual_palpation);
   ASSERT_EQ(frames.size(), 7u);
@@ -126,7 +126,7 @@ TEST(AnatomicalFrame, table_4_frames_are_orthonormal_and_right_handed) {
 }
 
 TEST(AnatomicalFrame, table_4_reexpressed_puts_each_recipe_landmark_where_the_frame_convention_says) {
-  const LandmarkTable table4 = testing::guide_table(4);
+  const LandmarkTable table4 = test::guide_table(4);
   const LandmarkTable table5 = reframe_landmarks(table4, Protocol::manual_palpation);
   ASSERT_EQ(table5.rows.size(), table4.rows.size());
   EXPECT_TRUE(table5.has_status);
@@ -182,7 +182,7 @@ TEST(AnatomicalFrame, the_thigh_uses_fh_under_virtual_palpation_and_ac_under_man
   EXPECT_TRUE(manual_thigh.points[2].neighbour);
   // Without its status-2 AC the manual thigh cannot be built, even though
   // the pelvis still has an RAC.
-  LandmarkTable table4 = testing::guide_table(4);
+  LandmarkTable table4 = test::guide_table(4);
   table4.rows.erase(std::remove_if(table4.rows.begin(), table4.rows.end(),
                                    [](const LandmarkRow& r) { return r.name == "RAC" && r.status == 2; }),
                     table4.rows.end());
@@ -192,7 +192,7 @@ TEST(AnatomicalFrame, the_thigh_uses_fh_under_virtual_palpation_and_ac_under_man
 }
 
 TEST(AnatomicalFrame, midpoints_are_computed_when_the_table_lacks_them) {
-  const LandmarkTable table4 = testing::guide_table(4);
+  const LandmarkTable table4 = test::guide_table(4);
   const auto with = anatomical_frames(table4, Protocol::manual_palpation);
   const auto without_mid = anatomical_frames(without(without(table4, "MSA"), "RMI"), Protocol::manual_palpation);
   for (std::size_t i = 0; i < with.size(); ++i) {
@@ -202,7 +202,7 @@ TEST(AnatomicalFrame, midpoints_are_computed_when_the_table_lacks_them) {
 }
 
 TEST(AnatomicalFrame, a_missing_landmark_names_the_segment_and_the_landmark) {
-  const LandmarkTable table6 = testing::guide_table(6);
+  const LandmarkTable table6 = test::guide_table(6);
   std::string message = input_error_of(without(table6, "RPS"), Protocol::virtual_palpation);
   EXPECT_NE(message.find("pelvis"), std::string::npos) << message;
   EXPECT_NE(message.find("RPS"), std::string::npos) << message;
@@ -215,7 +215,7 @@ TEST(AnatomicalFrame, a_missing_landmark_names_the_segment_and_the_landmark) {
 }
 
 TEST(AnatomicalFrame, coincident_landmarks_name_the_segment_and_the_landmarks) {
-  LandmarkTable table6 = testing::guide_table(6);
+  LandmarkTable table6 = test::guide_table(6);
   mutable_row(table6, "RME").position = mutable_row(table6, "RLE").position;
   const std::string message = input_error_of(table6, Protocol::virtual_palpation);
   EXPECT_NE(message.find("right thigh"), std::string::npos) << message;
@@ -225,7 +225,7 @@ TEST(AnatomicalFrame, coincident_landmarks_name_the_segment_and_the_landmarks) {
 }
 
 TEST(AnatomicalFrame, collinear_landmarks_name_the_segment_and_the_landmarks) {
-  LandmarkTable table6 = testing::guide_table(6);
+  LandmarkTable table6 = test::guide_table(6);
   const Eigen::Vector3d vm = mutable_row(table6, "LVM").position, fm = mutable_row(table6, "LFM").position;
   mutable_row(table6, "LCA").position = vm + 2.5 * (vm - fm);
   const std::string message = input_error_of(table6, Protocol::virtual_palpation);
@@ -235,14 +235,14 @@ TEST(AnatomicalFrame, collinear_landmarks_name_the_segment_and_the_landmarks) {
 }
 
 TEST(AnatomicalFrame, protocol_is_inferred_from_the_layout_and_ambiguity_is_an_error) {
-  EXPECT_EQ(infer_protocol(testing::guide_table(6)), Protocol::virtual_palpation);
-  EXPECT_EQ(infer_protocol(testing::guide_table(7)), Protocol::virtual_palpation);
-  EXPECT_EQ(infer_protocol(testing::guide_table(4)), Protocol::manual_palpation);
-  EXPECT_EQ(infer_protocol(testing::guide_table(8)), Protocol::manual_palpation);
-  LandmarkTable with_status = testing::guide_table(6);
+  EXPECT_EQ(infer_protocol(test::guide_table(6)), Protocol::virtual_palpation);
+  EXPECT_EQ(infer_protocol(test::guide_table(7)), Protocol::virtual_palpation);
+  EXPECT_EQ(infer_protocol(test::guide_table(4)), Protocol::manual_palpation);
+  EXPECT_EQ(infer_protocol(test::guide_table(8)), Protocol::manual_palpation);
+  LandmarkTable with_status = test::guide_table(6);
   with_status.has_status = true;
   EXPECT_THROW(infer_protocol(with_status), InputError);
-  LandmarkTable seven_bodies = testing::guide_table(4);
+  LandmarkTable seven_bodies = test::guide_table(4);
   seven_bodies.has_status = false;
   EXPECT_THROW(infer_protocol(seven_bodies), InputError);
 }

@@ -19,7 +19,7 @@
 #include "../test_support/guide_data.h"
 #include "vakhum/landmarks/landmark_table_io.h"
 
-namespace vakhum::testing {
+namespace vakhum::test {
 
 /// tests/data/tableN.tsv, N = 4, 6, 7 or 8.
 inline std::filesystem::path guide_table_file(int number) {
@@ -60,4 +60,4 @@ inline LandmarkTable printed_table(int number) {
   return parse_landmark_table(printed_table_text(number), "Table " + std::to_string(number));
 }
 
-}  // namespace vakhum::testing
+}  // namespace vakhum::test

@@ -16,7 +16,7 @@
 namespace vakhum {
 namespace {
 
-const std::string canonical =
+const std::string canonical_table =
     "N\tName\tB\tS\tX\tY\tZ\n"
     "1\tIS2\t1\t1\t-88.5\t-67.6\t257.4\n"
     "9\tMSA\t1\t0\t-78.2\t-73.2\t220.65\n"
@@ -31,14 +31,14 @@ const LandmarkRow& row_number(const LandmarkTable& table, int number) {
 }
 
 TEST(LandmarkTable, canonical_table_round_trips_byte_for_byte) {
-  const LandmarkTable table = parse_landmark_table(canonical, "canonical.tsv");
+  const LandmarkTable table = parse_landmark_table(canonical_table, "canonical.tsv");
   EXPECT_TRUE(table.has_status);
   ASSERT_EQ(table.rows.size(), 4u);
   EXPECT_EQ(table.rows[2].name, "RAC");
   EXPECT_EQ(table.rows[2].body, 2);
   EXPECT_EQ(table.rows[2].status, 2);
   EXPECT_EQ(table.rows[3].position, Eigen::Vector3d(0.333333, -0.000002, 123456.789012));
-  EXPECT_EQ(format_landmark_table(table), canonical);
+  EXPECT_EQ(format_landmark_table(table), canonical_table);
 }
 
 TEST(LandmarkTable, writer_rounds_to_a_nanometre_so_computed_zeros_print_as_zero) {
@@ -61,10 +61,10 @@ TEST(LandmarkTable, columns_may_come_in_any_order_and_the_writer_sorts_by_number
 }
 
 TEST(LandmarkTable, typed_in_tables_4_6_7_8_have_every_row) {
-  const LandmarkTable table4 = testing::guide_table(4);
-  const LandmarkTable table6 = testing::guide_table(6);
-  const LandmarkTable table7 = testing::guide_table(7);
-  const LandmarkTable table8 = testing::guide_table(8);
+  const LandmarkTable table4 = test::guide_table(4);
+  const LandmarkTable table6 = test::guide_table(6);
+  const LandmarkTable table7 = test::guide_table(7);
+  const LandmarkTable table8 = test::guide_table(8);
   EXPECT_TRUE(table4.has_status);
   EXPECT_FALSE(table6.has_status);
   EXPECT_FALSE(table7.has_status);
@@ -97,7 +97,7 @@ TEST(LandmarkTable, typed_in_tables_4_6_7_8_have_every_row) {
 TEST(LandmarkTable, typed_in_tables_are_canonical_and_write_back_byte_for_byte) {
   for (int number : {4, 6, 7, 8}) {
     const std::string text = test::test_data_text("table" + std::to_string(number) + ".tsv");
-    EXPECT_EQ(format_landmark_table(testing::guide_table(number)), text) << "Table " << number;
+    EXPECT_EQ(format_landmark_table(test::guide_table(number)), text) << "Table " << number;
   }
 }
 
@@ -115,7 +115,10 @@ std::string side_by_side(const LandmarkTable& table, const std::vector<std::size
   };
   const std::string empty_group = table.has_status ? "\t\t\t\t\t\t" : "\t\t\t\t\t";
   std::string text = table.has_status ? "N\tB\tS\tAcr\tX\tY\tZ" : "N\tName\tB\tX\tY\tZ";
-  for (std::size_t c = 1; c < starts.size(); ++c) text += "\t" + group(table.rows[starts[c]]);
+  for (std::size_t c = 1; c < starts.size(); ++c) {
+    text += '\t';  // appended on its own: "\t" + group(...) trips g++ 12's -Wstringop-overflow
+    text += group(table.rows[starts[c]]);
+  }
   text += "\n";
   for (std::size_t line = 0;; ++line) {
     std::string fields;
@@ -135,7 +138,7 @@ std::string side_by_side(const LandmarkTable& table, const std::vector<std::size
 
 TEST(LandmarkTable, the_printed_layout_of_three_groups_side_by_side_reads_back_as_the_table) {
   for (int number : {4, 7}) {
-    const LandmarkTable typed = testing::guide_table(number);
+    const LandmarkTable typed = test::guide_table(number);
     // Table 4 prints rows 1-30, 31-61 and 62-77 side by side; Table 7 rows 1-30, 31-61, 62-78.
     const std::string printed = side_by_side(typed, {0, 30, 61});
     const LandmarkTable back = parse_landmark_table(printed, "side_by_side.tsv");
@@ -149,10 +152,10 @@ TEST(LandmarkTable, the_printed_layout_of_three_groups_side_by_side_reads_back_a
 // side, data on the header line, empty cells) read with the printed-layout
 // reader give the tables typed into tests/data, field for field.
 TEST(LandmarkTableConformance, the_seeds_printed_tables_read_as_the_tables_typed_into_tests_data) {
-  if (!testing::seed_available()) VAKHUM_SKIP_OR_FAIL("the seed is absent: " << testing::seed_file());
+  if (!test::seed_available()) VAKHUM_SKIP_OR_FAIL("the seed is absent: " << test::seed_file());
   for (int number : {4, 6, 7, 8}) {
-    const LandmarkTable printed = testing::printed_table(number);
-    const LandmarkTable typed = testing::guide_table(number);
+    const LandmarkTable printed = test::printed_table(number);
+    const LandmarkTable typed = test::guide_table(number);
     ASSERT_EQ(printed.rows.size(), typed.rows.size()) << "Table " << number;
     EXPECT_EQ(printed.has_status, typed.has_status) << "Table " << number;
     for (std::size_t i = 0; i < typed.rows.size(); ++i) {
@@ -169,16 +172,16 @@ TEST(LandmarkTable, write_is_atomic_and_read_names_a_missing_file) {
   const auto folder = std::filesystem::temp_directory_path() / ("vakhum_landmark_table_test_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
-  const LandmarkTable table = parse_landmark_table(canonical, "canonical.tsv");
+  const LandmarkTable table = parse_landmark_table(canonical_table, "canonical.tsv");
   write_landmark_table(table, folder / "out.tsv");
-  EXPECT_EQ(format_landmark_table(read_landmark_table(folder / "out.tsv")), canonical);
+  EXPECT_EQ(format_landmark_table(read_landmark_table(folder / "out.tsv")), canonical_table);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), {}), 1);
   EXPECT_THROW(read_landmark_table(folder / "missing.tsv"), std::runtime_error);
   std::filesystem::remove_all(folder);
 }
 
 TEST(LandmarkTable, find_landmark_tells_own_rows_from_a_neighbours) {
-  const LandmarkTable table4 = testing::guide_table(4);
+  const LandmarkTable table4 = test::guide_table(4);
   // The shank (body 3) holds two RMI rows: 31 (its malleoli) and 34 (the
   // thigh's epicondyles, after the status-2 rows 32 and 33).
   EXPECT_EQ(find_landmark(table4, "RMI", 3)->number, 31);
@@ -189,42 +192,42 @@ TEST(LandmarkTable, find_landmark_tells_own_rows_from_a_neighbours) {
   EXPECT_EQ(table_bodies(table4), (std::vector<int>{1, 2, 3, 4, 5, 6, 7}));
 }
 
-struct Malformed {
+struct BadLandmarkTable {
   const char* name;
   std::string text;
   std::size_t line;
   const char* message_part;
 };
 
-class MalformedLandmarkTable : public ::testing::TestWithParam<Malformed> {};
+class MalformedLandmarkTable : public ::testing::TestWithParam<BadLandmarkTable> {};
 
 TEST_P(MalformedLandmarkTable, gets_a_parse_error_with_file_line_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadLandmarkTable& m = GetParam();
   test::expect_parse_error([&] { parse_landmark_table(m.text, "bad.tsv"); }, "bad.tsv", m.line, m.message_part);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     LandmarkTable, MalformedLandmarkTable,
     ::testing::Values(
-        Malformed{"empty", "\n\t\t\n", 0, "expected a header line"},
-        Malformed{"no_header", "1\tRAS\t1\t0\t0\t0\n", 1, "column N is missing"},
-        Malformed{"header_without_z", "N\tName\tB\tX\tY\n1\tRAS\t1\t0\t0\n", 1, "column Z is missing"},
-        Malformed{"no_rows", "N\tName\tB\tX\tY\tZ\n\n", 0, "no landmark rows"},
-        Malformed{"short_group", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n2\tLAS\t1\t0\t0\n", 3,
+        BadLandmarkTable{"empty", "\n\t\t\n", 0, "expected a header line"},
+        BadLandmarkTable{"no_header", "1\tRAS\t1\t0\t0\t0\n", 1, "column N is missing"},
+        BadLandmarkTable{"header_without_z", "N\tName\tB\tX\tY\n1\tRAS\t1\t0\t0\n", 1, "column Z is missing"},
+        BadLandmarkTable{"no_rows", "N\tName\tB\tX\tY\tZ\n\n", 0, "no landmark rows"},
+        BadLandmarkTable{"short_group", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n2\tLAS\t1\t0\t0\n", 3,
                   "whole groups of 6 fields"},
-        Malformed{"group_on_header_line", "N\tB\tS\tAcr\tX\tY\tZ\t31\t3\t0\tRMI\t1\t2\n", 1, "whole groups of 7"},
-        Malformed{"nan", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\tnan\t0\n", 2, "'nan' is not a finite number"},
-        Malformed{"infinity", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\tinf\t0\t0\n", 2, "'inf' is not a finite number"},
-        Malformed{"text_coordinate", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t1.2.3\t0\n", 2, "column Y"},
-        Malformed{"duplicate_number", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n\n1\tLAS\t1\t0\t0\t0\n", 4,
+        BadLandmarkTable{"group_on_header_line", "N\tB\tS\tAcr\tX\tY\tZ\t31\t3\t0\tRMI\t1\t2\n", 1, "whole groups of 7"},
+        BadLandmarkTable{"nan", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\tnan\t0\n", 2, "'nan' is not a finite number"},
+        BadLandmarkTable{"infinity", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\tinf\t0\t0\n", 2, "'inf' is not a finite number"},
+        BadLandmarkTable{"text_coordinate", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t1.2.3\t0\n", 2, "column Y"},
+        BadLandmarkTable{"duplicate_number", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1\t0\t0\t0\n\n1\tLAS\t1\t0\t0\t0\n", 4,
                   "duplicate landmark number N=1 (first at line 2)"},
-        Malformed{"duplicate_in_one_line", "N\tName\tB\tX\tY\tZ\n7\tRAS\t1\t0\t0\t0\t7\tLAS\t1\t0\t0\t0\n", 2,
+        BadLandmarkTable{"duplicate_in_one_line", "N\tName\tB\tX\tY\tZ\n7\tRAS\t1\t0\t0\t0\t7\tLAS\t1\t0\t0\t0\n", 2,
                   "duplicate landmark number N=7"},
-        Malformed{"zero_number", "N\tName\tB\tX\tY\tZ\n0\tRAS\t1\t0\t0\t0\n", 2, "column N"},
-        Malformed{"fractional_body", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1.5\t0\t0\t0\n", 2, "column B"},
-        Malformed{"bad_status", "N\tName\tB\tS\tX\tY\tZ\n1\tRAS\t1\t3\t0\t0\t0\n", 2, "status '3'"},
-        Malformed{"numeric_name", "N\tName\tB\tX\tY\tZ\n1\t12.5\t1\t0\t0\t0\n", 2, "expected a landmark acronym"},
-        Malformed{"repeated_column", "N\tName\tB\tB\tX\tY\tZ\n", 1, "header column 'B' appears twice"}),
+        BadLandmarkTable{"zero_number", "N\tName\tB\tX\tY\tZ\n0\tRAS\t1\t0\t0\t0\n", 2, "column N"},
+        BadLandmarkTable{"fractional_body", "N\tName\tB\tX\tY\tZ\n1\tRAS\t1.5\t0\t0\t0\n", 2, "column B"},
+        BadLandmarkTable{"bad_status", "N\tName\tB\tS\tX\tY\tZ\n1\tRAS\t1\t3\t0\t0\t0\n", 2, "status '3'"},
+        BadLandmarkTable{"numeric_name", "N\tName\tB\tX\tY\tZ\n1\t12.5\t1\t0\t0\t0\n", 2, "expected a landmark acronym"},
+        BadLandmarkTable{"repeated_column", "N\tName\tB\tB\tX\tY\tZ\n", 1, "header column 'B' appears twice"}),
     [](const auto& test) { return std::string(test.param.name); });
 
 }  // namespace

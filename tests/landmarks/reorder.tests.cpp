@@ -15,7 +15,7 @@ namespace {
 double max_error(const LandmarkRow& a, const LandmarkRow& b) { return (a.position - b.position).cwiseAbs().maxCoeff(); }
 
 TEST(ReorderedTable, layout_has_table_8s_77_rows_with_their_names_bodies_and_statuses) {
-  const LandmarkTable table8 = testing::guide_table(8);
+  const LandmarkTable table8 = test::guide_table(8);
   ASSERT_EQ(table8.rows.size(), 77u);
   ASSERT_EQ(manual_layout().size(), 77u);
   for (std::size_t i = 0; i < 77; ++i) {
@@ -30,8 +30,8 @@ TEST(ReorderedTable, layout_has_table_8s_77_rows_with_their_names_bodies_and_sta
 }
 
 TEST(ReorderedTable, table_7_reordered_matches_table_8_status_1_and_0_rows_within_0_02_mm) {
-  const LandmarkTable table8 = testing::guide_table(8);
-  const LandmarkTable ours = reorder_to_manual_layout(testing::guide_table(7), nullptr);
+  const LandmarkTable table8 = test::guide_table(8);
+  const LandmarkTable ours = reorder_to_manual_layout(test::guide_table(7), nullptr);
   EXPECT_TRUE(ours.has_status);
   double worst = 0.0;
   std::size_t compared = 0;
@@ -49,7 +49,7 @@ TEST(ReorderedTable, table_7_reordered_matches_table_8_status_1_and_0_rows_withi
 }
 
 TEST(ReorderedTable, without_a_global_table_status_2_rows_and_their_midpoints_are_left_out) {
-  const LandmarkTable ours = reorder_to_manual_layout(testing::guide_table(7), nullptr);
+  const LandmarkTable ours = reorder_to_manual_layout(test::guide_table(7), nullptr);
   EXPECT_EQ(ours.rows.size(), 77u - 12u);
   for (int left_out : {32, 33, 34, 43, 44, 45, 64, 65, 66, 75, 76, 77}) {
     EXPECT_TRUE(std::none_of(ours.rows.begin(), ours.rows.end(), [&](const LandmarkRow& r) { return r.number == left_out; }))
@@ -65,8 +65,8 @@ TEST(ReorderedTable, without_a_global_table_status_2_rows_and_their_midpoints_ar
 }
 
 TEST(ReorderedTable, foot_status_2_rows_computed_from_table_6_match_table_8_within_0_005_mm) {
-  const LandmarkTable table6 = testing::guide_table(6);
-  const LandmarkTable table8 = testing::guide_table(8);
+  const LandmarkTable table6 = test::guide_table(6);
+  const LandmarkTable table8 = test::guide_table(8);
   const LandmarkTable ours = reorder_to_manual_layout(reframe_landmarks(table6, Protocol::virtual_palpation), &table6);
   ASSERT_EQ(ours.rows.size(), 77u);
   double worst = 0.0;
@@ -95,8 +95,8 @@ TEST(ReorderedTable, shank_status_2_rows_are_computed_but_differ_from_table_8_by
   // ERRATA: Table 8's thigh ME/LE in the shank frame were computed in an
   // upright posture the guide does not give; Table 6 gives points about 3 mm
   // away. We check that they are computed, in the right place, to 5 mm.
-  const LandmarkTable table6 = testing::guide_table(6);
-  const LandmarkTable table8 = testing::guide_table(8);
+  const LandmarkTable table6 = test::guide_table(6);
+  const LandmarkTable table8 = test::guide_table(8);
   const LandmarkTable ours = reorder_to_manual_layout(reframe_landmarks(table6, Protocol::virtual_palpation), &table6);
   double worst = 0.0;
   for (int n : {32, 33, 34, 64, 65, 66}) {
@@ -114,7 +114,7 @@ TEST(ReorderedTable, shank_status_2_rows_are_computed_but_differ_from_table_8_by
 }
 
 TEST(ReorderedTable, a_missing_status_1_landmark_is_named) {
-  LandmarkTable table7 = testing::guide_table(7);
+  LandmarkTable table7 = test::guide_table(7);
   table7.rows.erase(std::remove_if(table7.rows.begin(), table7.rows.end(), [](const LandmarkRow& r) { return r.name == "LVT"; }),
                     table7.rows.end());
   try {
@@ -127,12 +127,12 @@ TEST(ReorderedTable, a_missing_status_1_landmark_is_named) {
 }
 
 TEST(TableFrame, tables_6_and_4_are_in_one_frame_tables_7_and_8_in_anatomical_frames) {
-  EXPECT_EQ(landmark_table_frame(testing::guide_table(6)).frame, LandmarkFrame::global);
-  EXPECT_EQ(landmark_table_frame(testing::guide_table(4)).frame, LandmarkFrame::global);
-  EXPECT_EQ(landmark_table_frame(testing::guide_table(7)).frame, LandmarkFrame::anatomical)
-      << landmark_table_frame(testing::guide_table(7)).reason;
-  EXPECT_EQ(landmark_table_frame(testing::guide_table(8)).frame, LandmarkFrame::anatomical)
-      << landmark_table_frame(testing::guide_table(8)).reason;
+  EXPECT_EQ(landmark_table_frame(test::guide_table(6)).frame, LandmarkFrame::global);
+  EXPECT_EQ(landmark_table_frame(test::guide_table(4)).frame, LandmarkFrame::global);
+  EXPECT_EQ(landmark_table_frame(test::guide_table(7)).frame, LandmarkFrame::anatomical)
+      << landmark_table_frame(test::guide_table(7)).reason;
+  EXPECT_EQ(landmark_table_frame(test::guide_table(8)).frame, LandmarkFrame::anatomical)
+      << landmark_table_frame(test::guide_table(8)).reason;
   EXPECT_EQ(landmark_table_frame(LandmarkTable{}).frame, LandmarkFrame::unknown);
 }
 
@@ -140,11 +140,11 @@ TEST(TableFrame, a_body_whose_frame_cannot_be_built_is_judged_by_its_origin_or_i
   for (const int number : {6, 7}) {
     const LandmarkFrame expected = number == 6 ? LandmarkFrame::global : LandmarkFrame::anatomical;
     // The right shank without RHF: no AF, but its origin mid(RMM,RLM).
-    LandmarkTable shank = testing::guide_table(number);
+    LandmarkTable shank = test::guide_table(number);
     std::erase_if(shank.rows, [](const LandmarkRow& r) { return r.body != 3 || r.name == "RHF"; });
     EXPECT_EQ(landmark_table_frame(shank).frame, expected) << "Table " << number << ": " << landmark_table_frame(shank).reason;
     // The right foot without RCA, its origin: the centroid of the others.
-    LandmarkTable foot = testing::guide_table(number);
+    LandmarkTable foot = test::guide_table(number);
     std::erase_if(foot.rows, [](const LandmarkRow& r) { return r.body != 4 || r.name == "RCA"; });
     ASSERT_EQ(foot.rows.size(), 7u);
     EXPECT_EQ(landmark_table_frame(foot).frame, number == 6 ? LandmarkFrame::global : LandmarkFrame::unknown)
@@ -153,7 +153,7 @@ TEST(TableFrame, a_body_whose_frame_cannot_be_built_is_judged_by_its_origin_or_i
 }
 
 TEST(ReorderedTable, a_table_6_given_as_the_anatomical_table_is_refused) {
-  const LandmarkTable table6 = testing::guide_table(6);
+  const LandmarkTable table6 = test::guide_table(6);
   try {
     reorder_to_manual_layout(table6, &table6);
     FAIL() << "a Table 6 was reordered as if it were a Table 7";
@@ -166,7 +166,7 @@ TEST(ReorderedTable, a_table_6_given_as_the_anatomical_table_is_refused) {
 }
 
 TEST(ReorderedTable, a_table_7_given_as_the_global_table_is_refused) {
-  const LandmarkTable table7 = testing::guide_table(7);
+  const LandmarkTable table7 = test::guide_table(7);
   try {
     reorder_to_manual_layout(table7, &table7);
     FAIL() << "a Table 7 was taken as the global table";

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "../test_support/rotation_checks.h"
 #include "animation_test_support.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/kinematics/missing_motion.h"
@@ -26,7 +27,7 @@
 namespace vakhum {
 namespace {
 
-using testing::angle_between_degrees;
+using test::angle_between_degrees;
 
 // The three numbers after `key` in `text` (a Viewpoint's position), NaN when absent.
 Eigen::Vector3d numbers_after(const std::string& text, const std::string& key) {
@@ -133,7 +134,7 @@ TEST(Animation, transform_fields_with_a_centre_give_the_same_motion) {
 }
 
 TEST(Animation, a_missing_shank_hangs_the_ankle_from_the_hip) {
-  const Animation animation = segment_animation(testing::trial_without("RSH"), "walking");
+  const Animation animation = segment_animation(test::trial_without("RSH"), "walking");
   const AnimationJoint& ankle = animation.joints[joint_index(animation, "r_ankle")];
   EXPECT_EQ(animation.joints[ankle.parent].name, "r_hip");
   for (const AnimationJoint& joint : animation.joints) EXPECT_NE(joint.name, "r_knee");
@@ -156,7 +157,7 @@ TEST(MissingMotion, a_segment_without_its_dof_record_is_named_once_with_its_land
   const std::string text = describe_missing_motion(missing[0]);
   EXPECT_EQ(text.rfind("segment RSH (right shank) has no DOF record (its landmarks R", 0), 0u) << text;
   // Without its URP the segment cannot move either; a landmark names its segment too.
-  const std::vector<MissingMotion> no_urp = segments_without_motion(testing::trial_without("RSH"));
+  const std::vector<MissingMotion> no_urp = segments_without_motion(test::trial_without("RSH"));
   ASSERT_EQ(no_urp.size(), 1u);
   EXPECT_FALSE(no_urp[0].has_urp || no_urp[0].has_dof);
   EXPECT_NE(describe_missing_motion(no_urp[0]).find("has no URP or DOF record"), std::string::npos);
@@ -266,16 +267,16 @@ TEST(SceneView, every_writer_puts_the_side_camera_in_its_file_and_the_ground_whe
 }
 
 TEST(Animation, without_a_pelvis_the_root_stands_still) {
-  const Animation animation = segment_animation(testing::trial_without("IPE"), "walking");
+  const Animation animation = segment_animation(test::trial_without("IPE"), "walking");
   EXPECT_EQ(animation.joints[0].name, "HumanoidRoot");
   EXPECT_FALSE(joint_moves(animation, 0));
   EXPECT_EQ(animation.joints[joint_index(animation, "r_hip")].parent, 0u);
 }
 
 TEST(Animation, a_bone_whose_segment_the_trial_lacks_is_refused_naming_both) {
-  const Trial trial = testing::trial_without("RSH");
+  const Trial trial = test::trial_without("RSH");
   try {
-    bone_animation(trial, "walking", {testing::tetrahedron_bone("tibia_r", "RSH", {0, -600, 100})});
+    bone_animation(trial, "walking", {test::tetrahedron_bone("tibia_r", "RSH", {0, -600, 100})});
     FAIL() << "expected InputError";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("tibia_r"), std::string::npos) << error.what();
@@ -285,9 +286,9 @@ TEST(Animation, a_bone_whose_segment_the_trial_lacks_is_refused_naming_both) {
 
 TEST(Animation, bones_are_carried_by_the_joint_of_their_segment_a_patella_by_its_thigh) {
   const Animation animation = bone_animation(example_trial(), "walking",
-                                             {testing::tetrahedron_bone("femur_r", "RTH", {0, -300, 100}),
-                                              testing::tetrahedron_bone("patella_r", "RTH", {50, -450, 100}),
-                                              testing::tetrahedron_bone("talus_l", "LFO", {0, -900, -100})});
+                                             {test::tetrahedron_bone("femur_r", "RTH", {0, -300, 100}),
+                                              test::tetrahedron_bone("patella_r", "RTH", {50, -450, 100}),
+                                              test::tetrahedron_bone("talus_l", "LFO", {0, -900, -100})});
   const AnimationJoint& hip = animation.joints[joint_index(animation, "r_hip")];
   ASSERT_EQ(hip.shapes.size(), 2u);
   EXPECT_EQ(hip.shapes[1].name, "patella_r");

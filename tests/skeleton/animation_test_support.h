@@ -10,12 +10,7 @@
 #include "vakhum/kinematics/example_trial.h"
 #include "vakhum/skeleton/animation.h"
 
-namespace vakhum::testing {
-
-/// Degrees between two rotations.
-inline double angle_between_degrees(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
-  return radians_to_degrees(rotation_vector_from_matrix(a.transpose() * b).norm());
-}
+namespace vakhum::test {
 
 /// The example trial without the URP and DOF records of `segment`.
 inline Trial trial_without(std::string_view segment) {
@@ -37,4 +32,4 @@ inline PosedBone tetrahedron_bone(std::string name, std::string segment, const E
   return bone;
 }
 
-}  // namespace vakhum::testing
+}  // namespace vakhum::test

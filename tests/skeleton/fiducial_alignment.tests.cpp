@@ -16,7 +16,7 @@
 namespace vakhum {
 namespace {
 
-constexpr double degrees = 180.0 / 3.14159265358979323846;
+constexpr double degrees_per_radian = 180.0 / 3.14159265358979323846;
 
 std::vector<Fiducial> balls(const std::vector<Eigen::Vector3d>& centres) {
   std::vector<Fiducial> out;
@@ -27,7 +27,7 @@ std::vector<Fiducial> balls(const std::vector<Eigen::Vector3d>& centres) {
 // The true C_low->up: 3.7 degrees about a tilted axis, tens of mm.
 RigidTransform true_low_to_up() {
   RigidTransform c;
-  c.rotation = Eigen::AngleAxisd(3.7 / degrees, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+  c.rotation = Eigen::AngleAxisd(3.7 / degrees_per_radian, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
   c.translation = {12.5, -31.0, 47.25};
   return c;
 }
@@ -83,7 +83,7 @@ std::pair<double, double> noisy_trial(std::mt19937& random, double rms, bool che
     EXPECT_NEAR(fit.rms, std::sqrt(sum / static_cast<double>(n)), 1e-12);
     EXPECT_GT(fit.rms, 0.0);
   }
-  const double angle = Eigen::AngleAxisd(fit.low_to_up.rotation * c.rotation.transpose()).angle() * degrees;
+  const double angle = Eigen::AngleAxisd(fit.low_to_up.rotation * c.rotation.transpose()).angle() * degrees_per_radian;
   double worst = 0;  // displacement error over the knee region both datasets cover
   for (double x = -110; x <= -30; x += 20) {
     for (double y = -40; y <= 40; y += 20) {

@@ -24,8 +24,8 @@ namespace vakhum::test {
 /// of Table 4 (body 2, status 1) as its CAL records: the CAL records of "a
 /// typical PGD file" (§7.1).
 inline Trial guide_trial_with_thigh_landmarks() {
-  std::string text = testing::guide_example_pgd();
-  for (const LandmarkRow& row : testing::guide_table(4).rows) {
+  std::string text = test::guide_example_pgd();
+  for (const LandmarkRow& row : test::guide_table(4).rows) {
     if (row.body != 2 || row.status != 1) continue;
     std::ostringstream cal;
     cal.precision(15);
@@ -38,7 +38,7 @@ inline Trial guide_trial_with_thigh_landmarks() {
 /// The right thigh's measured landmarks of Table 4 (technical frame, mm).
 inline std::vector<Eigen::Vector3d> guide_thigh_landmarks() {
   std::vector<Eigen::Vector3d> points;
-  for (const LandmarkRow& row : testing::guide_table(4).rows) {
+  for (const LandmarkRow& row : test::guide_table(4).rows) {
     if (row.body == 2 && row.status == 1) points.push_back(row.position);
   }
   return points;

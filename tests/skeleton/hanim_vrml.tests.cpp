@@ -7,6 +7,7 @@
 
 #include "../../src/surface/vrml_scene.h"
 #include "../test_support/scratch.h"
+#include "../test_support/rotation_checks.h"
 #include "animation_test_support.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/kinematics/segment_motion.h"
@@ -16,7 +17,7 @@
 namespace vakhum {
 namespace {
 
-using testing::angle_between_degrees;
+using test::angle_between_degrees;
 
 // A Joint as the file gives it: a VRML Transform with a centre (§6.52).
 struct WrittenJoint {
@@ -148,8 +149,8 @@ TEST_F(WrittenExample, read_vrml_reads_back_every_shape_at_frame_1) {
 
 TEST(HanimVrml, a_bone_animation_reads_back_with_every_bone) {
   const Animation animation = bone_animation(example_trial(), "walking",
-                                             {testing::tetrahedron_bone("femur_r", "RTH", {0, -300, 100}),
-                                              testing::tetrahedron_bone("tibia_l", "LSH", {0, -700, -100})});
+                                             {test::tetrahedron_bone("femur_r", "RTH", {0, -300, 100}),
+                                              test::tetrahedron_bone("tibia_l", "LSH", {0, -700, -100})});
   ScratchDirectory scratch;
   write_hanim_vrml(animation, AnimationStyle::bones, scratch / "walking_bon.wrl");
   const TriMesh read = read_vrml(scratch / "walking_bon.wrl");

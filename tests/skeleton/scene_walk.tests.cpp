@@ -102,7 +102,7 @@ TEST(SceneWalk, the_example_trial_is_walked_depth_first_in_the_h_anim_hierarchy)
 }
 
 TEST(SceneWalk, without_the_shank_the_ankle_is_walked_inside_the_hip) {
-  const Animation animation = segment_animation(testing::trial_without("RSH"), "walking");
+  const Animation animation = segment_animation(test::trial_without("RSH"), "walking");
   RecordingEmitter emitter(animation);
   walk_scene(animation, emitter);
   const auto at = [&](const std::string& call) {
@@ -116,7 +116,7 @@ TEST(SceneWalk, without_the_shank_the_ankle_is_walked_inside_the_hip) {
 TEST(SceneWalk, bones_are_the_shapes_of_their_segment_a_segment_without_bones_is_still_walked) {
   const Trial trial = example_trial();
   const Animation animation = bone_animation(
-      trial, "walking", {testing::tetrahedron_bone("femur_r", "RTH", {0, 0, 0}), testing::tetrahedron_bone("patella_r", "RTH", {50, 0, 0})});
+      trial, "walking", {test::tetrahedron_bone("femur_r", "RTH", {0, 0, 0}), test::tetrahedron_bone("patella_r", "RTH", {50, 0, 0})});
   RecordingEmitter emitter(animation);
   walk_scene(animation, emitter);
   const auto at = [&](const std::string& call) {

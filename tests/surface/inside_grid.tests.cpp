@@ -10,7 +10,7 @@ namespace vakhum {
 namespace {
 
 // The octahedron |x| + |y| + |z| <= 1: 6 vertices on the axes.
-TriMesh octahedron() {
+TriMesh unit_octahedron() {
   TriMesh m;
   m.vertices = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   for (std::uint32_t sx : {0u, 1u}) {
@@ -26,7 +26,7 @@ TriMesh octahedron() {
 }
 
 TEST(InsideGrid, the_octahedron_sample_surface_encloses_its_volume) {
-  EXPECT_NEAR(test::enclosed_volume(octahedron()), 4.0 / 3.0, 1e-15);
+  EXPECT_NEAR(test::enclosed_volume(unit_octahedron()), 4.0 / 3.0, 1e-15);
 }
 
 TEST(InsideGrid, rows_through_vertices_and_along_edges_count_each_crossing_once) {
@@ -34,7 +34,7 @@ TEST(InsideGrid, rows_through_vertices_and_along_edges_count_each_crossing_once)
   // touch the vertices (0, +-1, 0) and (0, 0, +-1), and graze edges such as
   // the one from (0, 1, 0) to (0, 0, 1) at (0, 0.5, 0.5). The x of the
   // points is offset by 0.05, so that none lies on the surface.
-  const TriMesh m = octahedron();
+  const TriMesh m = unit_octahedron();
   const Eigen::Vector3d first(-1.45, -1.5, -1.5);
   const std::array<std::size_t, 3> counts{12, 13, 13};
   const std::vector<std::uint8_t> in = inside_grid(m, first, 0.25, counts);

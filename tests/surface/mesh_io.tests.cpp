@@ -13,7 +13,7 @@ namespace {
 
 // A closed octahedron with float32-exact, awkward corners, its vertices
 // numbered in the order the facets first use them (as STL reading numbers them).
-TriMesh octahedron() {
+TriMesh awkward_octahedron() {
   TriMesh mesh;
   const double a = double(0.1f), b = double(1.0f / 3.0f), c = double(123.456f);
   mesh.vertices = {{a, 0, 0}, {0, c, 0}, {0, 0, double(1e-7f)}, {-b, 0, 0}, {0, -c, 0}, {0, 0, double(-1e7f)}};
@@ -23,7 +23,7 @@ TriMesh octahedron() {
 
 TEST(MeshIo, stl_obj_ply_round_trips_keep_float_geometry_bit_for_bit_and_the_topology) {
   const ScratchDirectory dir;
-  const TriMesh mesh = octahedron();
+  const TriMesh mesh = awkward_octahedron();
   const char* chain[] = {"a.stl", "b.obj", "c.ply", "d.stl", "e.ply", "f.obj", "g.stl"};
   TriMesh current = mesh;
   for (std::size_t i = 0; i < std::size(chain); ++i) {
@@ -40,7 +40,7 @@ TEST(MeshIo, stl_obj_ply_round_trips_keep_float_geometry_bit_for_bit_and_the_top
 
 TEST(MeshIo, content_decides_where_the_extension_lies) {
   const ScratchDirectory dir;
-  const TriMesh mesh = octahedron();
+  const TriMesh mesh = awkward_octahedron();
   write_stl(mesh, dir / "binary.stl");
   write_stl(mesh, dir / "ascii.stl", StlEncoding::ascii);
   write_ply(mesh, dir / "mesh.ply");
@@ -71,7 +71,7 @@ TEST(MeshIo, output_format_comes_from_the_extension) {
   EXPECT_THROW(mesh_format_from_extension("b.gz"), InputError);
   EXPECT_THROW(mesh_format_from_extension("b"), InputError);
   const ScratchDirectory dir;
-  EXPECT_THROW(write_mesh(octahedron(), dir / "mesh.vtk"), InputError);
+  EXPECT_THROW(write_mesh(awkward_octahedron(), dir / "mesh.vtk"), InputError);
   EXPECT_FALSE(std::filesystem::exists(dir / "mesh.vtk"));
 }
 

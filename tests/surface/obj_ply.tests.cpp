@@ -143,7 +143,7 @@ TEST(Ply, reads_binary_little_and_big_endian_alike) {
   }
 }
 
-struct Malformed {
+struct BadObjPly {
   const char* name;
   const char* file_name;
   std::string bytes;
@@ -151,10 +151,10 @@ struct Malformed {
   const char* message_part;
 };
 
-class MalformedObjPly : public ::testing::TestWithParam<Malformed> {};
+class MalformedObjPly : public ::testing::TestWithParam<BadObjPly> {};
 
 TEST_P(MalformedObjPly, gets_an_error_with_file_place_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadObjPly& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write(m.file_name, m.bytes);
   const auto read = [&] { path.extension() == ".obj" ? read_obj(path) : read_ply(path); };
@@ -167,33 +167,33 @@ const std::string ply_triangle_data = "0 0 0\n1 0 0\n0 1 0\n";
 INSTANTIATE_TEST_SUITE_P(
     ObjPly, MalformedObjPly,
     ::testing::Values(
-        Malformed{"obj_index_out_of_range", "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4,
+        BadObjPly{"obj_index_out_of_range", "a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", 4,
                   "vertex index 4 is out of range: 3 vertices are defined so far"},
-        Malformed{"obj_negative_index_out_of_range", "a.obj", "v 0 0 0\nf -1 -2 -1\n", 2, "vertex index -2 is out of range"},
-        Malformed{"obj_index_zero", "a.obj", "v 0 0 0\nf 0 1 1\n", 2, "corner '0': expected a vertex index"},
-        Malformed{"obj_two_corners", "a.obj", "v 0 0 0\nf 1 1\n", 2, "expected at least 3 corners, found 2"},
-        Malformed{"obj_nan", "a.obj", "v 0 nan 0\n", 1, "coordinate 'nan' is not a finite number"},
-        Malformed{"obj_short_vertex", "a.obj", "\n\nv 0 0\n", 3, "expected 3 coordinates"},
-        Malformed{"obj_empty", "a.obj", "", 0, "no 'v' or 'f' line"},
-        Malformed{"ply_empty", "a.ply", "", 0, "empty file"},
-        Malformed{"ply_bad_magic", "a.ply", "plyx\nformat ascii 1.0\nend_header\n", 1, "expected the magic line 'ply'"},
-        Malformed{"ply_bad_format", "a.ply", "ply\nformat binary 1.0\nend_header\n", 2, "unknown format 'binary'"},
-        Malformed{"ply_unknown_type", "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n", 4,
+        BadObjPly{"obj_negative_index_out_of_range", "a.obj", "v 0 0 0\nf -1 -2 -1\n", 2, "vertex index -2 is out of range"},
+        BadObjPly{"obj_index_zero", "a.obj", "v 0 0 0\nf 0 1 1\n", 2, "corner '0': expected a vertex index"},
+        BadObjPly{"obj_two_corners", "a.obj", "v 0 0 0\nf 1 1\n", 2, "expected at least 3 corners, found 2"},
+        BadObjPly{"obj_nan", "a.obj", "v 0 nan 0\n", 1, "coordinate 'nan' is not a finite number"},
+        BadObjPly{"obj_short_vertex", "a.obj", "\n\nv 0 0\n", 3, "expected 3 coordinates"},
+        BadObjPly{"obj_empty", "a.obj", "", 0, "no 'v' or 'f' line"},
+        BadObjPly{"ply_empty", "a.ply", "", 0, "empty file"},
+        BadObjPly{"ply_bad_magic", "a.ply", "plyx\nformat ascii 1.0\nend_header\n", 1, "expected the magic line 'ply'"},
+        BadObjPly{"ply_bad_format", "a.ply", "ply\nformat binary 1.0\nend_header\n", 2, "unknown format 'binary'"},
+        BadObjPly{"ply_unknown_type", "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n", 4,
                   "unknown property type 'real'"},
-        Malformed{"ply_no_end_header", "a.ply", ply_head, 6, "no 'end_header' line"},
-        Malformed{"ply_no_z", "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n",
+        BadObjPly{"ply_no_end_header", "a.ply", ply_head, 6, "no 'end_header' line"},
+        BadObjPly{"ply_no_z", "a.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n",
                   3, "element 'vertex' has no scalar property 'z'"},
-        Malformed{"ply_index_out_of_range", "a.ply",
+        BadObjPly{"ply_index_out_of_range", "a.ply",
                   ply_head + "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + ply_triangle_data + "3 0 1 3\n",
                   13, "face 1: vertex index 3 is out of range: the file has 3 vertices"},
-        Malformed{"ply_infinite", "a.ply", ply_head + "end_header\n0 0 0\n1 inf 0\n0 1 0\n", 9, "'inf' is not a finite number"},
-        Malformed{"ply_missing_vertex", "a.ply", ply_head + "end_header\n0 0 0\n1 0 0\n", 10,
+        BadObjPly{"ply_infinite", "a.ply", ply_head + "end_header\n0 0 0\n1 inf 0\n0 1 0\n", 9, "'inf' is not a finite number"},
+        BadObjPly{"ply_missing_vertex", "a.ply", ply_head + "end_header\n0 0 0\n1 0 0\n", 10,
                   "expected element 'vertex' 3 of 3, found the end of the file"},
-        Malformed{"ply_binary_count_too_large", "a.ply",
+        BadObjPly{"ply_binary_count_too_large", "a.ply",
                   "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
                   "property float z\nend_header\n",
                   3, "declares 1000000000 items of at least 12 bytes, but only 0 bytes of data follow"},
-        Malformed{"ply_binary_truncated_list", "a.ply",
+        BadObjPly{"ply_binary_truncated_list", "a.ply",
                   "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n\3\1\0\0\0",
                   0, "byte 170: expected element 'face' 1 of 1, property 'vertex_indices' list of 3, found the end"}),

@@ -18,7 +18,7 @@ namespace {
 // A tetrahedron, outward winding, float32-exact corners. Its vertices are
 // numbered in the order the facets first use them, as a welding reader
 // numbers them, so that a read-back mesh compares equal as a whole.
-TriMesh tetrahedron() {
+TriMesh float_exact_tetrahedron() {
   TriMesh mesh;
   mesh.vertices = {{0, 0, 0}, {0, 0.1f, 0}, {1.5, 0, 0}, {0, 0, 2.75}};
   mesh.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 1}, {2, 1, 3}};
@@ -46,7 +46,7 @@ const std::vector<std::array<float, 9>> two_facets = {{0, 0, 0, 1, 0, 0, 0, 1, 0
 
 TEST(Stl, binary_round_trip_is_bit_identical_and_keeps_facet_order) {
   const ScratchDirectory dir;
-  const TriMesh mesh = tetrahedron();
+  const TriMesh mesh = float_exact_tetrahedron();
   write_stl(mesh, dir / "t.stl");
   const TriMesh back = read_stl(dir / "t.stl");
   EXPECT_EQ(back.vertices, mesh.vertices);
@@ -57,7 +57,7 @@ TEST(Stl, binary_round_trip_is_bit_identical_and_keeps_facet_order) {
 
 TEST(Stl, ascii_round_trip_gives_back_every_double_and_float) {
   const ScratchDirectory dir;
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = float_exact_tetrahedron();
   mesh.vertices[1] = {1.0 / 3.0, -2e-7, 123456.789012345};  // not float32-exact
   mesh.vertices[2] = {double(0.1f), 1e-300, -0.0};
   write_stl(mesh, dir / "t.stl", StlEncoding::ascii);
@@ -70,7 +70,7 @@ TEST(Stl, ascii_round_trip_gives_back_every_double_and_float) {
 
 TEST(Stl, ascii_writes_one_solid_per_run_of_a_patch_and_reads_them_back) {
   const ScratchDirectory dir;
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = float_exact_tetrahedron();
   mesh.patches = {MeshPatch{"femur", "", "", 0}, MeshPatch{"月球", "", "", 0}};
   mesh.triangle_patch = {0, 1, 1, 0};
   write_stl(mesh, dir / "t.stl", StlEncoding::ascii);
@@ -85,7 +85,7 @@ TEST(Stl, ascii_writes_one_solid_per_run_of_a_patch_and_reads_them_back) {
 
 TEST(Stl, binary_normals_are_unit_from_the_winding_and_zero_for_a_degenerate_facet) {
   const ScratchDirectory dir;
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = float_exact_tetrahedron();
   mesh.triangles.push_back({1, 1, 2});
   write_stl(mesh, dir / "t.stl");
   const std::string bytes = read_file(dir / "t.stl");
@@ -142,7 +142,7 @@ TEST(Stl, ascii_takes_mixed_case_crlf_several_solids_and_utf8_names) {
 
 TEST(Stl, a_failed_write_leaves_nothing_behind) {
   const ScratchDirectory dir;
-  TriMesh mesh = tetrahedron();
+  TriMesh mesh = float_exact_tetrahedron();
   mesh.triangles.push_back({0, 1, 4});
   EXPECT_THROW(write_stl(mesh, dir / "bad.stl"), InputError);
   EXPECT_THROW(write_stl(mesh, dir / "bad.stl", StlEncoding::ascii), InputError);
@@ -150,17 +150,17 @@ TEST(Stl, a_failed_write_leaves_nothing_behind) {
   EXPECT_THROW(read_stl(dir / "missing.stl"), std::runtime_error);
 }
 
-struct Malformed {
+struct BadStl {
   const char* name;
   std::string bytes;
   std::size_t line;  // 0 for binary and whole-file errors
   const char* message_part;
 };
 
-class MalformedStl : public ::testing::TestWithParam<Malformed> {};
+class MalformedStl : public ::testing::TestWithParam<BadStl> {};
 
 TEST_P(MalformedStl, gets_an_error_with_file_place_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadStl& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write("bad.stl", m.bytes);
   test::expect_parse_error([&] { read_stl(path); }, path.string(), m.line, m.message_part);
@@ -172,27 +172,27 @@ const std::string one_facet =
 INSTANTIATE_TEST_SUITE_P(
     Stl, MalformedStl,
     ::testing::Values(
-        Malformed{"empty_file", "", 0, "empty file"},
-        Malformed{"count_claims_more_facets", binary_stl("header", two_facets, 3), 0,
+        BadStl{"empty_file", "", 0, "empty file"},
+        BadStl{"count_claims_more_facets", binary_stl("header", two_facets, 3), 0,
                   "byte 80: as a binary STL, the count field at byte 80 says 3 facets, which need 234 bytes, but the file has 184"},
-        Malformed{"count_claims_billions", binary_stl("header", two_facets, 4000000000LL), 0, "says 4000000000 facets"},
-        Malformed{"too_short", "abc", 0, "too short for a binary STL"},
-        Malformed{"truncated_binary_with_solid_header", binary_stl("solid x\n", two_facets, 5), 2,
+        BadStl{"count_claims_billions", binary_stl("header", two_facets, 4000000000LL), 0, "says 4000000000 facets"},
+        BadStl{"too_short", "abc", 0, "too short for a binary STL"},
+        BadStl{"truncated_binary_with_solid_header", binary_stl("solid x\n", two_facets, 5), 2,
                   "read as ASCII because it begins with 'solid'; as a binary STL, the count field"},
-        Malformed{"nan_in_binary", binary_stl("h", {{0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0}}), 0,
+        BadStl{"nan_in_binary", binary_stl("h", {{0, 0, 0, 1, 0, 0, 0, std::nanf(""), 0}}), 0,
                   "byte 124: facet 1, corner 3: coordinate is NaN or infinite"},
-        Malformed{"infinity_in_binary", binary_stl("h", {two_facets[0], {0, 0, 0, 1, 0, HUGE_VALF, 0, 0, 0}}), 0,
+        BadStl{"infinity_in_binary", binary_stl("h", {two_facets[0], {0, 0, 0, 1, 0, HUGE_VALF, 0, 0, 0}}), 0,
                   "byte 166: facet 2, corner 2"},
-        Malformed{"infinity_in_ascii", one_facet + "facet normal 0 0 1\nouter loop\nvertex inf 0 0\n", 11,
+        BadStl{"infinity_in_ascii", one_facet + "facet normal 0 0 1\nouter loop\nvertex inf 0 0\n", 11,
                   "vertex coordinate 'inf' is not a finite number"},
-        Malformed{"nan_in_ascii", "solid\nfacet normal 0 0 1 outer loop vertex 0 NaN 0", 2, "'NaN' is not a finite number"},
-        Malformed{"truncated_ascii_facet", one_facet + "facet normal 0 0 1\nouter loop\nvertex 1 2 3\nvertex 1 2", 12,
+        BadStl{"nan_in_ascii", "solid\nfacet normal 0 0 1 outer loop vertex 0 NaN 0", 2, "'NaN' is not a finite number"},
+        BadStl{"truncated_ascii_facet", one_facet + "facet normal 0 0 1\nouter loop\nvertex 1 2 3\nvertex 1 2", 12,
                   "expected a vertex coordinate, found the end of the file"},
-        Malformed{"missing_endsolid", one_facet, 9, "expected 'facet' or 'endsolid', found the end of the file"},
-        Malformed{"four_corners", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n", 7,
+        BadStl{"missing_endsolid", one_facet, 9, "expected 'facet' or 'endsolid', found the end of the file"},
+        BadStl{"four_corners", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n", 7,
                   "expected 'endloop', found 'vertex'"},
-        Malformed{"not_a_number", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0x1 0\n", 4, "'0x1' is not a finite number"},
-        Malformed{"text_after_endsolid", one_facet + "endsolid t\ngarbage\n", 10, "expected 'solid' or the end of the file, found 'garbage'"}),
+        BadStl{"not_a_number", "solid\nfacet normal 0 0 1\nouter loop\nvertex 0 0x1 0\n", 4, "'0x1' is not a finite number"},
+        BadStl{"text_after_endsolid", one_facet + "endsolid t\ngarbage\n", 10, "expected 'solid' or the end of the file, found 'garbage'"}),
     [](const auto& test) { return std::string(test.param.name); });
 
 }  // namespace

@@ -140,17 +140,17 @@ TEST(Surf, a_failed_write_leaves_no_file) {
   EXPECT_TRUE(std::filesystem::is_empty(dir / ""));
 }
 
-struct Malformed {
+struct BadSurf {
   const char* name;
   std::string text;
   std::size_t line;  // 0: a byte offset is expected in the message instead
   const char* message_part;
 };
 
-class MalformedSurf : public ::testing::TestWithParam<Malformed> {};
+class MalformedSurf : public ::testing::TestWithParam<BadSurf> {};
 
 TEST_P(MalformedSurf, gets_an_error_with_file_place_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadSurf& m = GetParam();
   const ScratchDirectory dir;
   const auto path = dir.write("bad.surf", m.text);
   test::expect_parse_error([&] { read_surf(path); }, path.string(), m.line, m.message_part);
@@ -164,25 +164,25 @@ const std::string binary_head =
 INSTANTIATE_TEST_SUITE_P(
     Surf, MalformedSurf,
     ::testing::Values(
-        Malformed{"no_header", "Vertices 3\n", 1, "expected the header '# HyperSurface 0.1 ASCII'"},
-        Malformed{"index_out_of_range", ascii_head + "Triangles 1\n1 2\n4\n}\n", 10, "'4': expected a vertex index from 1 to 3"},
-        Malformed{"index_zero", ascii_head + "Triangles 1\n0 1 2\n}\n", 9, "'0': expected a vertex index from 1 to 3"},
-        Malformed{"huge_triangle_count", ascii_head + "Triangles 1000000\n}\n", 8, "Triangles 1000000 declared"},
-        Malformed{"huge_vertex_count", "# HyperSurface 0.1 ASCII\nVertices 99999999999\n", 2, "Vertices 99999999999 declared"},
-        Malformed{"no_triangles", ascii_head + "InnerRegion Inside\n}\n", 7, "patch 1 has no Triangles section"},
-        Malformed{"unclosed_patch", ascii_head + "Triangles 1\n1 2 3\n", 7, "patch 1 opened here is never closed"},
-        Malformed{"unclosed_parameters", "# HyperSurface 0.1 ASCII\nParameters {\n Materials {\n", 2, "never closed"},
-        Malformed{"bad_coordinate", "# HyperSurface 0.1 ASCII\nVertices 2\n0 0 0\n1 x 0\n", 4, "found 'x'"},
-        Malformed{"patches_first", "# HyperSurface 0.1 ASCII\nPatches 1\n{\n}\n", 2, "Patches before Vertices"},
-        Malformed{"unknown_patch_key", ascii_head + "Colour red\n}\n", 8, "unknown key 'Colour'"},
-        Malformed{"no_patches", "# HyperSurface 0.1 ASCII\nVertices 0\n", 0, "no 'Patches N' section"},
-        Malformed{"truncated_binary_vertices", "# HyperSurface 0.1 BINARY\nVertices 2\n" + std::string(13, '\0'), 0,
+        BadSurf{"no_header", "Vertices 3\n", 1, "expected the header '# HyperSurface 0.1 ASCII'"},
+        BadSurf{"index_out_of_range", ascii_head + "Triangles 1\n1 2\n4\n}\n", 10, "'4': expected a vertex index from 1 to 3"},
+        BadSurf{"index_zero", ascii_head + "Triangles 1\n0 1 2\n}\n", 9, "'0': expected a vertex index from 1 to 3"},
+        BadSurf{"huge_triangle_count", ascii_head + "Triangles 1000000\n}\n", 8, "Triangles 1000000 declared"},
+        BadSurf{"huge_vertex_count", "# HyperSurface 0.1 ASCII\nVertices 99999999999\n", 2, "Vertices 99999999999 declared"},
+        BadSurf{"no_triangles", ascii_head + "InnerRegion Inside\n}\n", 7, "patch 1 has no Triangles section"},
+        BadSurf{"unclosed_patch", ascii_head + "Triangles 1\n1 2 3\n", 7, "patch 1 opened here is never closed"},
+        BadSurf{"unclosed_parameters", "# HyperSurface 0.1 ASCII\nParameters {\n Materials {\n", 2, "never closed"},
+        BadSurf{"bad_coordinate", "# HyperSurface 0.1 ASCII\nVertices 2\n0 0 0\n1 x 0\n", 4, "found 'x'"},
+        BadSurf{"patches_first", "# HyperSurface 0.1 ASCII\nPatches 1\n{\n}\n", 2, "Patches before Vertices"},
+        BadSurf{"unknown_patch_key", ascii_head + "Colour red\n}\n", 8, "unknown key 'Colour'"},
+        BadSurf{"no_patches", "# HyperSurface 0.1 ASCII\nVertices 0\n", 0, "no 'Patches N' section"},
+        BadSurf{"truncated_binary_vertices", "# HyperSurface 0.1 BINARY\nVertices 2\n" + std::string(13, '\0'), 0,
                   "byte 37: Vertices 2 declared, but the 13 bytes left"},
-        Malformed{"binary_index_out_of_range", binary_head + std::string("\0\0\0\1\0\0\0\1\0\0\0\2", 12) + "\n}\n", 0,
+        BadSurf{"binary_index_out_of_range", binary_head + std::string("\0\0\0\1\0\0\0\1\0\0\0\2", 12) + "\n}\n", 0,
                   "byte 82: triangle corner 2: expected a vertex index from 1 to 1"},
-        Malformed{"binary_negative_index", binary_head + std::string("\xff\xff\xff\xff\0\0\0\1\0\0\0\1", 12) + "\n}\n", 0,
+        BadSurf{"binary_negative_index", binary_head + std::string("\xff\xff\xff\xff\0\0\0\1\0\0\0\1", 12) + "\n}\n", 0,
                   "byte 74: triangle corner -1"},
-        Malformed{"truncated_binary_triangles", binary_head + std::string("\0\0\0\1", 4), 0,
+        BadSurf{"truncated_binary_triangles", binary_head + std::string("\0\0\0\1", 4), 0,
                   "byte 74: Triangles 1 declared, but the 4 bytes left"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 

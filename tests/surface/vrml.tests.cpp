@@ -249,17 +249,17 @@ TEST(Vrml, inline_urls_are_resolved_relative_to_the_including_file) {
   EXPECT_EQ(mesh.vertices[1], Eigen::Vector3d(6, 0, 1));
 }
 
-struct Malformed {
+struct BadVrml {
   const char* name;
   std::string text;
   std::size_t line;
   const char* message_part;
 };
 
-class MalformedVrml : public ::testing::TestWithParam<Malformed> {};
+class MalformedVrml : public ::testing::TestWithParam<BadVrml> {};
 
 TEST_P(MalformedVrml, gets_an_error_with_file_line_and_expectation) {
-  const Malformed& m = GetParam();
+  const BadVrml& m = GetParam();
   const ScratchDirectory dir;
   dir.write("self.wrl", "#VRML V2.0 utf8\nGroup { children Inline { url \"other.wrl\" } }\n");
   dir.write("other.wrl", "#VRML V2.0 utf8\nInline { url \"self.wrl\" }\n");
@@ -276,32 +276,32 @@ TEST_P(MalformedVrml, gets_an_error_with_file_line_and_expectation) {
   }
 }
 
-const std::string header = "#VRML V2.0 utf8\n";
+const std::string vrml_header = "#VRML V2.0 utf8\n";
 const std::string face_set = "Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 0 1 0 ] }\n";
 
 INSTANTIATE_TEST_SUITE_P(
     Vrml, MalformedVrml,
     ::testing::Values(
-        Malformed{"no_header", "Shape { }\n", 1, "expected the VRML97 header"},
-        Malformed{"vrml1", "#VRML V1.0 ascii\nSeparator { }\n", 1, "VRML 1.0 is not supported"},
-        Malformed{"unterminated_node", header + "Group {\n children [\n  Transform {\n   translation 1 2 3\n", 4,
+        BadVrml{"no_header", "Shape { }\n", 1, "expected the VRML97 header"},
+        BadVrml{"vrml1", "#VRML V1.0 ascii\nSeparator { }\n", 1, "VRML 1.0 is not supported"},
+        BadVrml{"unterminated_node", vrml_header + "Group {\n children [\n  Transform {\n   translation 1 2 3\n", 4,
                   "node Transform opened here is never closed"},
-        Malformed{"unterminated_list", header + "Group { children [\n Shape { }\n", 2, "opened here is never closed (expected ']')"},
-        Malformed{"unterminated_string", header + "WorldInfo {\n title \"abc\n", 3, "never closed"},
-        Malformed{"undefined_use", header + "Group { }\nTransform { children [\n USE Femur\n ] }\n", 4,
+        BadVrml{"unterminated_list", vrml_header + "Group { children [\n Shape { }\n", 2, "opened here is never closed (expected ']')"},
+        BadVrml{"unterminated_string", vrml_header + "WorldInfo {\n title \"abc\n", 3, "never closed"},
+        BadVrml{"undefined_use", vrml_header + "Group { }\nTransform { children [\n USE Femur\n ] }\n", 4,
                   "USE of undefined name 'Femur'"},
-        Malformed{"index_out_of_range", header + face_set + "coordIndex [ 0 1 2 -1\n 0 1 3 ] } }\n", 4,
+        BadVrml{"index_out_of_range", vrml_header + face_set + "coordIndex [ 0 1 2 -1\n 0 1 3 ] } }\n", 4,
                   "coordIndex[6] = 3: expected -1 or an index into the 3 points"},
-        Malformed{"negative_index", header + face_set + "coordIndex [ 0 -2 1 ] } }\n", 3, "coordIndex[1] = -2"},
-        Malformed{"bad_point_count", header + "Shape { geometry IndexedFaceSet {\n coord Coordinate { point [ 0 0 ] } coordIndex [ 0 ] } }\n",
+        BadVrml{"negative_index", vrml_header + face_set + "coordIndex [ 0 -2 1 ] } }\n", 3, "coordIndex[1] = -2"},
+        BadVrml{"bad_point_count", vrml_header + "Shape { geometry IndexedFaceSet {\n coord Coordinate { point [ 0 0 ] } coordIndex [ 0 ] } }\n",
                   3, "expected x y z triples, found 2 numbers"},
-        Malformed{"bad_field_value", header + "Transform {\n translation }\n", 3, "field 'translation': expected a value"},
-        Malformed{"stray_token", header + "Group { ] }\n", 2, "expected a field name or '}' in Group, found ']'"},
-        Malformed{"wrong_number_count", header + "Transform {\n rotation 0 1 0 children [ ] }\n", 3,
+        BadVrml{"bad_field_value", vrml_header + "Transform {\n translation }\n", 3, "field 'translation': expected a value"},
+        BadVrml{"stray_token", vrml_header + "Group { ] }\n", 2, "expected a field name or '}' in Group, found ']'"},
+        BadVrml{"wrong_number_count", vrml_header + "Transform {\n rotation 0 1 0 children [ ] }\n", 3,
                   "Transform.rotation: expected 4 numbers, found 3"},
-        Malformed{"missing_inline", header + "\nInline { url \"nowhere.wrl\" }\n", 3, "none of its url entries"},
-        Malformed{"inline_recursion", header + "Inline { url \"self.wrl\" }\n", 2, "already being read (recursion)"},
-        Malformed{"too_deep", header + [] {
+        BadVrml{"missing_inline", vrml_header + "\nInline { url \"nowhere.wrl\" }\n", 3, "none of its url entries"},
+        BadVrml{"inline_recursion", vrml_header + "Inline { url \"self.wrl\" }\n", 2, "already being read (recursion)"},
+        BadVrml{"too_deep", vrml_header + [] {
                     std::string deep;
                     for (int i = 0; i < 300; ++i) deep += "Group { children [\n";
                     return deep;

@@ -9,7 +9,9 @@
 //                                   test::deflated("dir/data.bin", bytes)});
 
 #include <zip.h>
+#include <zlib.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -70,6 +72,12 @@ inline void write_zip(const std::filesystem::path& file, const std::vector<ZipEn
 inline std::string file_bytes(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// The CRC-32 of `bytes` by zlib (not libzip's), which a member's entry must carry.
+inline std::uint32_t zlib_crc32(const std::string& bytes) {
+  return static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
 }
 
 }  // namespace vakhum::test
