@@ -87,6 +87,36 @@ class HeaderFields {
   gdcm::StringFilter filter_;
 };
 
+// The first bytes (at most 64 KiB) of the first fragment of encapsulated
+// Pixel Data, where a codestream's size header is.
+std::string first_fragment_head(std::istream& in, const DicomLayout& layout, const std::string& name, const char* codec) {
+  const std::uint32_t length = std::min<std::uint32_t>(layout.first_fragment_length, 1 << 16);
+  std::string bytes(length, '\0');
+  in.clear();
+  in.seekg(static_cast<std::streamoff>(layout.first_fragment_offset));
+  in.read(bytes.data(), static_cast<std::streamsize>(length));
+  if (in.gcount() != static_cast<std::streamsize>(length)) {
+    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset) + ": cannot read the " + codec + " stream");
+  }
+  return bytes;
+}
+
+// What a codestream holds against what the header says; an error at byte
+// `at` of the first fragment when they differ.
+void check_codestream_size(const DicomLayout& layout, const DicomSlice& slice, const std::string& name, const char* codec,
+                           std::uint64_t at, unsigned components, std::uint64_t width, std::uint64_t height,
+                           unsigned precision) {
+  if (components != 1 || width != slice.columns || height != slice.rows || precision == 0 || precision > 16 ||
+      (precision <= 8) != (slice.bits_allocated == 8)) {
+    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": the " + codec +
+                                  " codestream holds " + std::to_string(components) + " component(s) of " +
+                                  std::to_string(width) + " x " + std::to_string(height) + " pixels, " +
+                                  std::to_string(precision) + " bits; the header says 1 of " +
+                                  std::to_string(slice.columns) + " x " + std::to_string(slice.rows) +
+                                  ", BitsAllocated " + std::to_string(slice.bits_allocated));
+  }
+}
+
 // JPEG 2000 (ISO/IEC 15444-1 A.5.1 the SIZ marker segment, I.5 the JP2
 // boxes). GDCM sizes its output from Rows, Columns and BitsAllocated but
 // copies what the codestream holds, and asserts that it has SamplesPerPixel
@@ -94,16 +124,12 @@ class HeaderFields {
 // another size, depth or number of components overran the buffer (found by
 // fuzzing). Its SIZ must agree with the header.
 void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const DicomSlice& slice, const std::string& name) {
-  const std::uint32_t length = std::min<std::uint32_t>(layout.first_fragment_length, 1 << 16);
-  std::string bytes(length, '\0');
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(layout.first_fragment_offset));
-  in.read(bytes.data(), static_cast<std::streamsize>(length));
+  const std::string bytes = first_fragment_head(in, layout, name, "JPEG 2000");
+  const auto length = bytes.size();
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const auto fail = [&](std::uint64_t at, const std::string& what) {
     throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
   };
-  if (in.gcount() != static_cast<std::streamsize>(length)) fail(0, "cannot read the JPEG 2000 stream");
   std::size_t at = 0;  // the codestream in `bytes`
   static const unsigned char jp2_signature[12] = {0, 0, 0, 12, 'j', 'P', ' ', ' ', 0x0d, 0x0a, 0x87, 0x0a};
   if (length >= 12 && std::memcmp(b, jp2_signature, 12) == 0) {
@@ -134,12 +160,40 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
   const auto ceil_div = [](std::uint64_t a, std::uint64_t d) { return (a + d - 1) / d; };
   const std::uint64_t width = dx == 0 || x0 > x ? 0 : ceil_div(x, dx) - ceil_div(x0, dx);
   const std::uint64_t height = dy == 0 || y0 > y ? 0 : ceil_div(y, dy) - ceil_div(y0, dy);
-  if (components != 1 || width != slice.columns || height != slice.rows || precision > 16 ||
-      (precision <= 8) != (slice.bits_allocated == 8)) {
-    fail(at, "the JPEG 2000 codestream holds " + std::to_string(components) + " component(s) of " + std::to_string(width) +
-                 " x " + std::to_string(height) + " pixels, " + std::to_string(precision) + " bits; the header says 1 of " +
-                 std::to_string(slice.columns) + " x " + std::to_string(slice.rows) + ", BitsAllocated " +
-                 std::to_string(slice.bits_allocated));
+  check_codestream_size(layout, slice, name, "JPEG 2000", at, components, width, height, precision);
+}
+
+// JPEG (ITU T.81 B.2.2 the frame header of SOF0-SOF15) and JPEG-LS (ITU
+// T.87 C.2.2, the same fields after SOF55, 0xFFF7): P, Y, X, Nf. GDCM
+// asserts that what libjpeg or CharLS decodes fits the buffer it sized from
+// the header (gdcmBitmap.cxx, TryJPEGLSCodec: abort, found by fuzzing). The
+// markers before the first frame header are walked by their lengths.
+void check_jpeg_size(std::istream& in, const DicomLayout& layout, const DicomSlice& slice, const std::string& name,
+                     const char* codec) {
+  const std::string bytes = first_fragment_head(in, layout, name, codec);
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t length = bytes.size();
+  const auto fail = [&](std::uint64_t at, const std::string& what) {
+    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
+  };
+  if (length < 2 || b[0] != 0xff || b[1] != 0xd8) fail(0, std::string("the ") + codec + " stream does not start with SOI");
+  std::size_t at = 2;
+  for (;;) {
+    while (at < length && b[at] == 0xff && at + 1 < length && b[at + 1] == 0xff) ++at;  // fill bytes
+    if (at + 4 > length || b[at] != 0xff) fail(at, std::string("no ") + codec + " frame header in the first " +
+                                                       std::to_string(length) + " bytes of the stream");
+    const unsigned marker = b[at + 1];
+    const bool frame = marker == 0xf7 || (marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc);
+    if (marker == 0xda || marker == 0xd9) fail(at, std::string("the ") + codec + " stream has no frame header before its scan");
+    const std::size_t segment = load_be16(b + at + 2);
+    if (frame) {
+      if (at + 2 + 8 > length || segment < 8) fail(at, std::string("the ") + codec + " frame header is cut short");
+      const unsigned char* f = b + at + 4;  // P, Y (2), X (2), Nf
+      check_codestream_size(layout, slice, name, codec, at, f[5], load_be16(f + 3), load_be16(f + 1), f[0]);
+      return;
+    }
+    if (segment < 2) fail(at, std::string("a ") + codec + " marker segment of length " + std::to_string(segment));
+    at += 2 + segment;
   }
 }
 
@@ -245,6 +299,14 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
     if (syntax == gdcm::TransferSyntax::JPEG2000Lossless || syntax == gdcm::TransferSyntax::JPEG2000 ||
         syntax == gdcm::TransferSyntax::JPEG2000Part2Lossless || syntax == gdcm::TransferSyntax::JPEG2000Part2) {
       check_jpeg2000_size(*input, layout, slice, name);
+    } else if (syntax == gdcm::TransferSyntax::JPEGLSLossless || syntax == gdcm::TransferSyntax::JPEGLSNearLossless) {
+      check_jpeg_size(*input, layout, slice, name, "JPEG-LS");
+    } else if (syntax == gdcm::TransferSyntax::JPEGBaselineProcess1 || syntax == gdcm::TransferSyntax::JPEGExtendedProcess2_4 ||
+               syntax == gdcm::TransferSyntax::JPEGExtendedProcess3_5 ||
+               syntax == gdcm::TransferSyntax::JPEGSpectralSelectionProcess6_8 ||
+               syntax == gdcm::TransferSyntax::JPEGFullProgressionProcess10_12 ||
+               syntax == gdcm::TransferSyntax::JPEGLosslessProcess14 || syntax == gdcm::TransferSyntax::JPEGLosslessProcess14_1) {
+      check_jpeg_size(*input, layout, slice, name, "JPEG");
     }
   } else {
     slice.pixel_bytes = decoded_bytes;

@@ -392,6 +392,42 @@ TEST(DicomPixels, a_jpeg2000_codestream_that_contradicts_the_header_is_refused_b
   EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)), "the JPEG 2000 codestream holds 3 component(s)");
 }
 
+// GDCM asserted that what CharLS decoded fits the buffer it sized from the
+// header (abort in Bitmap::TryJPEGLSCodec, found by fuzzing); the frame
+// header of JPEG (SOF3 here, lossless) and JPEG-LS (SOF55) must agree with it.
+TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_refused_before_gdcm_decodes_it) {
+  struct Case {
+    gdcm::TransferSyntax::TSType syntax;
+    const char* codec;
+    const char* frame_marker;
+  };
+  for (const Case& c : {Case{gdcm::TransferSyntax::JPEGLSLossless, "JPEG-LS", "\xff\xf7"},
+                        Case{gdcm::TransferSyntax::JPEGLosslessProcess14_1, "JPEG", "\xff\xc3"}}) {
+    SCOPED_TRACE(c.codec);
+    ScratchDirectory scratch;
+    test::SyntheticStudy study = test::new_study();
+    study.size = 16;
+    test::SyntheticSeries series{{30}, 1.0, 1, "jpeg"};
+    series.syntax = c.syntax;
+    const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+    EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
+    const std::string bytes = read_file(file);
+    const std::size_t frame = bytes.find(c.frame_marker);
+    ASSERT_NE(frame, std::string::npos);
+    std::string wider = bytes;
+    wider[frame + 7] = 0;  // X (big endian, after the marker, Lf, P and Y): 16 -> 64
+    wider[frame + 8] = 64;
+    const std::string error = header_error(scratch.write("wider.dcm", wider));
+    EXPECT_CONTAINS(error, "byte " + std::to_string(frame) + ": the " + c.codec +
+                               " codestream holds 1 component(s) of 64 x 16 pixels, ");
+    EXPECT_CONTAINS(error, "the header says 1 of 16 x 16, BitsAllocated 16");
+    std::string colour = bytes;
+    colour[frame + 9] = 3;  // Nf
+    EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)),
+                    std::string("the ") + c.codec + " codestream holds 3 component(s)");
+  }
+}
+
 // The files that killed `ct info DIR` become one listed problem each.
 TEST(DicomScan, each_malformed_file_is_one_listed_problem_and_the_good_slices_are_still_read) {
   ScratchDirectory scratch;
