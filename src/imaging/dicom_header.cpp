@@ -141,6 +141,11 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
         box = load_be64(b + pos + 8), header = 16;
       }
       if (std::memcmp(b + pos + 4, "jp2c", 4) == 0) {
+        // GDCM asserts a jp2c box of 8 bytes or more and walks it to its stated end.
+        if (box != 0 && (box < header || pos + box > layout.first_fragment_length)) {
+          fail(pos, "the JP2 codestream box (jp2c) of " + std::to_string(box) + " bytes does not fit the fragment (" +
+                        std::to_string(layout.first_fragment_length) + " bytes)");
+        }
         at = static_cast<std::size_t>(pos + header);
         found = true;
         break;
@@ -161,6 +166,34 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
   const std::uint64_t width = dx == 0 || x0 > x ? 0 : ceil_div(x, dx) - ceil_div(x0, dx);
   const std::uint64_t height = dy == 0 || y0 > y ? 0 : ceil_div(y, dy) - ceil_div(y0, dy);
   check_codestream_size(layout, slice, name, "JPEG 2000", at, components, width, height, precision);
+  // GDCM then walks the marker segments itself, to SOD, for the COD's
+  // transformation (gdcmJPEG2000Codec.cxx, parsej2k_imp), trusting each
+  // length: one longer than the stream sent it past the end (SIGSEGV, found
+  // by fuzzing). The same walk here, within the first fragment.
+  for (std::size_t pos = at + 2;;) {  // after SOC
+    if (pos + 2 > length) {
+      if (length < layout.first_fragment_length) return;  // past the bytes read: a header over 64 KiB
+      fail(pos, "the JPEG 2000 codestream ends before its first tile's data (SOD)");
+    }
+    const unsigned marker = load_be16(b + pos);
+    pos += 2;
+    if (marker == 0xff93) return;  // SOD
+    const bool has_length = !((marker >= 0xff30 && marker <= 0xff3f) || marker == 0xff4f || marker == 0xffd9 ||
+                              marker == 0xff92);
+    if (!has_length) continue;
+    if (pos + 2 > length) continue;  // the next turn ends the walk
+    const std::size_t segment = load_be16(b + pos);
+    if (segment < 2) fail(pos - 2, "a JPEG 2000 marker segment of length " + std::to_string(segment));
+    if (marker == 0xff52 && (segment < 12 || pos + 12 > length)) {  // COD: Scod ... transformation at +11
+      fail(pos - 2, "the JPEG 2000 COD marker segment is cut short");
+    }
+    if (pos + segment > length) {
+      if (length < layout.first_fragment_length) return;
+      fail(pos - 2, "a JPEG 2000 marker segment of " + std::to_string(segment) + " bytes runs past the end of the fragment (" +
+                        std::to_string(layout.first_fragment_length) + " bytes)");
+    }
+    pos += segment;
+  }
 }
 
 // JPEG (ITU T.81 B.2.2 the frame header of SOF0-SOF15) and JPEG-LS (ITU

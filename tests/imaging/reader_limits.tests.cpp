@@ -390,6 +390,15 @@ TEST(DicomPixels, a_jpeg2000_codestream_that_contradicts_the_header_is_refused_b
   std::string colour = bytes;
   colour[siz + 41] = 3;  // Csiz (at SOC + 40)
   EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)), "the JPEG 2000 codestream holds 3 component(s)");
+  // GDCM walks the marker segments by their lengths (parsej2k_imp): a COD
+  // longer than the stream sent it past the end (SIGSEGV, found by fuzzing).
+  const std::size_t cod = bytes.find("\xff\x52", siz);
+  ASSERT_NE(cod, std::string::npos);
+  std::string longer = bytes;
+  longer[cod + 2] = '\xc0';  // Lcod: 0xc0fe
+  longer[cod + 3] = '\xfe';
+  EXPECT_CONTAINS(header_error(scratch.write("longer.dcm", longer)),
+                  "byte " + std::to_string(cod) + ": a JPEG 2000 marker segment of 49406 bytes runs past the end of the fragment");
 }
 
 // GDCM asserted that what CharLS decoded fits the buffer it sized from the
