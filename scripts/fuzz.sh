@@ -3,8 +3,11 @@
 # in build-fuzz/ (VAKHUM_FUZZ=ON; the same folder runs the CTest suite under
 # the sanitizers).
 #
-#   scripts/fuzz.sh [SECONDS] [HARNESS...]   build, then fuzz each harness SECONDS (default 30)
-#   scripts/fuzz.sh --build-only             configure and build build-fuzz/ only
+#   scripts/fuzz.sh [SECONDS] [HARNESS...]   build the library and the harnesses, replay
+#                                            tests/fuzz/regressions/, then fuzz each harness
+#                                            SECONDS (default 30)
+#   scripts/fuzz.sh --build-only             configure and build all of build-fuzz/ (the CLI
+#                                            and the tests too: the sanitized suite) only
 #   scripts/fuzz.sh --replay [--build DIR] [HARNESS...]
 #                                            run every file of tests/fuzz/regressions/HARNESS/
 #                                            through its harness once (no build; CTest's
@@ -23,6 +26,8 @@
 #   VAKHUM_FUZZ_SKIP="dicom nifti"  harnesses neither fuzzed nor replayed
 #                                   (known defects being fixed); default none
 #   VAKHUM_FUZZ_JOBS=N              harnesses fuzzed at once (default: the cores)
+#   VAKHUM_FUZZ_SEED=N              libFuzzer's -seed (default 0: a random one; scripts/test.sh
+#                                   uses 1, so that its runs repeat)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -58,18 +63,26 @@ libfuzzer_limits=(-rss_limit_mb=2048 -timeout=10)
 
 build_dir=build-fuzz
 
-build() {
+build() {  # build [TARGET]: all of build-fuzz/, or one target
   scripts/setup.sh --fuzz
-  local launcher=()
+  local launcher=() generator=() target=()
   command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # Ninja for a new folder: it compiles the harnesses' and tests' sources
+  # while the library's last batches are still compiling.
+  [[ -f $build_dir/CMakeCache.txt ]] || generator=(-G Ninja)
+  [[ $# -gt 0 ]] && target=(--target "$1")
+  # The suite's synthetic subject is written by the Release build's binary
+  # when there is one (tests/CMakeLists.txt, VAKHUM_TREE_WRITER).
+  local writer=()
+  [[ -x build/vakhum ]] && writer=(-DVAKHUM_TREE_WRITER="$root/build/vakhum")
   # Hits with precompiled headers (docs/building.md).
   export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
   # -O1 and line tables only: a third faster to compile than -O2 -g, stacks
   # still name file and line. No NDEBUG: assertions (Eigen's too) stay on.
-  cmake -S . -B "$build_dir" -DCMAKE_CXX_COMPILER=clang++-14 -DVAKHUM_FUZZ=ON \
+  cmake -S . -B "$build_dir" "${generator[@]}" -DCMAKE_CXX_COMPILER=clang++-14 -DVAKHUM_FUZZ=ON \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-    "${launcher[@]}" >/dev/null
-  cmake --build "$build_dir" -j "$(nproc)"
+    "${launcher[@]}" "${writer[@]}" >/dev/null
+  cmake --build "$build_dir" -j "$(nproc)" "${target[@]}"
 }
 
 harness_binary() { echo "$build_dir/tests/fuzz/fuzz_$1"; }
@@ -173,7 +186,7 @@ fuzz_one() {  # fuzz_one HARNESS SECONDS: 0 when clean
   rm -rf "$crashes"
   mkdir -p "$crashes"
   local start=$SECONDS status=0
-  "$(harness_binary "$name")" "${libfuzzer_limits[@]}" -max_len="$(max_len "$name")" \
+  "$(harness_binary "$name")" "${libfuzzer_limits[@]}" -max_len="$(max_len "$name")" -seed="${VAKHUM_FUZZ_SEED:-0}" \
     -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$crashes/" \
     "$build_dir/corpus/$name" >"$log" 2>&1 || status=$?
   local runs
@@ -244,7 +257,8 @@ case "${1:-}" in
     fi
     for name in "$@"; do known "$name"; done
     if [[ $# -eq 0 ]]; then set -- "${harnesses[@]}"; fi
-    build
+    build fuzz_harnesses
+    replay "$@"
     scratch
     seed_corpora
     fuzz_all "$seconds" "$@"

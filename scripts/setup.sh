@@ -48,6 +48,7 @@ if [[ " $* " == *" --fuzz "* ]]; then
     libfuzzer-14-dev     # libFuzzer, the engine of the harnesses in tests/fuzz/
     libclang-rt-14-dev   # clang's sanitizer runtimes (ASan, UBSan)
     ccache               # the fuzz build reuses its objects from one run to the next
+    ninja-build          # its generator: the harnesses compile beside the library's last batches
   )
 fi
 

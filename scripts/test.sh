@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# The whole test suite: installs what is missing, builds, runs CTest.
-# Tests labelled `conformance` read ../shared/reference and skip cleanly
-# when it is absent.
-# With VAKHUM_SANITIZE=1 it then builds build-fuzz/ (clang, ASan + UBSan,
-# scripts/fuzz.sh), runs the suite there once more with leak detection, and
-# fuzzes every reader for 30 s (issue 13); VAKHUM_FUZZ_SKIP passes through to
-# fuzz.sh. The Python tests (label python) run in the first pass only: the
-# module is not built under the sanitizers (CPython would need the ASan
-# runtime preloaded). Each step prints its wall time (docs/building.md).
+# The whole test suite: installs what is missing, builds, runs CTest, then
+# fuzzes every reader (issue 13): scripts/fuzz.sh builds the library and the
+# libFuzzer harnesses in build-fuzz/ (clang, ASan + UBSan), replays
+# tests/fuzz/regressions/ and runs each harness for 30 s. Tests labelled
+# `conformance` read ../shared/reference and skip cleanly when it is absent.
+# With VAKHUM_SANITIZE=1 it then builds the rest of build-fuzz/ (the CLI and
+# the tests) and runs the suite there once more with leak detection; the
+# Python tests (label python) run in the first pass only: the module is not
+# built under the sanitizers (CPython would need the ASan runtime
+# preloaded). VAKHUM_FUZZ_SECONDS sets the seconds a reader (0 leaves the
+# fuzzing out, for a quick local run); VAKHUM_FUZZ_SKIP passes through to
+# fuzz.sh. Each step prints its wall time (docs/building.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 step() {  # step NAME COMMAND...: runs it, then prints its wall time
@@ -31,10 +34,17 @@ if [[ -z "${VAKHUM_TEST_POSTGRES:-}" ]]; then
   fi
 fi
 step "CTest" ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
+# A fixed libFuzzer seed (VAKHUM_FUZZ_SEED, 1 here): the same code fuzzes the
+# same inputs, so that what fails here fails again on the next run and on
+# the developer's machine; scripts/fuzz.sh alone draws a random seed.
+fuzz_seconds=${VAKHUM_FUZZ_SECONDS:-30}
+if [[ $fuzz_seconds != 0 ]]; then
+  step "fuzzing: the harnesses' build (build-fuzz), the regressions, $fuzz_seconds s a reader" \
+    env VAKHUM_FUZZ_SEED="${VAKHUM_FUZZ_SEED:-1}" scripts/fuzz.sh "$fuzz_seconds"
+fi
 if [[ "${VAKHUM_SANITIZE:-0}" == "1" ]]; then
-  step "the ASan+UBSan build (build-fuzz)" scripts/fuzz.sh --build-only
+  step "the ASan+UBSan build of the CLI and the tests (build-fuzz)" scripts/fuzz.sh --build-only
   step "CTest under ASan+UBSan" env ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp" \
     ctest --test-dir build-fuzz --output-on-failure -j "$(nproc)" -LE python "$@"
-  step "fuzzing, 30 s a reader" scripts/fuzz.sh 30
 fi

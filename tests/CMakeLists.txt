@@ -219,8 +219,18 @@ set_tests_properties(cli_skeleton_assemble PROPERTIES SKIP_RETURN_CODE 77)
 # chromium, node or node_modules, failed instead when CI=true. One at a
 # time (each starts a browser and a server); screenshots in tests/browser/.
 set(VAKHUM_BROWSER_TREE ${CMAKE_CURRENT_BINARY_DIR}/browser/subject901)
+# The binary that writes that subject (and cli_demo's second copy): this
+# build's, unless VAKHUM_TREE_WRITER names another. The sanitized build
+# (scripts/fuzz.sh) names the Release build's: the writer's arithmetic takes
+# 20 times longer under ASan + UBSan; its code runs there in the unit tests.
+set(VAKHUM_TREE_WRITER "" CACHE FILEPATH "The vakhum binary that writes the tests' synthetic subject (default: this build's)")
+if(VAKHUM_TREE_WRITER)
+  set(tree_writer ${VAKHUM_TREE_WRITER})
+else()
+  set(tree_writer $<TARGET_FILE:vakhum_cli>)
+endif()
 add_test(NAME browser_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/write_tree.sh
-         $<TARGET_FILE:vakhum_cli> ${VAKHUM_BROWSER_TREE})
+         $<TARGET_FILE:vakhum_cli> ${VAKHUM_BROWSER_TREE} ${tree_writer})
 set_tests_properties(browser_tree PROPERTIES FIXTURES_SETUP browser_tree LABELS browser TIMEOUT 900)
 foreach(page home search download mesh fe ct trial landmarks skeleton)
   add_test(NAME browser_${page} COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
@@ -233,7 +243,7 @@ endforeach()
 
 # vakhum demo on the subject of browser_tree (a copy), which it also writes once more.
 add_test(NAME cli_demo COMMAND ${CMAKE_COMMAND} -E env VAKHUM=$<TARGET_FILE:vakhum_cli>
-         VAKHUM_TREE=${VAKHUM_BROWSER_TREE} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
+         VAKHUM_WRITER=${tree_writer} VAKHUM_TREE=${VAKHUM_BROWSER_TREE} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_cli_tests.sh)
 set_tests_properties(cli_demo PROPERTIES FIXTURES_REQUIRED browser_tree TIMEOUT 900)
 
 # The Python module (issue 12, docs/python.md): pytest, one CTest test per

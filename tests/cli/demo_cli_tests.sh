@@ -8,11 +8,15 @@
 # (tests/browser/write_tree.sh): this script checks a copy of it, and writes
 # the subject once more with the same options, which must give the same
 # bytes. (Writing a subject is the suite's costliest step, so it is done
-# twice, not four times.) Prints "N passed, N failed"; non-zero on a failure.
+# twice, not four times.) $VAKHUM_WRITER, when set, is the binary that wrote
+# the fixture's subject, and it writes the second copy too (the sanitized
+# suite's Release binary, tests/CMakeLists.txt). Prints "N passed, N failed";
+# non-zero on a failure.
 set -u
 : "${VAKHUM:?set VAKHUM to the vakhum binary}"
 : "${VAKHUM_TREE:?set VAKHUM_TREE to the subject of tests/browser/write_tree.sh}"
 VAKHUM=$(realpath "$VAKHUM")
+WRITER=$(realpath "${VAKHUM_WRITER:-$VAKHUM}")
 source "$(dirname "${BASH_SOURCE[0]}")/cli_support.sh"  # $work, check, contains, exits
 PY=/usr/bin/python3
 peer() {  # peer NAME MODULE: true if MODULE imports; under CI=true a missing peer is a failure
@@ -26,7 +30,7 @@ peer() {  # peer NAME MODULE: true if MODULE imports; under CI=true a missing pe
 subject="$work/subject"
 mkdir "$subject"
 cp -r "$VAKHUM_TREE/DOC" "$VAKHUM_TREE/DATA" "$subject/"
-check "demo --subject exits 0" exits 0 "$VAKHUM" --quiet demo --subject --fe-levels 1,2,3 -o "$work/again"
+check "demo --subject exits 0" exits 0 "$WRITER" --quiet demo --subject --fe-levels 1,2,3 -o "$work/again"
 check "two runs are bit-identical" diff -r "$subject" "$work/again"
 check "no scratch left behind" test ! -e "$work/again/.scratch"
 check "a second --subject into a foreign folder exits 2" exits 2 "$VAKHUM" demo --subject -o "$work"

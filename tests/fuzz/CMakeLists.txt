@@ -22,3 +22,10 @@ endforeach()
 add_executable(fuzz_seeds fuzz_seeds.cpp)
 target_link_libraries(fuzz_seeds PRIVATE vakhum::vakhum gdcmMSFF PkgConfig::LIBZIP)
 vakhum_strict_warnings(fuzz_seeds)
+
+# What scripts/fuzz.sh builds to fuzz: the library, the harnesses and the seed writer.
+add_custom_target(fuzz_harnesses)
+add_dependencies(fuzz_harnesses fuzz_seeds)
+foreach(harness IN LISTS VAKHUM_FUZZ_HARNESSES)
+  add_dependencies(fuzz_harnesses fuzz_${harness})
+endforeach()
