@@ -100,19 +100,14 @@ std::size_t mot_error_line(const std::string& text, const std::string& expected_
 
 TEST(OpenSimStorage, errors_name_the_line_and_what_was_expected) {
   const std::string good = format_opensim_storage(two_columns());
-  const auto replaced = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    text.replace(text.find(from), from.size(), to);
-    return text;
-  };
   EXPECT_EQ(mot_error_line("time\ta\n0\t1\n", "endheader"), 2u);
-  EXPECT_EQ(mot_error_line(replaced("nRows=2", "nRows=two"), "nRows"), 3u);
-  EXPECT_EQ(mot_error_line(replaced("nRows=2", "nRows=3"), "nRows is 3 but the file has 2"), 3u);
-  EXPECT_EQ(mot_error_line(replaced("nColumns=3", "nColumns=4"), "nColumns is 4"), 4u);
-  EXPECT_EQ(mot_error_line(replaced("inDegrees=yes", "inDegrees=maybe"), "inDegrees"), 5u);
-  EXPECT_EQ(mot_error_line(replaced("time\t", "frame\t"), "'time'"), 7u);
-  EXPECT_EQ(mot_error_line(replaced("\t-2.250000", ""), "expected 3 numbers"), 8u);
-  EXPECT_EQ(mot_error_line(replaced("1.500000", "1.5deg"), "hip_flexion_r"), 8u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "nRows=2", "nRows=two"), "nRows"), 3u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "nRows=2", "nRows=3"), "nRows is 3 but the file has 2"), 3u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "nColumns=3", "nColumns=4"), "nColumns is 4"), 4u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "inDegrees=yes", "inDegrees=maybe"), "inDegrees"), 5u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "time\t", "frame\t"), "'time'"), 7u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "\t-2.250000", ""), "expected 3 numbers"), 8u);
+  EXPECT_EQ(mot_error_line(test::replaced_once(good, "1.500000", "1.5deg"), "hip_flexion_r"), 8u);
   EXPECT_EQ(mot_error_line(good.substr(0, good.find("time")), "column labels"), 7u);
 }
 

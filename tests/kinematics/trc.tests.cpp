@@ -113,20 +113,15 @@ std::size_t trc_error_line(const std::string& text, const std::string& expected_
 
 TEST(Trc, errors_name_the_line_and_what_was_expected) {
   const std::string good = format_trc(two_markers(), "walk.trc");
-  const auto replaced = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    text.replace(text.find(from), from.size(), to);
-    return text;
-  };
   EXPECT_EQ(trc_error_line("hello\n", "PathFileType"), 1u);
   EXPECT_EQ(trc_error_line("", "PathFileType"), 1u);
-  EXPECT_EQ(trc_error_line(replaced("CameraRate", "Camera"), "header keys"), 2u);
-  EXPECT_EQ(trc_error_line(replaced("100\t100\t2", "100\t100\ttwo"), "NumFrames"), 3u);
-  EXPECT_EQ(trc_error_line(replaced("100\t100\t2", "0\t100\t2"), "DataRate"), 3u);
-  EXPECT_EQ(trc_error_line(replaced("\tRAS\t\t", ""), "names 1 markers"), 4u);
-  EXPECT_EQ(trc_error_line(replaced("X2", "X3"), "X2"), 5u);
-  EXPECT_EQ(trc_error_line(replaced("\t1234.567800", ""), "expected 8 cells"), 7u);
-  EXPECT_EQ(trc_error_line(replaced("-2.500000", "-2.5x"), "Y1 (RIT)"), 7u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "CameraRate", "Camera"), "header keys"), 2u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "100\t100\t2", "100\t100\ttwo"), "NumFrames"), 3u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "100\t100\t2", "0\t100\t2"), "DataRate"), 3u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "\tRAS\t\t", ""), "names 1 markers"), 4u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "X2", "X3"), "X2"), 5u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "\t1234.567800", ""), "expected 8 cells"), 7u);
+  EXPECT_EQ(trc_error_line(test::replaced_once(good, "-2.500000", "-2.5x"), "Y1 (RIT)"), 7u);
   EXPECT_EQ(trc_error_line(good + "3\t0.02\t1\t2\t3\t4\t5\t6\n", "NumFrames is 2 but the file has 3"), 3u);
   EXPECT_EQ(trc_error_line(good.substr(0, good.find("Frame#")), "marker names"), 4u);
 }

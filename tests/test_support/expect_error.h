@@ -7,6 +7,7 @@
 //   EXPECT_EQ(test::parse_error_line([&] { parse_trc(text, "bad.trc"); }, "bad.trc", "NumFrames"), 3u);
 //   EXPECT_EQ(test::parse_error_message([&] { read_zip_member(zip, "x"); }), zip + ": ...");
 //   test::expect_input_error([&] { bake_vertices(...); }, "has no DOF record");
+//   test::replaced_once(good_text, "nRows=2", "nRows=two")
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,14 @@
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum::test {
+
+/// `text` with its first `from` replaced by `to`: a good file damaged in one place.
+inline std::string replaced_once(std::string text, std::string_view from, std::string_view to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the text";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
 
 /// The line of the ParseError that `work` throws, after checking that it
 /// names `file` and that its message begins with "FILE:" and holds
