@@ -87,6 +87,12 @@ class HeaderFields {
   gdcm::StringFilter filter_;
 };
 
+// The error about byte `at` of the first fragment.
+[[noreturn]] void fail_in_fragment(const DicomLayout& layout, const std::string& name, std::uint64_t at,
+                                   const std::string& what) {
+  throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
+}
+
 // The first bytes (at most 64 KiB) of the first fragment of encapsulated
 // Pixel Data, where a codestream's size header is.
 std::string first_fragment_head(std::istream& in, const DicomLayout& layout, const std::string& name, const char* codec) {
@@ -96,7 +102,7 @@ std::string first_fragment_head(std::istream& in, const DicomLayout& layout, con
   in.seekg(static_cast<std::streamoff>(layout.first_fragment_offset));
   in.read(bytes.data(), static_cast<std::streamsize>(length));
   if (in.gcount() != static_cast<std::streamsize>(length)) {
-    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset) + ": cannot read the " + codec + " stream");
+    fail_in_fragment(layout, name, 0, std::string("cannot read the ") + codec + " stream");
   }
   return bytes;
 }
@@ -108,12 +114,11 @@ void check_codestream_size(const DicomLayout& layout, const DicomSlice& slice, c
                            unsigned precision) {
   if (components != 1 || width != slice.columns || height != slice.rows || precision == 0 || precision > 16 ||
       (precision <= 8) != (slice.bits_allocated == 8)) {
-    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": the " + codec +
-                                  " codestream holds " + std::to_string(components) + " component(s) of " +
-                                  std::to_string(width) + " x " + std::to_string(height) + " pixels, " +
-                                  std::to_string(precision) + " bits; the header says 1 of " +
-                                  std::to_string(slice.columns) + " x " + std::to_string(slice.rows) +
-                                  ", BitsAllocated " + std::to_string(slice.bits_allocated));
+    fail_in_fragment(layout, name, at,
+                     std::string("the ") + codec + " codestream holds " + std::to_string(components) +
+                         " component(s) of " + std::to_string(width) + " x " + std::to_string(height) + " pixels, " +
+                         std::to_string(precision) + " bits; the header says 1 of " + std::to_string(slice.columns) +
+                         " x " + std::to_string(slice.rows) + ", BitsAllocated " + std::to_string(slice.bits_allocated));
   }
 }
 
@@ -127,9 +132,7 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
   const std::string bytes = first_fragment_head(in, layout, name, "JPEG 2000");
   const auto length = bytes.size();
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-  const auto fail = [&](std::uint64_t at, const std::string& what) {
-    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
-  };
+  const auto fail = [&](std::uint64_t at, const std::string& what) { fail_in_fragment(layout, name, at, what); };
   std::size_t at = 0;  // the codestream in `bytes`
   static const unsigned char jp2_signature[12] = {0, 0, 0, 12, 'j', 'P', ' ', ' ', 0x0d, 0x0a, 0x87, 0x0a};
   if (length >= 12 && std::memcmp(b, jp2_signature, 12) == 0) {
@@ -206,9 +209,7 @@ void check_jpeg_size(std::istream& in, const DicomLayout& layout, const DicomSli
   const std::string bytes = first_fragment_head(in, layout, name, codec);
   const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::size_t length = bytes.size();
-  const auto fail = [&](std::uint64_t at, const std::string& what) {
-    throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
-  };
+  const auto fail = [&](std::uint64_t at, const std::string& what) { fail_in_fragment(layout, name, at, what); };
   if (length < 2 || b[0] != 0xff || b[1] != 0xd8) fail(0, std::string("the ") + codec + " stream does not start with SOI");
   std::size_t at = 2;
   for (;;) {
