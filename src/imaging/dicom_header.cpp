@@ -93,10 +93,11 @@ class HeaderFields {
   throw ParseError(name, 0, "byte " + std::to_string(layout.first_fragment_offset + at) + ": " + what);
 }
 
-// The first bytes (at most 64 KiB) of the first fragment of encapsulated
-// Pixel Data, where a codestream's size header is.
-std::string first_fragment_head(std::istream& in, const DicomLayout& layout, const std::string& name, const char* codec) {
-  const std::uint32_t length = std::min<std::uint32_t>(layout.first_fragment_length, 1 << 16);
+// The first bytes (at most `most`, 64 KiB unless told) of the first fragment
+// of encapsulated Pixel Data, where a codestream's size header is.
+std::string first_fragment_head(std::istream& in, const DicomLayout& layout, const std::string& name, const char* codec,
+                                std::uint32_t most = 1 << 16) {
+  const std::uint32_t length = std::min(layout.first_fragment_length, most);
   std::string bytes(length, '\0');
   in.clear();
   in.seekg(static_cast<std::streamoff>(layout.first_fragment_offset));
@@ -231,6 +232,57 @@ void check_jpeg_size(std::istream& in, const DicomLayout& layout, const DicomSli
   }
 }
 
+// RLE Lossless (PS3.5 G.5 the RLE header, G.3.2 the decoder; A.4.2: one
+// fragment a frame). GDCM trusts the header: it reads Offset[i] for as many
+// segments as NumSegments says, past its 15 (SIGSEGV in
+// RLECodec::DecodeByStreams, found by fuzzing), divides by it, and asserts
+// that each segment decodes to exactly Rows x Columns bytes. The same decode
+// is walked here, bounded by the fragment, without its output.
+void check_rle_segments(std::istream& in, const DicomLayout& layout, const DicomSlice& slice, const std::string& name) {
+  const auto fail = [&](std::uint64_t at, const std::string& what) { fail_in_fragment(layout, name, at, what); };
+  if (layout.fragments != 1) {
+    fail(0, "RLE Lossless Pixel Data in " + std::to_string(layout.fragments) + " fragments: one frame is one fragment (PS3.5 A.4.2)");
+  }
+  const std::string bytes = first_fragment_head(in, layout, name, "RLE", layout.first_fragment_length);
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t length = bytes.size();
+  if (length < 64) fail(0, "the RLE header (64 bytes) is cut short: the fragment holds " + std::to_string(length));
+  const std::uint32_t segments = load_le32(b);
+  const unsigned expected = slice.bits_allocated / 8u;  // one segment a byte of the single sample
+  if (segments != expected) {
+    fail(0, "the RLE header holds " + std::to_string(segments) + " segment(s); BitsAllocated " +
+                std::to_string(slice.bits_allocated) + " needs " + std::to_string(expected));
+  }
+  if (load_le32(b + 4) != 64) fail(4, "the first RLE segment starts at byte " + std::to_string(load_le32(b + 4)) + ", not 64");
+  const std::uint64_t segment_bytes = std::uint64_t{slice.rows} * slice.columns;
+  for (unsigned i = 0; i < segments; ++i) {
+    std::size_t at = load_le32(b + 4 + 4 * i);
+    if (at >= length) {
+      fail(4 + 4 * i, "RLE segment " + std::to_string(i + 1) + " starts at byte " + std::to_string(at) + " of a " +
+                          std::to_string(length) + "-byte fragment");
+    }
+    std::uint64_t out = 0;
+    while (out < segment_bytes) {
+      if (at >= length) {
+        fail(at, "RLE segment " + std::to_string(i + 1) + " ends after " + std::to_string(out) + " of its " +
+                     std::to_string(segment_bytes) + " bytes");
+      }
+      const int n = static_cast<signed char>(b[at]);
+      const std::size_t run = n >= 0 ? n + 1u : n == -128 ? 0u : 1u - n;
+      const std::size_t source = n >= 0 ? run : n == -128 ? 0u : 1u;  // bytes after the count
+      if (at + 1 + source > length) {
+        fail(at, "a run of RLE segment " + std::to_string(i + 1) + " is cut short by the end of the fragment");
+      }
+      if (out + run > segment_bytes) {
+        fail(at, "RLE segment " + std::to_string(i + 1) + " decodes to more than its " + std::to_string(segment_bytes) +
+                     " bytes (Rows x Columns)");
+      }
+      out += run;
+      at += 1 + source;
+    }
+  }
+}
+
 int integer_or_zero(const HeaderFields& fields, std::uint16_t group, std::uint16_t element, const char* what) {
   return static_cast<int>(fields.number_or(group, element, 0.0, what));
 }
@@ -341,6 +393,8 @@ DicomSlice read_dicom_header(const std::filesystem::path& file) {
                syntax == gdcm::TransferSyntax::JPEGFullProgressionProcess10_12 ||
                syntax == gdcm::TransferSyntax::JPEGLosslessProcess14 || syntax == gdcm::TransferSyntax::JPEGLosslessProcess14_1) {
       check_jpeg_size(*input, layout, slice, name, "JPEG");
+    } else if (syntax == gdcm::TransferSyntax::RLELossless) {
+      check_rle_segments(*input, layout, slice, name);
     }
   } else {
     slice.pixel_bytes = decoded_bytes;

@@ -26,6 +26,7 @@
 #include "vakhum/imaging/dicom_screen.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"
+#include "vakhum/io/byte_order.h"
 #include "vakhum/io/gzip.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
@@ -435,6 +436,63 @@ TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_
     EXPECT_CONTAINS(header_error(scratch.write("colour.dcm", colour)),
                     std::string("the ") + c.codec + " codestream holds 3 component(s)");
   }
+}
+
+// GDCM read an RLE header's offsets for as many segments as it claimed,
+// past its 15 (SIGSEGV in RLECodec::DecodeByStreams, found by fuzzing), and
+// asserts that each segment decodes to Rows x Columns bytes: the header and
+// each segment's runs are checked first (PS3.5 G.3.2, G.5).
+TEST(DicomPixels, an_rle_header_or_segment_that_contradicts_the_header_is_refused_before_gdcm_decodes_it) {
+  ScratchDirectory scratch;
+  test::SyntheticStudy study = test::new_study();
+  study.size = 16;
+  test::SyntheticSeries series{{30}, 1.0, 1, "rle"};
+  series.syntax = gdcm::TransferSyntax::RLELossless;
+  const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+  EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
+  const std::string bytes = read_file(file);
+  // The fragment: the item after the Basic Offset Table (FFFE,E000 of length 0).
+  const std::size_t table = bytes.find(std::string("\xfe\xff\x00\xe0\x00\x00\x00\x00", 8));
+  ASSERT_NE(table, std::string::npos);
+  const std::size_t rle = table + 16;  // the RLE header: NumSegments, Offset[15]
+  ASSERT_EQ(bytes.substr(rle, 8), std::string("\x02\x00\x00\x00\x40\x00\x00\x00", 8));
+  const std::uint32_t length = load_le32(reinterpret_cast<const unsigned char*>(bytes.data()) + table + 12);
+  // The fragment replaced by an RLE header of `segments` and `offsets`, then
+  // `runs` at byte 64, then zeros.
+  const auto fragment = [&](std::uint32_t segments, std::vector<std::uint32_t> offsets, const std::string& runs) {
+    std::string damaged = bytes;
+    std::fill_n(damaged.begin() + static_cast<std::ptrdiff_t>(rle), length, '\0');
+    offsets.insert(offsets.begin(), segments);
+    for (std::size_t k = 0; k < offsets.size(); ++k) {
+      for (int i = 0; i < 4; ++i) damaged[rle + 4 * k + i] = static_cast<char>(offsets[k] >> (8 * i));
+    }
+    damaged.replace(rle + 64, runs.size(), runs);
+    return damaged;
+  };
+  // Two segments of two replicate runs of 128 (count -127): 256 bytes each.
+  const std::string zeros("\x81\x00\x81\x00", 4);
+  const std::string good = fragment(2, {64, 68}, zeros + zeros);
+  EXPECT_EQ(decode(read_dicom_header(scratch.write("zeros.dcm", good))), std::vector<std::int16_t>(256, -1024));
+  EXPECT_CONTAINS(header_error(scratch.write("many.dcm", fragment(0x7fffffff, {64, 68}, zeros + zeros))),
+                  "byte " + std::to_string(rle) + ": the RLE header holds 2147483647 segment(s); BitsAllocated 16 needs 2");
+  EXPECT_CONTAINS(header_error(scratch.write("none.dcm", fragment(0, {64, 68}, zeros + zeros))),
+                  "the RLE header holds 0 segment(s)");
+  EXPECT_CONTAINS(header_error(scratch.write("first.dcm", fragment(2, {60, 68}, zeros + zeros))),
+                  "byte " + std::to_string(rle + 4) + ": the first RLE segment starts at byte 60, not 64");
+  EXPECT_CONTAINS(header_error(scratch.write("past.dcm", fragment(2, {64, length + 100}, zeros + zeros))),
+                  "byte " + std::to_string(rle + 8) + ": RLE segment 2 starts at byte " + std::to_string(length + 100) +
+                      " of a " + std::to_string(length) + "-byte fragment");
+  // Segment 2 in the fragment's last two bytes: a literal run of one byte (count 0), then the end.
+  EXPECT_CONTAINS(header_error(scratch.write("short.dcm", fragment(2, {64, length - 2}, zeros))),
+                  "byte " + std::to_string(rle + length) + ": RLE segment 2 ends after 1 of its 256 bytes");
+  // Runs of 127 + 128 + 2 bytes: one more than Rows x Columns.
+  EXPECT_CONTAINS(header_error(scratch.write("longer.dcm", fragment(2, {64, 70}, std::string("\x82\x00\x81\x00\xff\x00", 6) + zeros))),
+                  "byte " + std::to_string(rle + 68) + ": RLE segment 1 decodes to more than its 256 bytes (Rows x Columns)");
+  // A literal run of 128 bytes in the last byte of the fragment.
+  std::string cut = fragment(2, {64, length - 1}, zeros);
+  cut[rle + length - 1] = '\x7f';
+  EXPECT_CONTAINS(header_error(scratch.write("cut.dcm", cut)),
+                  "byte " + std::to_string(rle + length - 1) + ": a run of RLE segment 2 is cut short by the end of the fragment");
 }
 
 // The files that killed `ct info DIR` become one listed problem each.
