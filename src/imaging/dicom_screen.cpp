@@ -521,6 +521,12 @@ class Screen {
     for (bool table = true;; table = false) {
       const ScreenElement item = item_header(pos, scope, encoding, what);
       if (item.tag == sequence_end_tag && !table) {
+        // GDCM reads the length of this delimiter as a fragment's and
+        // allocates it (Fragment::ReadValue; 2 GB, found by fuzzing).
+        if (item.length != 0) {
+          fail(pos, "the Sequence Delimitation (FFFE,E0DD) of " + what + " has length " + std::to_string(item.length) +
+                        ", 0 expected (PS3.5 A.4)");
+        }
         if (depth == 0 && layout_.pixel_offset == 0) {
           layout_.pixel_offset = e.value;
           layout_.encapsulated = true;

@@ -312,6 +312,12 @@ TEST(DicomScreen, sequences_items_and_fragments_that_break_the_grammar_are_refus
                       std::to_string(start.size()) + " declares 2147483647 bytes, 10 present");
   EXPECT_CONTAINS(header_error(scratch.write("open", start + pixel + DicomBytes().item(2).raw("01").str())),
                   "the encapsulated Pixel Data at byte " + std::to_string(start.size()) + " is not closed");
+  // GDCM allocated a delimiter's length as a fragment's (2 GB, found by fuzzing).
+  const std::string fragment = DicomBytes().item(2).raw("01").str();
+  EXPECT_CONTAINS(header_error(scratch.write("delimiter", start + pixel + fragment + DicomBytes().tag(0xfffe, 0xe0dd).u32(2248146944u).str())),
+                  "byte " + std::to_string(start.size() + pixel.size() + fragment.size()) +
+                      ": the Sequence Delimitation (FFFE,E0DD) of the encapsulated Pixel Data at byte " +
+                      std::to_string(start.size()) + " has length 2248146944, 0 expected (PS3.5 A.4)");
   EXPECT_CONTAINS(header_error(scratch.write("notable", start + DicomBytes().explicit_header(0x7fe0, 0x0010, "OB", undefined).sequence_end().str())),
                   "expected the Basic Offset Table, an Item (FFFE,E000), in the encapsulated Pixel Data");
 }
