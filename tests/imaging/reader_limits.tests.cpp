@@ -444,6 +444,31 @@ TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_
   }
 }
 
+// libjpeg warns of bytes between marker segments, and GDCM asserts that it
+// gave no warning while it read the header (JPEGBITSCodec::GetHeaderInfo:
+// abort, found by fuzzing): the JPEG header is walked to its scan.
+TEST(DicomPixels, bytes_between_the_marker_segments_of_a_jpeg_header_are_refused_before_gdcm_reads_it) {
+  ScratchDirectory scratch;
+  test::SyntheticStudy study = test::new_study();
+  study.size = 16;
+  test::SyntheticSeries series{{30}, 1.0, 1, "jpeg"};
+  series.syntax = gdcm::TransferSyntax::JPEGLosslessProcess14_1;
+  const std::string bytes = read_file(test::write_synthetic_series(scratch / "ct", study, series).at(0));
+  const std::size_t frame = bytes.find("\xff\xc3");  // SOF3, 11 bytes for one component: the next marker after it
+  ASSERT_NE(frame, std::string::npos);
+  const std::size_t next = frame + 2 + 11;
+  ASSERT_EQ(static_cast<unsigned char>(bytes[next]), 0xffu);
+  std::string garbage = bytes;
+  garbage[next] = '\xf8';
+  EXPECT_CONTAINS(header_error(scratch.write("garbage.dcm", garbage)),
+                  "byte " + std::to_string(next) + ": expected a marker in the JPEG stream, found byte 248 "
+                  "(only fill bytes 0xFF may come between marker segments)");
+  std::string stuffed = bytes;
+  stuffed[next + 1] = '\0';
+  EXPECT_CONTAINS(header_error(scratch.write("stuffed.dcm", stuffed)),
+                  "byte " + std::to_string(next) + ": a stuffed zero (FF 00) where a marker of the JPEG stream belongs");
+}
+
 // GDCM read an RLE header's offsets for as many segments as it claimed,
 // past its 15 (SIGSEGV in RLECodec::DecodeByStreams, found by fuzzing), and
 // asserts that each segment decodes to Rows x Columns bytes: the header and
