@@ -6,6 +6,11 @@
 #   scripts/fuzz.sh [SECONDS] [HARNESS...]   build the library and the harnesses, replay
 #                                            tests/fuzz/regressions/, then fuzz each harness
 #                                            SECONDS (default 30)
+#   scripts/fuzz.sh --repeatable [SECONDS] [HARNESS...]
+#                                            the same, but each harness runs a fixed number of
+#                                            inputs (about SECONDS on 2 cores: runs_per_second),
+#                                            seed VAKHUM_FUZZ_SEED (default 1), from the seeds
+#                                            alone: the same inputs on every machine (CI's run)
 #   scripts/fuzz.sh --build-only             configure and build all of build-fuzz/ (the CLI
 #                                            and the tests too: the sanitized suite) only
 #   scripts/fuzz.sh --replay [--build DIR] [HARNESS...]
@@ -18,7 +23,8 @@
 # none means all of them. A crash, leak, timeout (-timeout=10) or allocation
 # beyond 2 GiB fails the script and leaves its reproducer in
 # build-fuzz/crashes/HARNESS/; the log of each run is build-fuzz/fuzz-logs/HARNESS.log.
-# The corpora, build-fuzz/corpus/HARNESS/, keep what each run found: every
+# The corpora, build-fuzz/corpus/HARNESS/, keep what each run found (but
+# --repeatable's, build-fuzz/corpus-repeatable/, start again): every
 # run adds the seeds again (scripts/fuzz.sh writes them, tests/fuzz/seeds/,
 # the test fixtures and ../shared/reference).
 #
@@ -26,8 +32,8 @@
 #   VAKHUM_FUZZ_SKIP="dicom nifti"  harnesses neither fuzzed nor replayed
 #                                   (known defects being fixed); default none
 #   VAKHUM_FUZZ_JOBS=N              harnesses fuzzed at once (default: the cores)
-#   VAKHUM_FUZZ_SEED=N              libFuzzer's -seed (default 0: a random one; scripts/test.sh
-#                                   uses 1, so that its runs repeat)
+#   VAKHUM_FUZZ_SEED=N              libFuzzer's -seed (default 0: a random one; 1 with
+#                                   --repeatable, which scripts/test.sh runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -43,6 +49,22 @@ max_len() {
     nrrd | nifti | landmark_table | registration_table | fiducial_table) echo 8192 ;;
     alignment) echo 2048 ;;
     name_facts) echo 512 ;;
+  esac
+}
+
+# Inputs a second each harness ran from its seeds, 2 harnesses at once on
+# this project's 2-core CI machine: --repeatable's -runs are SECONDS times
+# these, so that its inputs, and what they find, do not depend on the
+# machine's speed.
+runs_per_second() {
+  case "$1" in
+    fe) echo 70 ;;
+    vrml | zip) echo 270 ;;
+    name_facts) echo 600 ;;
+    stl | nifti | dicom) echo 950 ;;
+    pgd | fiducial_table) echo 1150 ;;
+    surf | landmark_table | registration_table) echo 1450 ;;
+    ply | obj | alignment | nrrd) echo 1800 ;;
   esac
 }
 
@@ -62,6 +84,8 @@ export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
 libfuzzer_limits=(-rss_limit_mb=2048 -timeout=10)
 
 build_dir=build-fuzz
+repeatable=0
+corpus_dir=$build_dir/corpus  # what runs found, kept from run to run
 
 build() {  # build [TARGET]: all of build-fuzz/, or one target
   scripts/setup.sh --fuzz
@@ -138,7 +162,8 @@ replay() {  # each file on its own, so that every failing one is listed
 # seeds of tests/fuzz/seeds/, the fixtures, ../shared/reference (files under
 # 256 KiB: beyond -max_len a seed only costs time).
 seed_corpora() {
-  local corpus=$build_dir/corpus generated=$build_dir/seeds reference=../shared/reference
+  local corpus=$corpus_dir generated=$build_dir/seeds reference=../shared/reference
+  [[ $repeatable == 1 ]] && rm -rf "$corpus"  # the seeds alone
   local guide=../shared/seed/000_94877b2e59114233.txt name f
   rm -rf "$generated"
   "$build_dir/tests/fuzz/fuzz_seeds" "$generated"
@@ -185,16 +210,17 @@ fuzz_one() {  # fuzz_one HARNESS SECONDS: 0 when clean
   local name=$1 seconds=$2 crashes=$build_dir/crashes/$1 log=$build_dir/fuzz-logs/$1.log
   rm -rf "$crashes"
   mkdir -p "$crashes"
-  local start=$SECONDS status=0
+  local start=$SECONDS status=0 budget=(-max_total_time="$seconds")
+  [[ $repeatable == 1 ]] && budget=(-runs=$((seconds * $(runs_per_second "$name"))))
   "$(harness_binary "$name")" "${libfuzzer_limits[@]}" -max_len="$(max_len "$name")" -seed="${VAKHUM_FUZZ_SEED:-0}" \
-    -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$crashes/" \
-    "$build_dir/corpus/$name" >"$log" 2>&1 || status=$?
+    "${budget[@]}" -print_final_stats=1 -artifact_prefix="$crashes/" \
+    "$corpus_dir/$name" >"$log" 2>&1 || status=$?
   local runs
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   if [[ $status -eq 0 ]]; then
     rmdir "$crashes"
     printf 'fuzz.sh: %-20s clean  %4ss %10s runs %6s corpus files\n' "$name" $((SECONDS - start)) "${runs:-?}" \
-      "$(find "$build_dir/corpus/$name" -type f | wc -l)"
+      "$(find "$corpus_dir/$name" -type f | wc -l)"
     return 0
   fi
   {
@@ -250,6 +276,12 @@ case "${1:-}" in
     echo "fuzz.sh: minimised into $3.min ($(stat -c %s "$3.min") bytes)"
     ;;
   *)
+    if [[ "${1:-}" == "--repeatable" ]]; then
+      repeatable=1
+      corpus_dir=$build_dir/corpus-repeatable
+      export VAKHUM_FUZZ_SEED=${VAKHUM_FUZZ_SEED:-1}
+      shift
+    fi
     seconds=30
     if [[ "${1:-}" =~ ^[0-9]+$ ]]; then
       seconds=$1

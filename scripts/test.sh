@@ -34,13 +34,16 @@ if [[ -z "${VAKHUM_TEST_POSTGRES:-}" ]]; then
   fi
 fi
 step "CTest" ctest --test-dir build --output-on-failure -j "$(nproc)" "$@"
-# A fixed libFuzzer seed (VAKHUM_FUZZ_SEED, 1 here): the same code fuzzes the
-# same inputs, so that what fails here fails again on the next run and on
-# the developer's machine; scripts/fuzz.sh alone draws a random seed.
+# Repeatable fuzzing: a fixed libFuzzer seed (VAKHUM_FUZZ_SEED, 1 unless
+# told), the seeds alone as corpus, and a fixed number of inputs a harness
+# (about 30 s here) instead of a time: the same code fuzzes the same inputs,
+# so that what fails here fails again on the next run and on the
+# developer's machine (`scripts/fuzz.sh --repeatable 30`); scripts/fuzz.sh
+# alone fuzzes for a time, from a random seed.
 fuzz_seconds=${VAKHUM_FUZZ_SECONDS:-30}
 if [[ $fuzz_seconds != 0 ]]; then
-  step "fuzzing: the harnesses' build (build-fuzz), the regressions, $fuzz_seconds s a reader" \
-    env VAKHUM_FUZZ_SEED="${VAKHUM_FUZZ_SEED:-1}" scripts/fuzz.sh "$fuzz_seconds"
+  step "fuzzing: the harnesses' build (build-fuzz), the regressions, about $fuzz_seconds s a reader" \
+    scripts/fuzz.sh --repeatable "$fuzz_seconds"
 fi
 if [[ "${VAKHUM_SANITIZE:-0}" == "1" ]]; then
   step "the ASan+UBSan build of the CLI and the tests (build-fuzz)" scripts/fuzz.sh --build-only
