@@ -62,21 +62,38 @@ std::from_chars_result scan_double(const char* first, const char* last, double& 
     for (++p; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++decimals) mantissa = 10 * mantissa + (*p - '0');
   }
   digits += decimals;
-  if (digits == 0 || digits > 19 || mantissa > (std::uint64_t{1} << 53) || (p != last && (*p == 'e' || *p == 'E'))) {
+  int power = -decimals;  // value = mantissa x 10^power
+  if (p != last && (*p == 'e' || *p == 'E')) {  // an exponent of at most 3 digits: "1.5e-07"
+    const char* q = p + 1;
+    const bool negative_exponent = q != last && *q == '-';
+    if (q != last && (*q == '-' || *q == '+')) ++q;
+    int exponent = 0, exponent_digits = 0;
+    for (; q != last && static_cast<unsigned>(*q - '0') < 10 && exponent_digits < 4; ++q, ++exponent_digits) {
+      exponent = 10 * exponent + (*q - '0');
+    }
+    if (exponent_digits == 0 || exponent_digits == 4) return std::from_chars(first, last, value, std::chars_format::general);
+    power += negative_exponent ? -exponent : exponent;
+    p = q;
+  }
+  if (digits == 0 || digits > 19 || mantissa > (std::uint64_t{1} << 53) || power < -22 || power > 22) {
     return std::from_chars(first, last, value, std::chars_format::general);
   }
-  const double magnitude = static_cast<double>(mantissa) / powers_of_ten[decimals];  // decimals <= 19
+  const double m = static_cast<double>(mantissa);  // exact, as 10^|power| is
+  const double magnitude = power < 0 ? m / powers_of_ten[-power] : m * powers_of_ten[power];
   value = negative ? -magnitude : magnitude;
   return {p, std::errc()};
 }
 
-bool parse_number(std::string_view token, double& value) {
-  const char* first = token.data();
-  const char* last = first + token.size();
+const char* scan_number(const char* first, const char* last, double& value) {
   if (first != last && *first == '+') ++first;
-  if (first == last) return false;
+  if (first == last) return nullptr;
   const auto [end, error] = scan_double(first, last, value);
-  return error == std::errc() && end == last && std::isfinite(value);
+  return error == std::errc() && std::isfinite(value) ? end : nullptr;
+}
+
+bool parse_number(std::string_view token, double& value) {
+  const char* last = token.data() + token.size();
+  return scan_number(token.data(), last, value) == last;
 }
 
 bool parse_count(std::string_view token, std::size_t& value) {

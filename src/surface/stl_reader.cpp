@@ -122,6 +122,30 @@ class TokenStream {
     return take_until([](char c) { return is_space(c); });
   }
 
+  /// Consumes the next token when it is `lower` exactly and returns true;
+  /// otherwise consumes nothing (next() then reads the token, in any case).
+  bool skip_word(std::string_view lower) {
+    if (!look_ahead()) return false;
+    const std::size_t after = begin_ + lower.size();
+    if (after > end_ || !std::equal(lower.begin(), lower.end(), buffer_.data() + begin_)) return false;
+    if (after == end_ ? !eof_ : !is_space(buffer_[after])) return false;
+    begin_ = after;
+    return true;
+  }
+
+  /// Consumes the next token when it is a finite number, which goes to
+  /// `value`, and returns true; otherwise consumes nothing. The number is
+  /// parsed in place, its characters scanned once.
+  bool next_number(double& value) {
+    if (!look_ahead()) return false;
+    const char* first = buffer_.data() + begin_;
+    const char* last = buffer_.data() + end_;
+    const char* end = scan_number(first, last, value);
+    if (end == nullptr || (end == last ? !eof_ : !is_space(*end))) return false;
+    begin_ = static_cast<std::size_t>(end - buffer_.data());
+    return true;
+  }
+
   /// The rest of the current line without its blanks at either end (a solid name).
   std::string_view rest_of_line() {
     for (;;) {
@@ -135,6 +159,21 @@ class TokenStream {
   std::size_t line() const { return line_; }
 
  private:
+  // Skips blanks and makes sure that 64 bytes (or the rest of the file)
+  // follow, so that a short token can be read in place; false at the end.
+  bool look_ahead() {
+    for (;;) {
+      while (begin_ < end_ && is_space(buffer_[begin_])) {
+        if (buffer_[begin_] == '\n') ++line_;
+        ++begin_;
+      }
+      if (begin_ < end_) break;
+      if (!fill()) return false;
+    }
+    if (end_ - begin_ < 64 && !eof_) fill();
+    return begin_ < end_;
+  }
+
   template <class Stop>
   std::string_view take_until(Stop stop) {
     std::size_t i = begin_;
@@ -193,6 +232,19 @@ class AsciiStlParser {
     mesh.triangles.reserve(facets);
     mesh.triangle_patch.reserve(facets);
     VertexWelder<double> welder(mesh.vertices, facets / 2);
+    // Corners are welded in batches (add_all prefetches the table): the
+    // points of the facets read since the last batch, then their indices.
+    constexpr std::size_t batch_facets = 4096;
+    std::vector<double> points;
+    points.reserve(9 * batch_facets);
+    std::vector<std::uint32_t> indices(3 * batch_facets);
+    std::size_t batch_start = 0;  // the first triangle of the batch
+    const auto weld = [&] {
+      welder.add_all(points.data(), points.size() / 3, indices.data());
+      for (std::size_t k = 0; k < points.size() / 3; ++k) mesh.triangles[batch_start + k / 3][k % 3] = indices[k];
+      points.clear();
+      batch_start = mesh.triangles.size();
+    };
     std::string_view token = tokens_.next();
     if (token.empty()) fail("expected 'solid', found only blanks");
     while (!token.empty()) {
@@ -207,24 +259,27 @@ class AsciiStlParser {
         for (int k = 0; k < 3; ++k) expect_word("a normal component");  // recomputed, never trusted
         expect("outer");
         expect("loop");
-        std::array<std::uint32_t, 3> triangle;
-        for (std::uint32_t& corner : triangle) {
+        for (int corner = 0; corner < 3; ++corner) {
           expect("vertex");
-          double p[3];
-          for (double& value : p) {
-            const std::string_view number = expect_word("a vertex coordinate");
-            if (!parse_number(number, value)) fail("vertex coordinate " + quoted(number) + " is not a finite number");
+          for (int k = 0; k < 3; ++k) {
+            double value;
+            if (!tokens_.next_number(value)) {  // a long token, or not a number: read as a word
+              const std::string_view number = expect_word("a vertex coordinate");
+              if (!parse_number(number, value)) fail("vertex coordinate " + quoted(number) + " is not a finite number");
+            }
+            points.push_back(value);
           }
-          corner = welder.add(p);
         }
         expect("endloop");
         expect("endfacet");
-        mesh.triangles.push_back(triangle);
+        mesh.triangles.push_back({});  // its corners come with the batch
         mesh.triangle_patch.push_back(patch);
+        if (points.size() == 9 * batch_facets) weld();
       }
       tokens_.rest_of_line();  // the name repeated after endsolid
       token = tokens_.next();
     }
+    weld();
     return mesh;
   }
 
@@ -240,6 +295,7 @@ class AsciiStlParser {
   [[noreturn]] void fail(const std::string& what) const { throw ParseError(name_, tokens_.line(), what + hint_); }
 
   void expect(std::string_view keyword) {
+    if (tokens_.skip_word(keyword)) return;  // the usual spelling, read in place
     const std::string_view token = tokens_.next();
     if (!iequals(token, keyword)) fail("expected '" + std::string(keyword) + "', found " + quoted(token));
   }

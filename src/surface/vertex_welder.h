@@ -37,15 +37,12 @@ class VertexWelder {
     advise_huge_pages(vertices_.data(), expected_vertices * sizeof(Eigen::Vector3d));
   }
 
-  /// The index of the vertex at `p`, a new one if the position is new.
-  std::uint32_t add(const Scalar p[3]) {
-    const Key key = key_of(p);
-    return insert(key, hash(key), p);
-  }
-
-  /// add() for `count` points (x y z each), indices to `indices`, in order.
+  /// The index of the vertex at each of `count` points (x y z each), a new
+  /// one for a position not seen before, to `indices`, in order.
   /// The table slots are prefetched a few points ahead, so that the cache
-  /// misses of a table larger than the cache overlap instead of queueing.
+  /// misses of a table larger than the cache overlap instead of queueing;
+  /// with tags (double keys), the vertex a slot names is prefetched too,
+  /// half as far ahead, once its slot has arrived.
   void add_all(const Scalar* points, std::size_t count, std::uint32_t* indices) {
     keys_.resize(count);
     hashes_.resize(count);
@@ -54,8 +51,15 @@ class VertexWelder {
       hashes_[i] = hash(keys_[i]);
     }
     constexpr std::size_t ahead = 16;
+    const std::size_t mask = slots_.size() - 1;
     for (std::size_t i = 0; i < count; ++i) {
-      if (i + ahead < count) __builtin_prefetch(&slots_[hashes_[i + ahead] & (slots_.size() - 1)]);
+      if (i + ahead < count) __builtin_prefetch(&slots_[hashes_[i + ahead] & mask]);
+      if constexpr (!full_key) {
+        if (i + ahead / 2 < count) {
+          const Slot& slot = slots_[hashes_[i + ahead / 2] & mask];
+          if (slot.index < vertices_.size()) __builtin_prefetch(&vertices_[slot.index]);
+        }
+      }
       indices[i] = insert(keys_[i], hashes_[i], points + 3 * i);
     }
   }

@@ -37,8 +37,27 @@ TEST(ScanDouble, plain_decimals_read_as_from_chars_reads_them) {
   }
 }
 
+TEST(ScanDouble, decimals_with_an_exponent_read_as_from_chars_reads_them) {
+  std::mt19937_64 random(2027);
+  std::uniform_int_distribution<int> length(0, 18), digit(0, 9), coin(0, 3), exponent(0, 340), exponent_digits(0, 4);
+  for (int i = 0; i < 300000; ++i) {
+    std::string text = coin(random) == 0 ? "-" : "";
+    const int whole = length(random) / 3 + 1, fraction = length(random);
+    for (int k = 0; k < whole; ++k) text += static_cast<char>('0' + digit(random));
+    text += '.';
+    for (int k = 0; k < fraction; ++k) text += static_cast<char>('0' + digit(random));
+    text += coin(random) == 0 ? 'E' : 'e';
+    if (coin(random) != 0) text += coin(random) < 2 ? '-' : '+';
+    std::string e = std::to_string(exponent(random) % (coin(random) == 0 ? 340 : 30));
+    const int width = exponent_digits(random);  // with leading zeros ("e-07"), or not
+    while (static_cast<int>(e.size()) < width) e.insert(e.begin(), '0');
+    text += e + " 7";
+    expect_like_from_chars(text);
+  }
+}
+
 TEST(ScanDouble, everything_else_goes_to_from_chars) {
-  for (const char* text : {"", "-", ".", "-.", ".5", "-.5", "5.", "-0", "0", "+1", "1e5", "1.5e", "1.5E-3", ".e1",
+  for (const char* text : {"", "-", ".", "-.", ".5", "-.5", "5.", "-0", "0", "+1", "1e5", "1.5e", "1.5E-3", ".e1", "1e", "1e+", "1e-", "2e0001", "2e-0001", "1.5e+07", "7.699848e+01",
                            "0x10", "inf", "-nan", "1e400", "1e-400", "00012.50", "9007199254740993",
                            "9007199254740992.5", "1234567890123456789012", "0.30000000000000004441",
                            "4.9406564584124654e-324", "1.7976931348623157e308", "12.5x", "3\n", "-0.000000",

@@ -47,13 +47,18 @@ std::size_t split_fields(std::string_view line, std::string_view* fields, std::s
 /// "+2.0"). False for anything else, NaN and infinities included.
 bool parse_number(std::string_view token, double& value);
 
+/// The finite decimal number that begins at `first` (as parse_number reads
+/// one): the end of its characters, or nullptr when none begins there.
+const char* scan_number(const char* first, const char* last, double& value);
+
 /// std::from_chars for a double (chars_format::general), with a fast path
-/// for the plain decimals that make up most of a text file ("-12.345678":
-/// optional '-', at most 19 digits, no exponent). Their digits as an
-/// integer m < 2^53 divided by 10^k, k <= 22, is one correctly rounded IEEE
-/// division of two exact doubles (Clinger 1990, "How to read floating point
-/// numbers accurately"): the same value from_chars gives. Anything else
-/// goes to from_chars.
+/// for the decimals that make up most of a text file ("-12.345678",
+/// "1.234568e+01": optional '-', at most 19 digits, an exponent of at most
+/// 3 digits). Their digits as an integer m <= 2^53 times or divided by
+/// 10^k, k <= 22, is one correctly rounded IEEE operation on two exact
+/// doubles (Clinger 1990, "How to read floating point numbers
+/// accurately"): the same value from_chars gives. Anything else goes to
+/// from_chars.
 std::from_chars_result scan_double(const char* first, const char* last, double& value);
 
 /// Parses a whole token as a non-negative integer.
