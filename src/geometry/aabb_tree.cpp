@@ -13,11 +13,19 @@
 #include <numeric>
 
 #include "vakhum/geometry/point_triangle_distance.h"
+#include "vakhum/io/parallel.h"
 
 namespace vakhum {
 namespace {
 
 constexpr std::uint32_t leaf_size = 4;
+
+// The nodes of a subtree over n triangles: the median split makes its shape
+// a function of n alone, so each subtree's place in nodes_ is known before
+// it is built, and subtrees can be built at once.
+std::uint32_t subtree_nodes(std::uint32_t n) {
+  return n <= leaf_size ? 1u : 1u + subtree_nodes(n / 2) + subtree_nodes(n - n / 2);
+}
 
 }  // namespace
 
@@ -34,8 +42,18 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& vertices,
   }
   std::vector<std::uint32_t> order(triangles.size());
   std::iota(order.begin(), order.end(), 0u);
-  nodes_.reserve(2 * triangles.size() / leaf_size + 1);
-  build(order, boxes, centroids, 0, static_cast<std::uint32_t>(order.size()));
+  const auto count = static_cast<std::uint32_t>(order.size());
+  nodes_.resize(subtree_nodes(count));
+  // The top levels here, the subtrees below them (about 4 a thread) on
+  // all threads (io/parallel.h) when the tree is big enough to gain.
+  std::vector<Subtree> below;
+  const std::size_t threads = count >= 16384 ? default_thread_count() : 1;
+  int depth = 0;
+  while (threads > 1 && (std::size_t{1} << depth) < 4 * threads && depth < 8) ++depth;
+  build(order, boxes, centroids, {0, count, 0}, depth, &below);
+  parallel_for(below.size(), threads, [&](std::size_t k, std::size_t) {
+    build(order, boxes, centroids, below[k], 0, nullptr);
+  });
 
   triangle_ids_ = std::move(order);
   corners_.resize(triangle_ids_.size());
@@ -47,10 +65,14 @@ AabbTree::AabbTree(const std::vector<Eigen::Vector3d>& vertices,
   }
 }
 
-std::uint32_t AabbTree::build(std::vector<std::uint32_t>& order, std::vector<Eigen::AlignedBox3d>& boxes,
-                              std::vector<Eigen::Vector3d>& centroids, std::uint32_t begin, std::uint32_t end) {
-  const auto index = static_cast<std::uint32_t>(nodes_.size());
-  nodes_.emplace_back();
+void AabbTree::build(std::vector<std::uint32_t>& order, const std::vector<Eigen::AlignedBox3d>& boxes,
+                     const std::vector<Eigen::Vector3d>& centroids, const Subtree& subtree, int depth,
+                     std::vector<Subtree>* below) {
+  const auto [begin, end, index] = subtree;
+  if (below != nullptr && depth == 0) {
+    below->push_back(subtree);
+    return;
+  }
   Eigen::AlignedBox3d box;
   Eigen::AlignedBox3d centroid_box;
   for (std::uint32_t i = begin; i < end; ++i) {
@@ -61,7 +83,7 @@ std::uint32_t AabbTree::build(std::vector<std::uint32_t>& order, std::vector<Eig
   if (end - begin <= leaf_size) {
     nodes_[index].first = begin;
     nodes_[index].count = end - begin;
-    return index;
+    return;
   }
   // Median split on the longest axis; if all centroids coincide the split
   // by position is arbitrary, and halving the range still bounds the depth.
@@ -70,11 +92,11 @@ std::uint32_t AabbTree::build(std::vector<std::uint32_t>& order, std::vector<Eig
   const std::uint32_t middle = begin + (end - begin) / 2;
   std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
                    [&](std::uint32_t i, std::uint32_t j) { return centroids[i][axis] < centroids[j][axis]; });
-  build(order, boxes, centroids, begin, middle);
-  const std::uint32_t right = build(order, boxes, centroids, middle, end);
+  const std::uint32_t right = index + 1 + subtree_nodes(middle - begin);  // after the left subtree
   nodes_[index].first = right;
   nodes_[index].count = 0;
-  return index;
+  build(order, boxes, centroids, {begin, middle, index + 1}, depth - 1, below);
+  build(order, boxes, centroids, {middle, end, right}, depth - 1, below);
 }
 
 Eigen::AlignedBox3d AabbTree::bounds() const { return nodes_.empty() ? Eigen::AlignedBox3d() : nodes_[0].box; }
@@ -122,8 +144,63 @@ AabbTree::Closest AabbTree::closest_point(const Eigen::Vector3d& query, double m
   return best;
 }
 
-void AabbTree::for_each_overlapping_pair(const std::function<bool(std::uint32_t, std::uint32_t)>& visit) const {
-  if (!nodes_.empty()) pairs_within(0, visit);
+std::vector<std::pair<std::uint32_t, std::uint32_t>> AabbTree::overlapping_pairs(
+    const std::function<bool(std::uint32_t, std::uint32_t)>& keep, std::size_t max_pairs, std::size_t threads) const {
+  using Pair = std::pair<std::uint32_t, std::uint32_t>;
+  if (nodes_.empty()) return {};
+  // The search cut into parts, as pairs_within and pairs_between would
+  // recurse: (a, a) the pairs within node a, (a, b) those between nodes a
+  // and b. Cut breadth first into at least 64 parts (fewer for a small
+  // tree), whatever the thread count, so that the order is the same.
+  constexpr std::size_t wanted_parts = 64;
+  std::vector<Pair> pending{{0u, 0u}}, parts;
+  for (std::size_t next = 0; next < pending.size(); ++next) {
+    const auto [a, b] = pending[next];
+    const Node& node_a = nodes_[a];
+    const Node& node_b = nodes_[b];
+    const bool room = parts.size() + (pending.size() - next) < wanted_parts;  // parts, if the cutting stopped here
+    if (a == b) {
+      if (node_a.count > 0 || !room) {
+        parts.emplace_back(a, a);
+      } else {
+        pending.insert(pending.end(), {{a + 1, a + 1}, {node_a.first, node_a.first}, {a + 1, node_a.first}});
+      }
+      continue;
+    }
+    if (!node_a.box.intersects(node_b.box)) continue;
+    if ((node_a.count > 0 && node_b.count > 0) || !room) {
+      parts.emplace_back(a, b);
+      continue;
+    }
+    const bool split_a =  // as pairs_between splits
+        node_b.count > 0 || (node_a.count == 0 && node_a.box.diagonal().squaredNorm() >= node_b.box.diagonal().squaredNorm());
+    if (split_a) {
+      pending.insert(pending.end(), {{a + 1, b}, {node_a.first, b}});
+    } else {
+      pending.insert(pending.end(), {{a, b + 1}, {a, node_b.first}});
+    }
+  }
+  std::vector<std::vector<Pair>> found(parts.size());
+  parallel_for(parts.size(), threads, [&](std::size_t k, std::size_t) {
+    std::vector<Pair>& pairs = found[k];
+    const auto visit = [&](std::uint32_t i, std::uint32_t j) {
+      if (keep(i, j)) pairs.emplace_back(i, j);
+      return max_pairs == 0 || pairs.size() < max_pairs;
+    };
+    const auto [a, b] = parts[k];
+    if (a == b) {
+      pairs_within(a, visit);
+    } else {
+      pairs_between(a, b, visit);
+    }
+  });
+  std::vector<Pair> pairs;
+  for (const std::vector<Pair>& part : found) {
+    const std::size_t room = max_pairs == 0 ? part.size() : std::min(part.size(), max_pairs - pairs.size());
+    pairs.insert(pairs.end(), part.begin(), part.begin() + static_cast<std::ptrdiff_t>(room));
+    if (max_pairs != 0 && pairs.size() == max_pairs) break;
+  }
+  return pairs;
 }
 
 bool AabbTree::pairs_within(std::uint32_t index,

@@ -181,10 +181,18 @@ bool segment_intersects_triangle(const Eigen::Vector3d& s0, const Eigen::Vector3
                                  const Eigen::Vector3d& t1, const Eigen::Vector3d& t2) {
   const Triangle t{t0, t1, t2};
   const double length = length_scale({&s0, &s1, &t0, &t1, &t2});
-  const Eigen::Vector3d normal = unit_normal(t);
+  // The distances to the plane times |normal|, the normal not made a unit
+  // one (no square root): a distance is zero when (|n| d)^2 <= (|n| tolerance)^2.
+  // The crossing and the 2D projection below do not depend on the normal's length.
+  const Eigen::Vector3d normal = (t1 - t0).cross(t2 - t0);
   const double tolerance = relative_tolerance * length;
-  const double d0 = snap(normal.dot(s0 - t0), tolerance);
-  const double d1 = snap(normal.dot(s1 - t0), tolerance);
+  const double zone = tolerance * tolerance * normal.squaredNorm();
+  const auto scaled_distance = [&](const Eigen::Vector3d& p) {
+    const double d = normal.dot(p - t0);
+    return d * d <= zone ? 0.0 : d;
+  };
+  const double d0 = scaled_distance(s0);
+  const double d1 = scaled_distance(s1);
   if (d0 * d1 > 0.0) return false;
   if (d0 == 0.0 && d1 == 0.0) return coplanar_segment_intersects_triangle(s0, s1, t, normal, length);
   // The point where the segment meets the plane, then inside-or-on the triangle.

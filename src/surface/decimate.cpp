@@ -18,8 +18,10 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/surface/mesh_checks.h"
 
@@ -171,7 +173,7 @@ class Decimation {
         const Candidate c = heap_.pop();
         if (!vertex_alive_[c.u] || !vertex_alive_[c.v] || stamp_[c.u] + stamp_[c.v] != c.stamps)
           continue;
-        if (!collapse(c.u, c.v)) continue;
+        if (!collapse(c.u, c.v, true)) continue;
         progressed = true;
         const std::size_t done = facet_.size() - alive_facets_;
         if (options_.progress && done >= reported + 4096) {
@@ -182,6 +184,21 @@ class Decimation {
     }
     if (options_.progress) options_.progress(total, total);
   }
+
+  /// The collapses of an earlier decimation of the same mesh (its
+  /// collapses()), in their order, where both ends are still free and the
+  /// guards still allow them; then run() for the facets left above the
+  /// target. Where nothing was frozen, the same result, without the heap.
+  void replay(const std::vector<std::pair<Index, Index>>& earlier) {
+    for (const auto& [u, v] : earlier) {
+      if (alive_facets_ <= options_.target_facets) break;
+      if (vertex_alive_[u] && vertex_alive_[v] && !locked_[u] && !locked_[v]) collapse(u, v, false);
+    }
+    run();
+  }
+
+  /// The collapses made, (kept vertex, merged vertex), in order.
+  const std::vector<std::pair<Index, Index>>& collapses() const { return collapses_; }
 
   std::size_t alive_facets() const { return alive_facets_; }
 
@@ -328,33 +345,51 @@ class Decimation {
     return {start, start + list_size_[v]};
   }
 
-  // Stage 3: the heap of every live edge (u < w), each once.
+  // Stage 3: the heap of every live edge (u < w), each once. The candidates
+  // of blocks of vertices are made at once (io/parallel.h), each block's in
+  // vertex order, and appended in block order: the heap one thread would make.
   void queue_all_edges() {
     heap_.clear();
-    for (Index u = 0; u < position_.size(); ++u) {
-      if (vertex_alive_[u]) queue_edges_of(u, true);
+    constexpr std::size_t block = 8192;
+    const std::size_t blocks = (position_.size() + block - 1) / block;
+    std::vector<std::vector<Candidate>> found(blocks);
+    parallel_for(blocks, options_.threads, [&](std::size_t b, std::size_t) {
+      std::vector<Index> neighbours;
+      const auto end = static_cast<Index>(std::min(position_.size(), (b + 1) * block));
+      for (auto u = static_cast<Index>(b * block); u < end; ++u) {
+        if (!vertex_alive_[u] || locked_[u]) continue;
+        neighbours.clear();  // w > u, in the order u's facets give them
+        for (const Index f : facet_list(u)) {
+          if (!facet_alive_[f]) continue;
+          for (const Index w : facet_[f]) {
+            if (w > u && !locked_[w] && std::find(neighbours.begin(), neighbours.end(), w) == neighbours.end()) {
+              neighbours.push_back(w);
+            }
+          }
+        }
+        for (const Index w : neighbours) {
+          Vector3d p;
+          found[b].push_back({static_cast<float>(placement(u, w, p)), u, w, stamp_[u] + stamp_[w]});
+        }
+      }
+    });
+    for (const std::vector<Candidate>& candidates : found) {
+      for (const Candidate& c : candidates) heap_.append(c);
     }
     heap_.heapify();
   }
 
-  // The edges from u to its neighbours (only those with a larger index when
-  // `larger_only`), pushed as candidates; the heap is made by the caller
-  // when `larger_only`, kept a heap otherwise.
-  void queue_edges_of(Index u, bool larger_only) {
+  // The edges from u to its neighbours, pushed as candidates (after u moved).
+  void queue_edges_of(Index u) {
     if (locked_[u]) return;
     const Index epoch = next_epoch();
     for (const Index f : facet_list(u)) {
       if (!facet_alive_[f]) continue;
       for (const Index w : facet_[f]) {
-        if (w == u || mark_[w] == epoch || locked_[w] || (larger_only && w < u)) continue;
+        if (w == u || mark_[w] == epoch || locked_[w]) continue;
         mark_[w] = epoch;
         Vector3d p;
-        const Candidate c{static_cast<float>(placement(u, w, p)), u, w, stamp_[u] + stamp_[w]};
-        if (larger_only) {
-          heap_.append(c);
-        } else {
-          heap_.push(c);
-        }
+        heap_.push({static_cast<float>(placement(u, w, p)), u, w, stamp_[u] + stamp_[w]});
       }
     }
   }
@@ -391,8 +426,9 @@ class Decimation {
     return std::max(0.0, best);
   }
 
-  // Stage 4: one collapse of v into u, when the guards allow it.
-  bool collapse(Index u, Index v) {
+  // Stage 4: one collapse of v into u, when the guards allow it; u's edges
+  // are queued again when `requeue`.
+  bool collapse(Index u, Index v, bool requeue) {
     // (a) The link condition. Marks: neighbours of u get `in_u`; those also
     // next to v are moved to `in_both` and counted.
     const Index in_u = next_epoch();
@@ -465,7 +501,8 @@ class Decimation {
     position_[u] = p;
     quadric_[u] += quadric_[v];
     ++stamp_[u];
-    queue_edges_of(u, false);
+    collapses_.emplace_back(u, v);
+    if (requeue) queue_edges_of(u);
     return true;
   }
 
@@ -550,6 +587,7 @@ class Decimation {
   std::size_t compact_size_ = 0;
   std::vector<Index> merged_;
   std::vector<Index> merged_into_;  // the vertex each collapsed one went into (itself while alive)
+  std::vector<std::pair<Index, Index>> collapses_;
   CandidateHeap heap_;
 };
 
@@ -569,17 +607,25 @@ DecimateResult decimate(const TriMesh& mesh, const DecimateOptions& options) {
   check_tri_mesh(mesh, "decimate");
   // The final check and repair: when the result has facets that cross
   // (self_intersecting_pairs, mesh_checks.h), the input vertices merged into
-  // their corners, and their neighbours, are frozen and the decimation is run
-  // again from the input; a few rounds at most, each freezing more.
+  // their corners, and their neighbours, are frozen and the decimation is
+  // made again from the input, replaying the last one's collapses away from
+  // the frozen vertices; a few rounds at most, each freezing more.
   constexpr int max_repairs = 4;
   std::vector<std::uint8_t> frozen;
+  std::vector<std::pair<Index, Index>> collapses;  // the last round's
   for (int repair = 0;; ++repair) {
     Decimation decimation(mesh, options, frozen);
-    decimation.run();
+    if (repair == 0) {
+      decimation.run();
+    } else {
+      decimation.replay(collapses);
+    }
+    collapses = decimation.collapses();
     result.target_reached = decimation.alive_facets() <= options.target_facets;
     result.mesh = decimation.result(mesh);
     MeshCheckOptions all;
     all.max_self_intersections = 0;
+    all.threads = options.threads;
     const std::vector<FacetPair> crossing = self_intersecting_pairs(result.mesh, all);
     if (crossing.empty() || repair == max_repairs) break;
     std::vector<std::uint8_t> bad_vertex(result.mesh.vertices.size(), 0);

@@ -58,19 +58,16 @@ std::size_t shared_corner_count(const std::array<std::uint32_t, 3>& a, const std
 // Candidate pairs whose boxes overlap, then the exact test; neighbours
 // through an edge and degenerate facets are skipped.
 std::vector<FacetPair> self_intersecting_pairs(const TriMesh& mesh, const std::vector<bool>& degenerate,
-                                               std::size_t max_pairs) {
-  std::vector<FacetPair> pairs;
+                                               const MeshCheckOptions& options) {
   const AabbTree tree(mesh.vertices, mesh.triangles);
-  tree.for_each_overlapping_pair([&](std::uint32_t i, std::uint32_t j) {
-    if (degenerate[i] || degenerate[j]) return true;
-    const auto& ti = mesh.triangles[i];
-    const auto& tj = mesh.triangles[j];
-    if (shared_corner_count(ti, tj) >= 2) return true;
-    if (!facets_intersect(mesh, ti, tj)) return true;
-    pairs.emplace_back(std::min(i, j), std::max(i, j));
-    return max_pairs == 0 || pairs.size() < max_pairs;
-  });
-  return pairs;
+  return tree.overlapping_pairs(
+      [&](std::uint32_t i, std::uint32_t j) {
+        if (degenerate[i] || degenerate[j]) return false;
+        const auto& ti = mesh.triangles[i];
+        const auto& tj = mesh.triangles[j];
+        return shared_corner_count(ti, tj) < 2 && facets_intersect(mesh, ti, tj);
+      },
+      options.max_self_intersections, options.threads);
 }
 
 std::vector<bool> degenerate_facets(const TriMesh& mesh, double ratio) {
@@ -83,8 +80,7 @@ std::vector<bool> degenerate_facets(const TriMesh& mesh, double ratio) {
 
 std::vector<FacetPair> self_intersecting_pairs(const TriMesh& mesh, const MeshCheckOptions& options) {
   check_tri_mesh(mesh, "self_intersecting_pairs");
-  return self_intersecting_pairs(mesh, degenerate_facets(mesh, options.degenerate_ratio),
-                                 options.max_self_intersections);
+  return self_intersecting_pairs(mesh, degenerate_facets(mesh, options.degenerate_ratio), options);
 }
 
 MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
@@ -119,7 +115,7 @@ MeshReport check_mesh(const TriMesh& mesh, const MeshCheckOptions& options) {
   report.component_count = connected_components(mesh).count;
 
   // 4. Self-intersections.
-  const std::vector<FacetPair> pairs = self_intersecting_pairs(mesh, degenerate, options.max_self_intersections);
+  const std::vector<FacetPair> pairs = self_intersecting_pairs(mesh, degenerate, options);
   report.self_intersection_count = pairs.size();
   report.self_intersections_capped =
       options.max_self_intersections > 0 && pairs.size() >= options.max_self_intersections;

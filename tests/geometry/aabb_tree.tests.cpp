@@ -97,24 +97,25 @@ TEST(AabbTree, overlapping_pairs_are_exactly_the_pairs_whose_boxes_overlap) {
       if (box_of(soup, i).intersects(box_of(soup, j))) expected.emplace(i, j);
     }
   }
-  std::set<std::pair<std::uint32_t, std::uint32_t>> found;
-  std::size_t visits = 0;
-  tree.for_each_overlapping_pair([&](std::uint32_t i, std::uint32_t j) {
-    EXPECT_LT(i, j);
-    found.emplace(i, j);
-    ++visits;
-    return true;
-  });
-  EXPECT_EQ(found, expected);
-  EXPECT_EQ(visits, expected.size());  // each pair once
+  const auto all = [](std::uint32_t, std::uint32_t) { return true; };
+  const auto pairs = tree.overlapping_pairs(all, 0, 1);
+  for (const auto& [i, j] : pairs) EXPECT_LT(i, j);
+  EXPECT_EQ(std::set(pairs.begin(), pairs.end()), expected);
+  EXPECT_EQ(pairs.size(), expected.size());  // each pair once
+  // The same pairs in the same order on 2 and 3 threads.
+  EXPECT_EQ(tree.overlapping_pairs(all, 0, 2), pairs);
+  EXPECT_EQ(tree.overlapping_pairs(all, 0, 3), pairs);
 }
 
-TEST(AabbTree, overlapping_pair_search_stops_when_the_visitor_says_so) {
+TEST(AabbTree, overlapping_pairs_are_those_kept_and_at_most_max_pairs) {
   const Soup soup = random_soup(800, 11);
   const AabbTree tree(soup.vertices, soup.triangles);
-  std::size_t visits = 0;
-  tree.for_each_overlapping_pair([&](std::uint32_t, std::uint32_t) { return ++visits < 5; });
-  EXPECT_EQ(visits, 5u);
+  const auto odd = [](std::uint32_t i, std::uint32_t j) { return (i + j) % 2 == 1; };
+  const auto pairs = tree.overlapping_pairs(odd, 0, 2);
+  ASSERT_GT(pairs.size(), 5u);
+  for (const auto& [i, j] : pairs) EXPECT_EQ((i + j) % 2, 1u);
+  const auto first = tree.overlapping_pairs(odd, 5, 2);
+  EXPECT_EQ(first, std::vector(pairs.begin(), pairs.begin() + 5));
 }
 
 TEST(AabbTree, triangles_overlapping_a_box_are_found_as_by_brute_force) {
@@ -140,7 +141,7 @@ TEST(AabbTree, an_empty_tree_answers_no_triangle_and_no_pairs) {
   EXPECT_TRUE(tree.bounds().isEmpty());
   EXPECT_EQ(tree.closest_point(Eigen::Vector3d::Zero()).triangle, AabbTree::no_triangle);
   bool visited = false;
-  tree.for_each_overlapping_pair([&](std::uint32_t, std::uint32_t) { return visited = true; });
+  EXPECT_TRUE(tree.overlapping_pairs([&](std::uint32_t, std::uint32_t) { return visited = true; }).empty());
   EXPECT_FALSE(visited);
 }
 
@@ -150,9 +151,7 @@ TEST(AabbTree, many_triangles_with_the_same_centroid_still_build_and_answer) {
   soup.triangles.assign(1000, {0, 1, 2});
   const AabbTree tree(soup.vertices, soup.triangles);
   EXPECT_DOUBLE_EQ(tree.closest_point(Eigen::Vector3d(0.2, 0.2, 3)).squared_distance, 9.0);
-  std::size_t pairs = 0;
-  tree.for_each_overlapping_pair([&](std::uint32_t, std::uint32_t) { return ++pairs, true; });
-  EXPECT_EQ(pairs, 1000u * 999u / 2u);
+  EXPECT_EQ(tree.overlapping_pairs([](std::uint32_t, std::uint32_t) { return true; }).size(), 1000u * 999u / 2u);
 }
 
 }  // namespace

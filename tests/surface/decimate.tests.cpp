@@ -210,6 +210,22 @@ TEST(Decimate, vertices_on_a_non_manifold_edge_do_not_move) {
   EXPECT_EQ(check_mesh(result.mesh).degenerate_triangle_count, 0u);
 }
 
+// The edge queue is made on several threads, in blocks of vertices: the
+// result is the one thread's, bit for bit.
+TEST(Decimate, the_result_does_not_depend_on_the_thread_count) {
+  const TriMesh sphere = test::icosphere(6, 10.0);  // 81,920 facets, 40,962 vertices: 6 blocks
+  DecimateOptions options;
+  options.target_facets = 20000;
+  options.threads = 1;
+  const TriMesh one = decimate(sphere, options).mesh;
+  for (const std::size_t threads : {2u, 3u}) {
+    options.threads = threads;
+    const TriMesh many = decimate(sphere, options).mesh;
+    EXPECT_EQ(many.triangles, one.triangles) << threads << " threads";
+    EXPECT_EQ(many.vertices, one.vertices) << threads << " threads";
+  }
+}
+
 TEST(Decimate, a_facet_that_refers_to_a_missing_vertex_is_rejected_before_any_work) {
   TriMesh mesh = test::icosphere(1);
   mesh.triangles[5][1] = 1000;

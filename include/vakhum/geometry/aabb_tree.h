@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace vakhum {
@@ -44,9 +45,15 @@ class AabbTree {
   Closest closest_point(const Eigen::Vector3d& query,
                         double max_squared_distance = std::numeric_limits<double>::infinity()) const;
 
-  /// Calls visit(i, j), i < j, once for each pair of distinct triangles
-  /// whose boxes overlap (touching counts); stops when visit returns false.
-  void for_each_overlapping_pair(const std::function<bool(std::uint32_t, std::uint32_t)>& visit) const;
+  /// The pairs (i, j), i < j, of distinct triangles whose boxes overlap
+  /// (touching counts) and for which keep(i, j) is true, at most max_pairs
+  /// of them (0: all). The search is cut into subtrees and pairs of
+  /// subtrees, searched on `threads` threads (0: default_thread_count(),
+  /// io/parallel.h), so `keep` must be safe to call from several threads;
+  /// the pairs come in an order that does not depend on the thread count.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(
+      const std::function<bool(std::uint32_t, std::uint32_t)>& keep, std::size_t max_pairs = 0,
+      std::size_t threads = 0) const;
 
   /// Calls visit(i) for each triangle whose box overlaps `box` (touching
   /// counts); stops when visit returns false.
@@ -58,8 +65,15 @@ class AabbTree {
     std::uint32_t first = 0;  ///< leaf: first slot in triangle_ids_; inner: index of the right child
     std::uint32_t count = 0;  ///< leaf: number of triangles; inner: 0 (the left child is the next node)
   };
-  std::uint32_t build(std::vector<std::uint32_t>& order, std::vector<Eigen::AlignedBox3d>& boxes,
-                      std::vector<Eigen::Vector3d>& centroids, std::uint32_t begin, std::uint32_t end);
+  struct Subtree {
+    std::uint32_t begin, end;  ///< its triangles: order[begin, end)
+    std::uint32_t index;       ///< its root in nodes_
+  };
+  /// Builds `subtree`; `depth` levels down, the subtrees go to `below`
+  /// unbuilt, when it is not null.
+  void build(std::vector<std::uint32_t>& order, const std::vector<Eigen::AlignedBox3d>& boxes,
+             const std::vector<Eigen::Vector3d>& centroids, const Subtree& subtree, int depth,
+             std::vector<Subtree>* below);
   bool pairs_within(std::uint32_t node, const std::function<bool(std::uint32_t, std::uint32_t)>& visit) const;
   bool pairs_between(std::uint32_t a, std::uint32_t b,
                      const std::function<bool(std::uint32_t, std::uint32_t)>& visit) const;

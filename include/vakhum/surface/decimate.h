@@ -34,6 +34,9 @@ struct DecimateOptions {
   /// facet, 0 for a degenerate one) and thinner than it was before. Higher
   /// values cost accuracy on segmented bones, whose facets are often thin.
   double min_facet_quality = 0.001;
+  /// Threads of the first queue of edges and of the final check (0:
+  /// default_thread_count(), io/parallel.h); the result does not depend on it.
+  std::size_t threads = 0;
   /// Called now and then with the facets removed so far and the facets to
   /// remove in all; may be empty.
   std::function<void(std::size_t done, std::size_t total)> progress;

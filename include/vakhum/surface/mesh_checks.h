@@ -26,6 +26,9 @@ struct MeshCheckOptions {
   /// The self-intersection search stops after this many pairs; the report
   /// then says "at least N" (self_intersections_capped). 0: no limit.
   std::size_t max_self_intersections = 1000;
+  /// Threads of the self-intersection search (0: default_thread_count(),
+  /// io/parallel.h); the pairs found do not depend on it.
+  std::size_t threads = 0;
 };
 
 struct MeshReport {
