@@ -1,8 +1,11 @@
 #include "vakhum/io/text_scanner.h"
 
+#include <bit>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 
 namespace vakhum {
 
@@ -48,6 +51,60 @@ std::size_t split_fields(std::string_view line, std::string_view* fields, std::s
   return count;
 }
 
+namespace {
+
+// Eight characters as one little-endian word, the first in the low byte.
+std::uint64_t load_eight(const char* p) {
+  std::uint64_t word;
+  std::memcpy(&word, p, 8);
+  if constexpr (std::endian::native == std::endian::big) word = __builtin_bswap64(word);
+  return word;
+}
+
+// Whether all eight bytes are '0'..'9' (0x30..0x39): the high nibble is 3,
+// and adding 6 does not carry into it.
+bool is_eight_digits(std::uint64_t word) {
+  return ((word & 0xF0F0F0F0F0F0F0F0u) | (((word + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) >> 4)) ==
+         0x3333333333333333u;
+}
+
+// The number the eight digits spell: pairs, then fours, then the eight
+// combined by multiplication (the SWAR method of Lemire's fast_float).
+std::uint32_t value_of_eight_digits(std::uint64_t word) {
+  word -= 0x3030303030303030u;
+  word = word * 10 + (word >> 8);  // byte 2k: the two-digit number of digits 2k, 2k + 1
+  const std::uint64_t mask = 0x000000FF000000FFu;
+  const std::uint64_t mul1 = 100 + (1000000ull << 32), mul2 = 1 + (10000ull << 32);
+  return static_cast<std::uint32_t>(((word & mask) * mul1 + ((word >> 16) & mask) * mul2) >> 32);
+}
+
+// 17 to 19 digits (2^53 < m < 10^19, most doubles printed in full): m and
+// 10^|power| (|power| <= 22) are exact in the x87 80-bit long double (a
+// 64-bit significand), whose product or quotient is rounded once to 64
+// bits; rounding that to the 53 bits of a double gives the correctly
+// rounded value unless it lies exactly halfway between two doubles, the
+// one case where the two roundings can differ from one. Then, or where
+// long double is not that format, false: from_chars.
+bool long_mantissa(std::uint64_t mantissa, int power, double& magnitude) {
+  if constexpr (std::numeric_limits<long double>::digits == 64) {
+    static constexpr long double powers[] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,
+                                             1e8L,  1e9L,  1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L,
+                                             1e16L, 1e17L, 1e18L, 1e19L, 1e20L, 1e21L, 1e22L};
+    const auto m = static_cast<long double>(mantissa);
+    const long double q = power < 0 ? m / powers[-power] : m * powers[power];
+    magnitude = static_cast<double>(q);
+    // Halfway: q is off the nearest double d by half its spacing, so d + 2 (q - d) is the
+    // other neighbour, a double too; for any other q that sum falls between doubles.
+    const long double off = q - static_cast<long double>(magnitude);  // exact
+    const long double other = static_cast<long double>(magnitude) + 2 * off;
+    return off == 0 || static_cast<long double>(static_cast<double>(other)) != other;
+  } else {
+    return false;
+  }
+}
+
+}  // namespace
+
 std::from_chars_result scan_double(const char* first, const char* last, double& value) {
   static constexpr double powers_of_ten[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -55,11 +112,18 @@ std::from_chars_result scan_double(const char* first, const char* last, double& 
   const bool negative = p != last && *p == '-';
   if (negative) ++p;
   std::uint64_t mantissa = 0;  // wraps past 19 digits, which then go to from_chars
+  const auto add_digits = [&](int& count) {  // eight at a time while they last, then one by one
+    for (std::uint64_t eight; last - p >= 8 && (eight = load_eight(p), is_eight_digits(eight)); p += 8, count += 8) {
+      mantissa = 100000000 * mantissa + value_of_eight_digits(eight);
+    }
+    for (; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++count) mantissa = 10 * mantissa + (*p - '0');
+  };
   int digits = 0;
-  for (; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++digits) mantissa = 10 * mantissa + (*p - '0');
+  add_digits(digits);
   int decimals = 0;
   if (p != last && *p == '.') {
-    for (++p; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++decimals) mantissa = 10 * mantissa + (*p - '0');
+    ++p;
+    add_digits(decimals);
   }
   digits += decimals;
   int power = -decimals;  // value = mantissa x 10^power
@@ -75,11 +139,16 @@ std::from_chars_result scan_double(const char* first, const char* last, double& 
     power += negative_exponent ? -exponent : exponent;
     p = q;
   }
-  if (digits == 0 || digits > 19 || mantissa > (std::uint64_t{1} << 53) || power < -22 || power > 22) {
+  if (digits == 0 || digits > 19 || power < -22 || power > 22) {
     return std::from_chars(first, last, value, std::chars_format::general);
   }
-  const double m = static_cast<double>(mantissa);  // exact, as 10^|power| is
-  const double magnitude = power < 0 ? m / powers_of_ten[-power] : m * powers_of_ten[power];
+  double magnitude;
+  if (mantissa <= (std::uint64_t{1} << 53)) {
+    const double m = static_cast<double>(mantissa);  // exact, as 10^|power| is
+    magnitude = power < 0 ? m / powers_of_ten[-power] : m * powers_of_ten[power];
+  } else if (!long_mantissa(mantissa, power, magnitude)) {
+    return std::from_chars(first, last, value, std::chars_format::general);
+  }
   value = negative ? -magnitude : magnitude;
   return {p, std::errc()};
 }

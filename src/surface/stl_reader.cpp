@@ -127,7 +127,10 @@ class TokenStream {
   bool skip_word(std::string_view lower) {
     if (!look_ahead()) return false;
     const std::size_t after = begin_ + lower.size();
-    if (after > end_ || !std::equal(lower.begin(), lower.end(), buffer_.data() + begin_)) return false;
+    if (after > end_) return false;
+    for (std::size_t i = 0; i < lower.size(); ++i) {  // (short words: no call to memcmp)
+      if (buffer_[begin_ + i] != lower[i]) return false;
+    }
     if (after == end_ ? !eof_ : !is_space(buffer_[after])) return false;
     begin_ = after;
     return true;

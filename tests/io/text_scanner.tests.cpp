@@ -56,6 +56,34 @@ TEST(ScanDouble, decimals_with_an_exponent_read_as_from_chars_reads_them) {
   }
 }
 
+// 17 to 19 digits, as printed doubles have: through the 80-bit long double.
+TEST(ScanDouble, seventeen_to_nineteen_digits_read_as_from_chars_reads_them) {
+  std::mt19937_64 random(2028);
+  std::uniform_int_distribution<int> count(17, 19), digit(0, 9), coin(0, 3), exponent(-30, 30);
+  for (int i = 0; i < 1000000; ++i) {
+    // n significant digits, the first not 0, a point after `point` of them ("0." first when 0).
+    const int n = count(random);
+    const int point = std::uniform_int_distribution<int>(0, n)(random);
+    std::string text = coin(random) == 0 ? "-" : "";
+    if (point == 0) text += '0';
+    for (int k = 0; k < n; ++k) {
+      if (k == point) text += '.';
+      text += static_cast<char>(k == 0 ? '1' + digit(random) % 9 : '0' + digit(random));
+    }
+    if (coin(random) == 0) {
+      text += 'e';
+      text += std::to_string(exponent(random));
+    }
+    text += " 7";
+    expect_like_from_chars(text);
+  }
+  // Exactly halfway between two doubles (ties to even): from_chars decides.
+  for (const char* text : {"18014398509481986", "18014398509481990", "9007199254740993", "9007199254740995",
+                           "1.8014398509481986e16", "180143985094819860e-1", "36028797018963970"}) {
+    expect_like_from_chars(text);
+  }
+}
+
 TEST(ScanDouble, everything_else_goes_to_from_chars) {
   for (const char* text : {"", "-", ".", "-.", ".5", "-.5", "5.", "-0", "0", "+1", "1e5", "1.5e", "1.5E-3", ".e1", "1e", "1e+", "1e-", "2e0001", "2e-0001", "1.5e+07", "7.699848e+01",
                            "0x10", "inf", "-nan", "1e400", "1e-400", "00012.50", "9007199254740993",

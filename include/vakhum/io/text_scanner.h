@@ -57,8 +57,10 @@ const char* scan_number(const char* first, const char* last, double& value);
 /// 3 digits). Their digits as an integer m <= 2^53 times or divided by
 /// 10^k, k <= 22, is one correctly rounded IEEE operation on two exact
 /// doubles (Clinger 1990, "How to read floating point numbers
-/// accurately"): the same value from_chars gives. Anything else goes to
-/// from_chars.
+/// accurately"): the same value from_chars gives. 17 to 19 digits go
+/// through the 80-bit long double where it is that format (one rounding to
+/// 64 bits, then to 53, exact halfway cases excepted; text_scanner.cpp).
+/// Anything else goes to from_chars.
 std::from_chars_result scan_double(const char* first, const char* last, double& value);
 
 /// Parses a whole token as a non-negative integer.
