@@ -182,16 +182,24 @@ EntryFilter normalised_filter(EntryFilter filter) {
   };
   filter.subject = fact(filter.subject, &NameFacts::subject, "subject");
   filter.registered_to = fact(filter.registered_to, &NameFacts::subject, "subject");
-  if (filter.bone) {
-    const auto bone = find_bone(*filter.bone);
-    if (!bone) throw InputError("--bone '" + *filter.bone + "' names no bone (" + accepted_bone_names() + ")");
-    filter.bone = bone->bone;
-  }
   if (filter.side) {
     const std::string side = ascii_lower(*filter.side);
     if (side == "r" || side == "right") filter.side = "right";
     else if (side == "l" || side == "left") filter.side = "left";
     else throw InputError("--side '" + *filter.side + "': expected right, left, r or l");
+  }
+  if (filter.bone) {
+    const auto bone = find_bone(*filter.bone);
+    if (!bone) throw InputError("--bone '" + *filter.bone + "' names no bone (" + accepted_bone_names() + ")");
+    // A side in the bone's name ("femur_r", "LeftTibia") filters by it too.
+    if (bone->side != BodySide::none) {
+      const std::string side = bone->side == BodySide::right ? "right" : "left";
+      if (filter.side && *filter.side != side) {
+        throw InputError("--bone '" + *filter.bone + "' names the " + side + " side, --side the " + *filter.side);
+      }
+      filter.side = side;
+    }
+    filter.bone = bone->bone;
   }
   if (filter.task) {
     const NameFacts facts = name_facts(*filter.task, "pgd");

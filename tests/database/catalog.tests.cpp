@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "../imaging/python_check.h"
+#include "../test_support/expect_error.h"
 #include "../test_support/scratch.h"
 #include "../test_support/postgres.h"
 #include "../test_support/skip.h"
@@ -216,6 +217,32 @@ TEST_P(CatalogOn, a_tree_gets_one_entry_per_loose_file_and_archive_member_with_k
   EXPECT_EQ(by_id->path, mesh.path);
   EXPECT_FALSE(catalog->entry(std::int64_t{987654}));
   EXPECT_EQ(catalog->subjects(), (std::map<std::string, std::size_t>{{"subject006", 4}}));
+}
+
+// "--bone femur_r" is the right femur: the side in a bone's name filters too.
+TEST_P(CatalogOn, a_bone_name_with_a_side_lists_that_side_only) {
+  FixtureTree tree;
+  write_stl(corner_tetrahedron(), tree.root / "DATA/vakhum_stl/subj006_femur_l_medium.stl");
+  index(tree);
+  const auto catalog = open(tree);
+  const auto paths = [&](const char* bone, std::optional<std::string> side = std::nullopt) {
+    EntryFilter filter;
+    filter.bone = bone;
+    filter.side = side;
+    std::vector<std::string> out;
+    for (const CatalogEntry& e : catalog->entries(normalised_filter(filter))) out.push_back(e.path);
+    return out;
+  };
+  const std::string right = "DATA/vakhum_stl/subj006_femur_r_full.zip/femur_r.stl";
+  const std::string left = "DATA/vakhum_stl/subj006_femur_l_medium.stl";
+  EXPECT_EQ(paths("femur_r"), std::vector<std::string>{right});
+  EXPECT_EQ(paths("LeftFemur"), std::vector<std::string>{left});
+  EXPECT_EQ(paths("femur_r", "r"), std::vector<std::string>{right});
+  EXPECT_EQ(paths("femur").size(), 2u);
+  EntryFilter contradiction;
+  contradiction.bone = "femur_r";
+  contradiction.side = "left";
+  test::expect_input_error([&] { normalised_filter(contradiction); }, "--bone 'femur_r' names the right side, --side the left");
 }
 
 TEST_P(CatalogOn, the_kind_comes_from_the_content_wherever_the_file_sits) {

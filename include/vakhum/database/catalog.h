@@ -40,7 +40,7 @@ std::filesystem::path default_catalog_path(const std::filesystem::path& root);
 
 /// Which entries to list; an unset field does not filter. Values are
 /// normalised as names are (normalised_filter): "subj006" is subject006,
-/// "r" is right, "femur_r" is the femur.
+/// "r" is right, "femur_r" is the right femur (bone and side).
 struct EntryFilter {
   std::optional<std::string> section, subject, registered_to, kind, format, bone, side, resolution, task, simulation;
   std::optional<int> level, dataset, sequence;
