@@ -136,11 +136,15 @@ void note(const Globals& globals, const std::string& text);
 void check_missing_motion(const std::vector<MissingMotion>& missing, const std::string& file, bool allow,
                           const Globals& globals, const std::string& consequence);
 
+/// --assign LANDMARK=SEGMENT,... (comma-separated, or given again): the
+/// overrides of the landmark-to-segment rule (parse_landmark_assignment).
+void add_landmark_assign_option(CLI::App& command, std::vector<std::string>& assign);
+
 /// The options that choose which landmarks a trial's simulation moves (`pgd
 /// simulate`, `pgd export`; cli/pgd_command.cpp): --landmarks all|subset,
 /// --allow-missing, --assign.
 void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, bool& allow_missing,
-                                     std::string& assign);
+                                     std::vector<std::string>& assign);
 
 /// A progress reporter for long work on stderr (io/progress_text.h): a bar
 /// updated in place when stderr is a terminal, else a line "label: 42%" every

@@ -44,21 +44,6 @@ void note_problems(const Globals& globals, const CtDataset& dataset) {
   }
 }
 
-std::vector<double> parse_numbers(const std::string& text, const char* option) {
-  std::vector<double> numbers;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', begin), text.size());
-    double value = 0;
-    if (!parse_number(trim(std::string_view(text).substr(begin, comma - begin)), value)) {
-      throw CLI::ValidationError(option, "'" + text + "': expected comma-separated numbers");
-    }
-    numbers.push_back(value);
-    begin = comma + 1;
-  }
-  return numbers;
-}
-
 std::string fixed(double value, int decimals) {
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
@@ -162,7 +147,8 @@ void print_info(const Globals& globals, const std::string& folder, bool json) {
 }
 
 struct SliceOptions {
-  std::string folder, output, plane = "frontal", window = "bone", hu16, svg, csv, slab_mode = "mip";
+  std::string folder, output, window = "bone", hu16, svg, csv, slab_mode = "mip";
+  std::vector<std::string> plane{"frontal"};  // a name, or 6 or 9 numbers (--plane, comma-separated)
   std::vector<std::string> overlays;
   double at = 0, pixel = 0, slab = 0;
   bool at_given = false;
@@ -171,11 +157,18 @@ struct SliceOptions {
 
 // The plane the options ask for; a bad plane is a command-line error.
 SlicePlane slice_plane(const SliceOptions& o, const Volume& volume) {
-  if (o.plane == "axial" || o.plane == "frontal" || o.plane == "coronal" || o.plane == "sagittal") {
-    const PlaneKind kind = parse_plane_kind(o.plane);
+  std::string text;  // as given, for the messages
+  for (const std::string& word : o.plane) text += (text.empty() ? "" : ",") + word;
+  if (o.plane.size() == 1 && (text == "axial" || text == "frontal" || text == "coronal" || text == "sagittal")) {
+    const PlaneKind kind = parse_plane_kind(text);
     return standard_plane(volume, kind, o.at_given ? o.at : centre_coordinate(volume, kind));
   }
-  const auto n = parse_numbers(o.plane, "--plane");
+  std::vector<double> n(o.plane.size());
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!parse_number(trim(o.plane[i]), n[i])) {
+      throw CLI::ValidationError("--plane", "'" + text + "': '" + o.plane[i] + "' is not a number");
+    }
+  }
   try {
     if (n.size() == 6) {
       const Eigen::Vector3d normal(n[3], n[4], n[5]);
@@ -187,9 +180,9 @@ SlicePlane slice_plane(const SliceOptions& o, const Volume& volume) {
       return plane;
     }
   } catch (const InputError& e) {
-    throw CLI::ValidationError("--plane", "'" + o.plane + "': " + e.what());
+    throw CLI::ValidationError("--plane", "'" + text + "': " + e.what());
   }
-  throw CLI::ValidationError("--plane", "'" + o.plane + "': expected axial, frontal, sagittal, px,py,pz,nx,ny,nz "
+  throw CLI::ValidationError("--plane", "'" + text + "': expected axial, frontal, sagittal, px,py,pz,nx,ny,nz "
                                         "or three points ax,ay,az,bx,by,bz,cx,cy,cz");
 }
 
@@ -236,7 +229,8 @@ void run_slice(const Globals& globals, const SliceOptions& o) {
 }
 
 struct CtExportOptions {
-  std::string folder, output, spacing;
+  std::string folder, output;
+  std::vector<double> spacing;  // MM or X,Y,Z (--spacing, comma-separated)
   std::size_t dataset = 1;
 };
 
@@ -249,10 +243,10 @@ void run_ct_export(const Globals& globals, const CtExportOptions& o) {
   check_output(name);
   Eigen::Vector3d spacing = Eigen::Vector3d::Zero();
   if (!o.spacing.empty()) {
-    const auto n = parse_numbers(o.spacing, "--spacing");
+    const std::vector<double>& n = o.spacing;
     if (n.size() == 1) spacing.setConstant(n[0]);
     else if (n.size() == 3) spacing = Eigen::Vector3d(n[0], n[1], n[2]);
-    else throw CLI::ValidationError("--spacing", "'" + o.spacing + "': expected MM or X,Y,Z");
+    else throw CLI::ValidationError("--spacing", std::to_string(n.size()) + " numbers: expected MM or X,Y,Z");
     if (!(spacing.minCoeff() > 0)) throw CLI::ValidationError("--spacing", "spacing must be positive");
   }
   Volume volume = load_ct_dataset(globals, o.folder, o.dataset);
@@ -340,7 +334,8 @@ void add_ct_slice_command(CLI::App& ct, const Globals& globals, Action& run) {
   add_ct_input_options(*slice, s->folder, &s->dataset);
   slice->add_option("--plane", s->plane,
                     "axial, frontal (coronal), sagittal, a point and normal px,py,pz,nx,ny,nz, or three points "
-                    "ax,ay,az,bx,by,bz,cx,cy,cz (mm, CT frame); default frontal");
+                    "ax,ay,az,bx,by,bz,cx,cy,cz (mm, CT frame); default frontal")
+      ->delimiter(',');
   slice->add_option("--at", s->at,
                     "mm, CT frame: z for axial, y for frontal, x for sagittal (default: the volume's centre); for an "
                     "oblique plane, a shift along its normal")
@@ -371,7 +366,8 @@ void add_ct_export_command(CLI::App& ct, const Globals& globals, Action& run) {
                 "Example: vakhum ct export dicom/ -o subject006.nrrd --spacing 1");
   add_ct_input_options(*export_command, e->folder, &e->dataset);
   export_command->add_option("-o,--output", e->output, "OUT.nrrd, OUT.nii or OUT.nii.gz")->required();
-  export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm");
+  export_command->add_option("--spacing", e->spacing, "Resample onto a uniform grid: MM (isotropic) or X,Y,Z in mm")
+      ->delimiter(',');
   export_command->callback([e, &globals, &run] { run = [e, &globals] { run_ct_export(globals, *e); }; });
 }
 

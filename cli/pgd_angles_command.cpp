@@ -14,7 +14,8 @@ namespace vakhum::cli {
 namespace {
 
 struct AnglesOptions {
-  std::string file, output, plot, assign;
+  std::string file, output, plot;
+  std::vector<std::string> assign;
   std::string side = "both";
   std::string hip_centre = "fh";
   bool json = false;
@@ -115,8 +116,7 @@ void add_pgd_angles_command(CLI::App& pgd, const Globals& globals, Action& run) 
                      "pelvis's CAL RAC/LAC carried into the thigh through the URP records (as §7.3 suggests\n"
                      "for motion analysis data)")
       ->check(CLI::IsMember({"fh", "ac"}));
-  angles->add_option("--assign", o->assign,
-                     "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  add_landmark_assign_option(*angles, o->assign);
   angles->add_flag("--json", o->json,
                    "Print a summary as JSON: frames, rows (data rows of the file), and [min, max] of every angle");
   angles->callback([o, &globals, &run] { run = [o, &globals] { run_angles(globals, *o); }; });

@@ -158,16 +158,21 @@ void check_missing_motion(const std::vector<MissingMotion>& missing, const std::
                    (missing.size() == 1 ? "it" : "them"));
 }
 
+void add_landmark_assign_option(CLI::App& command, std::vector<std::string>& assign) {
+  command.add_option("--assign", assign,
+                     "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH")
+      ->delimiter(',');
+}
+
 void add_landmark_simulation_options(CLI::App& command, std::string& landmarks, bool& allow_missing,
-                                     std::string& assign) {
+                                     std::vector<std::string>& assign) {
   command.add_option("--landmarks", landmarks,
                      "all: every CAL landmark (first option of §6.1); subset: the 4 of the second option")
       ->check(CLI::IsMember({"all", "subset"}));
   command.add_flag("--allow-missing", allow_missing,
                    "Leave out the landmarks of a segment without a URP or DOF record, with one note per\n"
                    "segment (refused by default: exit 4 naming each segment)");
-  command.add_option("--assign", assign,
-                     "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  add_landmark_assign_option(command, assign);
 }
 
 namespace {
@@ -175,7 +180,7 @@ namespace {
 void add_pgd_info_command(CLI::App& pgd, Action& run) {
   struct Options {
     std::string file;
-    std::string assign;
+    std::vector<std::string> assign;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -184,8 +189,7 @@ void add_pgd_info_command(CLI::App& pgd, Action& run) {
               "Example: vakhum pgd info vakhum_example-walking.pgd --json");
   info->add_option("file", o->file, "PGD file")->required()->check(existing_input_file);
   info->add_flag("--json", o->json, "Machine-readable output");
-  info->add_option("--assign", o->assign,
-                   "Override the landmark-to-segment rule (Table 4), e.g. --assign RAC=RTH,RP1=RTH");
+  add_landmark_assign_option(*info, o->assign);
   info->callback([o, &run] {
     run = [o] {
       const LandmarkAssignment overrides = option_value("--assign", [&] { return parse_landmark_assignment(o->assign); });
@@ -282,7 +286,7 @@ void add_pgd_simulate_command(CLI::App& pgd, const Globals& globals, Action& run
     std::string file;
     std::string output;
     std::string landmarks = "all";
-    std::string assign;
+    std::vector<std::string> assign;
     bool json = false;
     bool allow_missing = false;
   };

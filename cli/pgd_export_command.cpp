@@ -12,7 +12,8 @@ namespace vakhum::cli {
 namespace {
 
 struct PgdExportOptions {
-  std::string file, output, assign;
+  std::string file, output;
+  std::vector<std::string> assign;
   std::string landmarks = "all";
   bool json = false;
   bool allow_missing = false;

@@ -48,12 +48,10 @@ std::string segment_of_landmark(std::string_view landmark, const LandmarkAssignm
   return default_segment(landmark);
 }
 
-LandmarkAssignment parse_landmark_assignment(std::string_view text) {
+LandmarkAssignment parse_landmark_assignment(const std::vector<std::string>& entries) {
   LandmarkAssignment result;
-  while (!text.empty()) {
-    const std::size_t comma = text.find(',');
-    const std::string_view item = trim(text.substr(0, comma));
-    text = comma == std::string_view::npos ? std::string_view() : text.substr(comma + 1);
+  for (const std::string& entry : entries) {
+    const std::string_view item = trim(entry);
     if (item.empty()) continue;
     const std::size_t equals = item.find('=');
     if (equals == std::string_view::npos || equals == 0 || equals + 1 == item.size()) {

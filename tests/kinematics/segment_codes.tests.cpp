@@ -27,13 +27,13 @@ TEST(SegmentCodes, landmarks_go_to_their_table_4_body) {
 }
 
 TEST(SegmentCodes, overrides_win_over_the_default_rule) {
-  const LandmarkAssignment overrides = parse_landmark_assignment(" RAC=RTH, RP1 = RTH ,");
+  const LandmarkAssignment overrides = parse_landmark_assignment({" RAC=RTH", " RP1 = RTH ", ""});
   EXPECT_EQ(overrides.size(), 2u);
   EXPECT_EQ(segment_of_landmark("RAC", overrides), "RTH");
   EXPECT_EQ(segment_of_landmark("RP1", overrides), "RTH");
   EXPECT_EQ(segment_of_landmark("LAC", overrides), "IPE");
-  EXPECT_THROW(parse_landmark_assignment("RAC"), InputError);
-  EXPECT_THROW(parse_landmark_assignment("=RTH"), InputError);
+  EXPECT_THROW(parse_landmark_assignment({"RAC"}), InputError);
+  EXPECT_THROW(parse_landmark_assignment({"=RTH"}), InputError);
 }
 
 TEST(AnatomicalSegment, all_option_keeps_the_guide_order_then_the_file_order) {

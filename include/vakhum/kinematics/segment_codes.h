@@ -17,6 +17,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace vakhum {
 
@@ -37,7 +38,9 @@ using LandmarkAssignment = std::map<std::string, std::string, std::less<>>;
 /// else the default rule above, else "" (unassigned).
 std::string segment_of_landmark(std::string_view landmark, const LandmarkAssignment& overrides = {});
 
-/// Parses "RAC=RTH,RP1=RTH" into overrides; throws InputError (io/parse_error.h).
-LandmarkAssignment parse_landmark_assignment(std::string_view text);
+/// Parses entries "LANDMARK=SEGMENT" ({"RAC=RTH", "RP1=RTH"}: the CLI's
+/// comma-separated --assign) into overrides, blanks around either side
+/// ignored; throws InputError (io/parse_error.h) for a bad entry.
+LandmarkAssignment parse_landmark_assignment(const std::vector<std::string>& entries);
 
 }  // namespace vakhum
