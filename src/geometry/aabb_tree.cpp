@@ -20,12 +20,24 @@ namespace {
 
 constexpr std::uint32_t leaf_size = 4;
 
-// The nodes of a subtree over n triangles: the median split makes its shape
-// a function of n alone, so each subtree's place in nodes_ is known before
-// it is built, and subtrees can be built at once.
-std::uint32_t subtree_nodes(std::uint32_t n) {
-  return n <= leaf_size ? 1u : 1u + subtree_nodes(n / 2) + subtree_nodes(n - n / 2);
+// The nodes of the subtrees over n and n + 1 triangles: the median split
+// makes a subtree's shape a function of its size alone, so each subtree's
+// place in nodes_ is known before it is built, and subtrees can be built at
+// once. The halves of n and of n + 1 are both among k and k + 1, k = n / 2:
+// one step down serves both, O(log n) steps in all.
+std::pair<std::uint32_t, std::uint32_t> subtree_nodes_pair(std::uint32_t n) {
+  const auto nodes = [](std::uint32_t size, std::pair<std::uint32_t, std::uint32_t> halves, std::uint32_t k) {
+    if (size <= leaf_size) return 1u;
+    const auto of = [&](std::uint32_t half) { return half == k ? halves.first : halves.second; };  // half is k or k + 1
+    return 1u + of(size / 2) + of(size - size / 2);
+  };
+  if (n + 1 <= leaf_size) return {1u, 1u};
+  const std::uint32_t k = n / 2;
+  const auto halves = subtree_nodes_pair(k);
+  return {nodes(n, halves, k), nodes(n + 1, halves, k)};
 }
+
+std::uint32_t subtree_nodes(std::uint32_t n) { return subtree_nodes_pair(n).first; }
 
 }  // namespace
 

@@ -200,6 +200,70 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
   }
 }
 
+// check_jpeg_size's walk of the markers in `bytes`, the first bytes of the
+// stream: true when done, false when it needs bytes past them and `more`
+// says the fragment has them (an error otherwise).
+bool walk_jpeg_header(const std::string& bytes, bool more, const DicomLayout& layout, const DicomSlice& slice,
+                      const std::string& name, const char* codec, bool to_scan) {
+  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::size_t length = bytes.size();
+  const auto fail = [&](std::uint64_t at, const std::string& what) { fail_in_fragment(layout, name, at, what); };
+  if (length < 2 || b[0] != 0xff || b[1] != 0xd8) fail(0, std::string("the ") + codec + " stream does not start with SOI");
+  const std::string wanted = to_scan ? "scan header (SOS)" : "frame header";
+  bool frame_seen = false;
+  for (std::size_t at = 2;;) {
+    if (at < length && b[at] != 0xff) {
+      fail(at, std::string("expected a marker in the ") + codec + " stream, found byte " + std::to_string(b[at]) +
+                   " (only fill bytes 0xFF may come between marker segments)");
+    }
+    while (at + 1 < length && b[at + 1] == 0xff) ++at;  // fill bytes
+    if (at + 2 > length) {
+      if (more) return false;
+      fail(at, "no " + std::string(codec) + " " + wanted + " in the first " + std::to_string(length) + " bytes of the stream");
+    }
+    const unsigned marker = b[at + 1];
+    if (marker == 0x00) fail(at, std::string("a stuffed zero (FF 00) where a marker of the ") + codec + " stream belongs");
+    if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {  // TEM, RSTn: no length
+      at += 2;
+      continue;
+    }
+    if (marker == 0xd8 || marker == 0xd9 || (marker == 0xda && !frame_seen)) {
+      fail(at, std::string("the ") + codec + " stream has no frame header before its " +
+                   (marker == 0xda ? "scan" : marker == 0xd9 ? "end (EOI)" : "second SOI"));
+    }
+    if (at + 4 > length) {
+      if (more) return false;
+      fail(at, std::string("a ") + codec + " marker segment is cut short");
+    }
+    const std::size_t segment = load_be16(b + at + 2);
+    if (segment < 2) fail(at, std::string("a ") + codec + " marker segment of length " + std::to_string(segment));
+    if (at + 2 + segment > length) {
+      if (more) return false;
+      fail(at, std::string("a ") + codec + " marker segment of " + std::to_string(segment) + " bytes runs past the " +
+                   std::to_string(length) + " bytes read of the stream");
+    }
+    if (marker == 0xda) return true;  // the scan header, after the frame header
+    const bool frame = marker == 0xf7 || (marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc);
+    if (frame && !frame_seen) {
+      if (segment < 8) fail(at, std::string("the ") + codec + " frame header is cut short");
+      const unsigned char* f = b + at + 4;  // P, Y (2), X (2), Nf
+      check_codestream_size(layout, slice, name, codec, at, f[5], load_be16(f + 3), load_be16(f + 1), f[0]);
+      const bool progressive = marker == 0xc2 || marker == 0xc6 || marker == 0xca || marker == 0xce;
+      if (progressive && f[0] > 12) {
+        fail(at, "a progressive JPEG frame of " + std::to_string(f[0]) + " bits: GDCM decodes 8 or 12");
+      }
+      frame_seen = true;
+      if (!to_scan) return true;
+    }
+    // JFIF APP0 (its 14 bytes, JFIF 1.02 p. 5): libjpeg warns of a major version other than 1.
+    if (marker == 0xe0 && segment >= 16 && std::memcmp(b + at + 4, "JFIF", 5) == 0 && b[at + 9] != 1) {
+      fail(at, "a JFIF APP0 of version " + std::to_string(b[at + 9]) + "." + std::to_string(b[at + 10]) +
+                   ": libjpeg (and GDCM) take major version 1 only");
+    }
+    at += 2 + segment;
+  }
+}
+
 // JPEG (ITU T.81 B.2.2 the frame header of SOF0-SOF15) and JPEG-LS (ITU
 // T.87 C.2.2, the same fields after SOF55, 0xFFF7): P, Y, X, Nf. GDCM
 // asserts that what libjpeg or CharLS decodes fits the buffer it sized from
@@ -215,58 +279,13 @@ void check_jpeg2000_size(std::istream& in, const DicomLayout& layout, const Dico
 void check_jpeg_size(std::istream& in, const DicomLayout& layout, const DicomSlice& slice, const std::string& name,
                      const char* codec) {
   const bool to_scan = std::string_view(codec) == "JPEG";
-  const std::string bytes = first_fragment_head(in, layout, name, codec, to_scan ? 1u << 20 : 1u << 16);
-  const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-  const std::size_t length = bytes.size();
-  const auto fail = [&](std::uint64_t at, const std::string& what) { fail_in_fragment(layout, name, at, what); };
-  if (length < 2 || b[0] != 0xff || b[1] != 0xd8) fail(0, std::string("the ") + codec + " stream does not start with SOI");
-  const std::string wanted = to_scan ? "scan header (SOS)" : "frame header";
-  bool frame_seen = false;
-  for (std::size_t at = 2;;) {
-    if (at < length && b[at] != 0xff) {
-      fail(at, std::string("expected a marker in the ") + codec + " stream, found byte " + std::to_string(b[at]) +
-                   " (only fill bytes 0xFF may come between marker segments)");
-    }
-    while (at + 1 < length && b[at + 1] == 0xff) ++at;  // fill bytes
-    if (at + 2 > length) {
-      fail(at, "no " + std::string(codec) + " " + wanted + " in the first " + std::to_string(length) + " bytes of the stream");
-    }
-    const unsigned marker = b[at + 1];
-    if (marker == 0x00) fail(at, std::string("a stuffed zero (FF 00) where a marker of the ") + codec + " stream belongs");
-    if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {  // TEM, RSTn: no length
-      at += 2;
-      continue;
-    }
-    if (marker == 0xd8 || marker == 0xd9 || (marker == 0xda && !frame_seen)) {
-      fail(at, std::string("the ") + codec + " stream has no frame header before its " +
-                   (marker == 0xda ? "scan" : marker == 0xd9 ? "end (EOI)" : "second SOI"));
-    }
-    if (at + 4 > length) fail(at, std::string("a ") + codec + " marker segment is cut short");
-    const std::size_t segment = load_be16(b + at + 2);
-    if (segment < 2) fail(at, std::string("a ") + codec + " marker segment of length " + std::to_string(segment));
-    if (at + 2 + segment > length) {
-      fail(at, std::string("a ") + codec + " marker segment of " + std::to_string(segment) + " bytes runs past the " +
-                   std::to_string(length) + " bytes read of the stream");
-    }
-    if (marker == 0xda) return;  // the scan header, after the frame header
-    const bool frame = marker == 0xf7 || (marker >= 0xc0 && marker <= 0xcf && marker != 0xc4 && marker != 0xc8 && marker != 0xcc);
-    if (frame && !frame_seen) {
-      if (segment < 8) fail(at, std::string("the ") + codec + " frame header is cut short");
-      const unsigned char* f = b + at + 4;  // P, Y (2), X (2), Nf
-      check_codestream_size(layout, slice, name, codec, at, f[5], load_be16(f + 3), load_be16(f + 1), f[0]);
-      const bool progressive = marker == 0xc2 || marker == 0xc6 || marker == 0xca || marker == 0xce;
-      if (progressive && f[0] > 12) {
-        fail(at, "a progressive JPEG frame of " + std::to_string(f[0]) + " bits: GDCM decodes 8 or 12");
-      }
-      frame_seen = true;
-      if (!to_scan) return;
-    }
-    // JFIF APP0 (its 14 bytes, JFIF 1.02 p. 5): libjpeg warns of a major version other than 1.
-    if (marker == 0xe0 && segment >= 16 && std::memcmp(b + at + 4, "JFIF", 5) == 0 && b[at + 9] != 1) {
-      fail(at, "a JFIF APP0 of version " + std::to_string(b[at + 9]) + "." + std::to_string(b[at + 10]) +
-                   ": libjpeg (and GDCM) take major version 1 only");
-    }
-    at += 2 + segment;
+  // The first 64 KiB hold a header but for large APPn segments; for JPEG,
+  // up to 1 MiB is read when the walk goes past them.
+  const std::uint32_t largest = to_scan ? 1u << 20 : 1u << 16;
+  for (std::uint32_t most = 1u << 16;; most = largest) {
+    const std::string bytes = first_fragment_head(in, layout, name, codec, most);
+    const bool more = bytes.size() < std::min(layout.first_fragment_length, largest);  // to read, if need be
+    if (walk_jpeg_header(bytes, more, layout, slice, name, codec, to_scan)) return;
   }
 }
 

@@ -14,12 +14,7 @@ namespace {
 // The decoded HU of one synthetic slice at z = 30 in `syntax`.
 std::vector<std::int16_t> decode_synthetic(gdcm::TransferSyntax::TSType syntax, DicomSlice* header = nullptr) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 48;
-  test::SyntheticSeries series{{30}, 1.0, 1, "one"};
-  series.syntax = syntax;
-  const auto files = test::write_synthetic_series(scratch / "ct", study, series);
-  const DicomSlice slice = read_dicom_header(files.at(0));
+  const DicomSlice slice = read_dicom_header(test::write_one_slice(scratch / "ct", syntax, 48));
   if (header) *header = slice;
   std::vector<std::int16_t> hu(std::size_t{slice.rows} * slice.columns);
   std::vector<char> buffer;
@@ -59,13 +54,8 @@ TEST(DicomPixels, uncompressed_rle_and_jpeg_lossless_decode_to_the_same_hounsfie
 
 TEST(DicomPixels, a_transfer_syntax_gdcm_cannot_decode_is_refused_by_name) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 16;
-  test::SyntheticSeries series{{0}, 1.0, 1, "jpip"};
-  series.syntax = gdcm::TransferSyntax::JPEGLosslessProcess14_1;
-  const auto files = test::write_synthetic_series(scratch / "ct", study, series);
   // Same length UID: JPEG Lossless SV1 (...4.70) becomes JPIP Referenced (...4.94).
-  std::string bytes = read_file(files[0]);
+  std::string bytes = read_file(test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
   const std::size_t at = bytes.find("1.2.840.10008.1.2.4.70");
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 22, "1.2.840.10008.1.2.4.94");

@@ -379,11 +379,7 @@ TEST(DicomScreen, values_that_do_not_fit_the_dictionary_vr_or_vm_gdcm_reads_them
 // JPEG2000Codec::DecodeByStreamsCommon, found by fuzzing).
 TEST(DicomPixels, a_jpeg2000_codestream_that_contradicts_the_header_is_refused_before_gdcm_decodes_it) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 16;
-  test::SyntheticSeries series{{30}, 1.0, 1, "j2k"};
-  series.syntax = gdcm::TransferSyntax::JPEG2000Lossless;
-  const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+  const auto file = test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEG2000Lossless);
   EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
   const std::string bytes = read_file(file);
   const std::size_t siz = bytes.find("\xff\x4f\xff\x51");
@@ -421,11 +417,7 @@ TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_
                         Case{gdcm::TransferSyntax::JPEGLosslessProcess14_1, "JPEG", "\xff\xc3"}}) {
     SCOPED_TRACE(c.codec);
     ScratchDirectory scratch;
-    test::SyntheticStudy study = test::new_study();
-    study.size = 16;
-    test::SyntheticSeries series{{30}, 1.0, 1, "jpeg"};
-    series.syntax = c.syntax;
-    const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+    const auto file = test::write_one_slice(scratch / "ct", c.syntax);
     EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
     const std::string bytes = read_file(file);
     const std::size_t frame = bytes.find(c.frame_marker);
@@ -449,11 +441,7 @@ TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_
 // abort, found by fuzzing): the JPEG header is walked to its scan.
 TEST(DicomPixels, bytes_between_the_marker_segments_of_a_jpeg_header_are_refused_before_gdcm_reads_it) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 16;
-  test::SyntheticSeries series{{30}, 1.0, 1, "jpeg"};
-  series.syntax = gdcm::TransferSyntax::JPEGLosslessProcess14_1;
-  const std::string bytes = read_file(test::write_synthetic_series(scratch / "ct", study, series).at(0));
+  const std::string bytes = read_file(test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
   const std::size_t frame = bytes.find("\xff\xc3");  // SOF3, 11 bytes for one component: the next marker after it
   ASSERT_NE(frame, std::string::npos);
   const std::size_t next = frame + 2 + 11;
@@ -467,6 +455,24 @@ TEST(DicomPixels, bytes_between_the_marker_segments_of_a_jpeg_header_are_refused
   stuffed[next + 1] = '\0';
   EXPECT_CONTAINS(header_error(scratch.write("stuffed.dcm", stuffed)),
                   "byte " + std::to_string(next) + ": a stuffed zero (FF 00) where a marker of the JPEG stream belongs");
+  // Two APP1 segments of 65,000 bytes after SOI: the walk reads past the
+  // first 64 KiB to the frame and the scan, and the slice still decodes.
+  const std::size_t soi = bytes.find("\xff\xd8");
+  ASSERT_NE(soi, std::string::npos);
+  const std::size_t item_length = soi - 4;  // the fragment's Item (FFFE,E000) length, just before its value
+  const std::uint32_t fragment = load_le32(reinterpret_cast<const unsigned char*>(bytes.data()) + item_length);
+  const std::size_t app_length = 65000;  // Lp: the 2 length bytes and the data
+  std::string app("\xff\xe1", 2);
+  app += static_cast<char>(app_length >> 8);
+  app += static_cast<char>(app_length & 0xff);
+  app.append(app_length - 2, 'x');
+  app += app;
+  std::string large = bytes;
+  large.insert(soi + 2, app);
+  const std::uint32_t longer = fragment + static_cast<std::uint32_t>(app.size());
+  for (int i = 0; i < 4; ++i) large[item_length + i] = static_cast<char>(longer >> (8 * i));
+  EXPECT_EQ(decode(read_dicom_header(scratch.write("large_app.dcm", large))),
+            decode(read_dicom_header(scratch.write("plain.dcm", bytes))));
 }
 
 // GDCM read an RLE header's offsets for as many segments as it claimed,
@@ -475,11 +481,7 @@ TEST(DicomPixels, bytes_between_the_marker_segments_of_a_jpeg_header_are_refused
 // each segment's runs are checked first (PS3.5 G.3.2, G.5).
 TEST(DicomPixels, an_rle_header_or_segment_that_contradicts_the_header_is_refused_before_gdcm_decodes_it) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 16;
-  test::SyntheticSeries series{{30}, 1.0, 1, "rle"};
-  series.syntax = gdcm::TransferSyntax::RLELossless;
-  const auto file = test::write_synthetic_series(scratch / "ct", study, series).at(0);
+  const auto file = test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::RLELossless);
   EXPECT_EQ(decode(read_dicom_header(file)).size(), 256u);  // as written, it decodes
   const std::string bytes = read_file(file);
   // The fragment: the item after the Basic Offset Table (FFFE,E000 of length 0).

@@ -149,6 +149,17 @@ inline std::vector<std::filesystem::path> write_synthetic_series(const std::file
   return files;
 }
 
+/// One slice of `size` x `size` pixels at z = 30 in `syntax`, written into
+/// `folder`: the file, for the tests of one codec's stream.
+inline std::filesystem::path write_one_slice(const std::filesystem::path& folder, gdcm::TransferSyntax::TSType syntax,
+                                             unsigned size = 16) {
+  SyntheticStudy study = new_study();
+  study.size = size;
+  SyntheticSeries series{{30}, 1.0, 1, "one"};
+  series.syntax = syntax;
+  return write_synthetic_series(folder, study, series).at(0);
+}
+
 /// Positions first, first + step, ... up to last.
 inline std::vector<double> positions(double first, double last, double step) {
   std::vector<double> z;
