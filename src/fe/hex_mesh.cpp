@@ -95,25 +95,48 @@ int components(int members) {
   return count;
 }
 
-// For each pattern: -1 if manifold, else the cube to add, the out-cube
-// with the most in-cube face neighbours (it joins in-components, or takes
-// one out-cube away from a split set of out-cubes).
+// A saddle: boundary quads at the vertex facing both ways along one axis
+// (an in-cube with an out-cube above it, and another with one below). No
+// offset of the vertex's layer copy then lies outside both quads, and their
+// layer elements start flat at that corner (stage 3).
+bool saddle(int pattern) {
+  for (int bit = 1; bit < 8; bit <<= 1) {
+    bool up = false, down = false;
+    for (int c = 0; c < 8; ++c) {
+      if ((c & bit) || !((pattern >> c & 1) ^ (pattern >> (c | bit) & 1))) continue;
+      (pattern >> c & 1 ? up : down) = true;  // the in-cube below its out-cube, or above it
+    }
+    if (up && down) return true;
+  }
+  return false;
+}
+
+// The cube to add to a pattern: the out-cube with the most in-cube face
+// neighbours (it joins in-components, or takes one out-cube away from a
+// split set of out-cubes), among those that `allowed` (a bit per cube)
+// lets in; -1 if none.
+int cube_to_add(int pattern, int allowed) {
+  int best = -1, best_count = -1;
+  for (int c = 0; c < 8; ++c) {
+    if ((pattern >> c & 1) || !(allowed >> c & 1)) continue;
+    int count = 0;
+    for (int bit = 1; bit < 8; bit <<= 1) count += pattern >> (c ^ bit) & 1;
+    if (count > best_count) {
+      best = c;
+      best_count = count;
+    }
+  }
+  return best;
+}
+
+// For each pattern: -1 if manifold and not a saddle, else the cube to add
+// (cube_to_add with any cube allowed).
 std::array<int, 256> manifold_repairs() {
   std::array<int, 256> repair{};
   for (int pattern = 0; pattern < 256; ++pattern) {
     repair[pattern] = -1;
-    if (components(pattern) <= 1 && components(~pattern & 255) <= 1) continue;
-    int best = -1, best_count = -1;
-    for (int c = 0; c < 8; ++c) {
-      if (pattern >> c & 1) continue;
-      int count = 0;
-      for (int bit = 1; bit < 8; bit <<= 1) count += pattern >> (c ^ bit) & 1;
-      if (count > best_count) {
-        best = c;
-        best_count = count;
-      }
-    }
-    repair[pattern] = best;
+    if (components(pattern) <= 1 && components(~pattern & 255) <= 1 && !saddle(pattern)) continue;
+    repair[pattern] = cube_to_add(pattern, 255);
   }
   return repair;
 }
@@ -233,6 +256,7 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   // the core. (An isolated cube stays, see below: nothing else would mesh
   // a part that thin.)
   const AabbTree tree(surface.vertices, surface.triangles);
+  std::vector<std::uint8_t> inside;  // the cubes whose centre is inside, before the shallow ones are taken out
   {
     std::vector<std::size_t> shallow;
     for (std::size_t k = 1; k + 1 < grid.nz; ++k) {
@@ -270,24 +294,31 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
       }
       if (wall) eroded[c] = 1;
     }
+    inside = std::move(in);
     in = std::move(eroded);
   }
   step();
 
-  // 2. Manifold boundary: add cubes until every vertex pattern is manifold.
-  // Adding only ever grows the set, so this ends.
+  // 2. Manifold boundary: add cubes until every vertex pattern is manifold
+  // and no vertex is a saddle. A cube whose centre is inside the surface
+  // (one of the shallow ones) is added first where one would do, so that
+  // the boundary stays near the surface. Adding only ever grows the set, so
+  // this ends.
   static const std::array<int, 256> repair = manifold_repairs();
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t k = 1; k < grid.nz; ++k) {
       for (std::size_t j = 1; j < grid.ny; ++j) {
         for (std::size_t i = 1; i < grid.nx; ++i) {
-          int pattern = 0;
+          int pattern = 0, pattern_inside = 0;
           for (int c = 0; c < 8; ++c) {
-            pattern |= in[grid.cell(i - 1 + (c & 1), j - 1 + (c >> 1 & 1), k - 1 + (c >> 2 & 1))] << c;
+            const std::size_t cell = grid.cell(i - 1 + (c & 1), j - 1 + (c >> 1 & 1), k - 1 + (c >> 2 & 1));
+            pattern |= in[cell] << c;
+            pattern_inside |= inside[cell] << c;
           }
           if (pattern == 0 || pattern == 255 || repair[pattern] < 0) continue;
-          const int c = repair[pattern];
+          const int shallow_cube = cube_to_add(pattern, pattern_inside);
+          const int c = shallow_cube >= 0 ? shallow_cube : repair[pattern];
           in[grid.cell(i - 1 + (c & 1), j - 1 + (c >> 1 & 1), k - 1 + (c >> 2 & 1))] = 1;
           changed = true;
         }
@@ -336,6 +367,8 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   }
   in.clear();
   in.shrink_to_fit();
+  inside.clear();
+  inside.shrink_to_fit();
   node_of.clear();
   node_of.shrink_to_fit();
 
@@ -529,8 +562,8 @@ FeMesh hex_mesh(const TriMesh& surface, const HexMeshOptions& options) {
   step();
 
   // 6. Elements still below the floor (they began below it in the layer,
-  // at a saddle of the staircase where no outward direction suits all the
-  // quads of a node, and the smoothing did not lift them): each of their
+  // where the mean of a node's quad normals suits some of its quads
+  // poorly, and the smoothing did not lift them): each of their
   // nodes tries steps of h/4, h/10 and h/40 along the axes and keeps the one
   // that raises the worst of its elements most, the worst never falling.
   // Outer nodes may leave the surface here: an element's validity comes

@@ -11,8 +11,10 @@
 //      is in when its centre is inside (inside_grid.h: ray parity along the
 //      rows, robust at vertices and edges);
 //   2. cubes added until every grid vertex has a manifold neighbourhood
-//      (the in-cubes around it, and the out-cubes, each face-connected), so
-//      that the boundary is a manifold quadrilateral surface;
+//      (the in-cubes around it, and the out-cubes, each face-connected) and
+//      none is a saddle (boundary quads at it facing both ways along one
+//      axis), so that the boundary is a manifold quadrilateral surface with
+//      an outward direction at every vertex;
 //   3. a boundary layer ("pillowing", Mitchell & Tautges 1995, "Pillowing
 //      doublets: refining a mesh to ensure that faces share at most one
 //      edge", 4th Int. Meshing Roundtable): each boundary quad is extruded
