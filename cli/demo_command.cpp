@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "vakhum/synthetic/anatomy.h"
 #include "vakhum/synthetic/demo_tour.h"
 #include "vakhum/synthetic/subject_folder.h"
 
@@ -20,7 +21,8 @@ struct DemoOptions {
   bool full_size = false;
   double noise = 0.5;
   std::uint64_t seed = 2002;
-  std::vector<int> fe_levels = {1, 2, 3, 4};
+  std::vector<int> fe_levels = synthetic::SubjectOptions{}.fe_levels;
+  std::vector<std::string> fe_bones = synthetic::SubjectOptions{}.fe_bones;
   bool mkdir = false;
   bool json = false;
 };
@@ -31,6 +33,7 @@ synthetic::SubjectOptions subject_options(const DemoOptions& o, const Globals& g
   options.marker_noise_mm = o.noise;
   options.seed = o.seed;
   options.fe_levels = o.fe_levels;
+  options.fe_bones = o.fe_bones;
   // One progress line per stage.
   if (globals.quiet) return options;
   auto reporters = std::make_shared<std::map<std::string, std::function<void(std::size_t, std::size_t)>>>();
@@ -113,7 +116,9 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       "anatomical frames (VII), each line with its error against the truth.\n"
       "--subject writes the database only, into -o DIR.\n"
       "Examples: vakhum demo -o /tmp/demo\n"
-      "          vakhum demo --subject -o /tmp/subject901");
+      "          vakhum demo --subject -o /tmp/subject901\n"
+      "          vakhum demo --subject --fe-bones all --fe-levels 1,2,3,4,5,6 -o /tmp/subject901_fe\n"
+      "          (the guide's chapter IV in full: every bone at six levels, some minutes)");
   demo_app->add_option("-o,--output", o->output, "Output folder (replaced if an earlier demo made it)")
       ->capture_default_str();
   demo_app->add_flag("--subject", o->subject_only, "Write the synthetic subject's database into -o and stop");
@@ -124,9 +129,20 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       ->capture_default_str()
       ->check(CLI::Range(0.0, 50.0));
   demo_app->add_option("--seed", o->seed, "Seed of the marker noise")->capture_default_str();
-  demo_app->add_option("--fe-levels", o->fe_levels, "FE refinement levels of the right femur, 1-6, comma-separated")
+  demo_app->add_option("--fe-levels", o->fe_levels, "FE refinement levels of the --fe-bones, 1-6, comma-separated")
       ->delimiter(',')
       ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  std::vector<std::string> bone_names = {"all"};
+  for (synthetic::Bone bone : synthetic::all_bones) {
+    for (Side side : {Side::right, Side::left}) {
+      bone_names.push_back(synthetic::bone_model_name(bone, side));
+    }
+  }
+  demo_app->add_option("--fe-bones", o->fe_bones,
+                       "Bones to mesh for chapter IV, comma-separated (femur_r, tibia_l, ...), or all: every bone")
+      ->delimiter(',')
+      ->check(CLI::IsMember(bone_names))
       ->capture_default_str();
   demo_app->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
   demo_app->add_flag("--json", o->json, "Print the chapters and files as JSON");

@@ -324,12 +324,25 @@ std::string grid_html(const std::vector<const CatalogEntry*>& entries, const std
       html += "<td>";
       const auto cell = cells.find(c);
       if (cell != cells.end()) {
+        // A folder inside the archive names a variant: "NASTRAN (registered)".
+        const auto variant = [](const CatalogEntry& e) {
+          const std::size_t archive = e.path.find(".zip/");
+          const std::size_t name = e.path.rfind('/');
+          if (archive == std::string::npos || name <= archive + 4) return std::string();
+          std::string folder = e.path.substr(archive + 5, name - archive - 5);
+          std::replace(folder.begin(), folder.end(), '_', ' ');
+          return folder;
+        };
         std::vector<const CatalogEntry*> sorted = cell->second;
-        std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->format < b->format; });
+        std::sort(sorted.begin(), sorted.end(), [&](auto* a, auto* b) {
+          return std::pair(variant(*a), a->format) < std::pair(variant(*b), b->format);
+        });
         for (std::size_t i = 0; i < sorted.size(); ++i) {
           if (i) html += ' ';
           const CatalogEntry& e = *sorted[i];
-          html += link(entry_href(e), upper(e.format.empty() ? "file" : e.format), "title=\"" + esc(e.path) + "\"");
+          const std::string folder = variant(e);
+          html += link(entry_href(e), upper(e.format.empty() ? "file" : e.format) + (folder.empty() ? "" : " (" + folder + ")"),
+                       "title=\"" + esc(e.path) + "\"");
         }
       }
       html += "</td>";
@@ -436,9 +449,15 @@ std::string preview_html(const EntryView& view) {
                        "hidden></div></div>\n<p class=\"controls\"><label>Colour <select id=\"colour\">"
                        "<option value=\"E\">Young's modulus E</option><option value=\"material\">Material</option>"
                        "</select></label> <label><input type=\"checkbox\" id=\"wireframe\"> Wireframe</label>";
+    // The other levels of the same bone in the same folder and format: the
+    // registered meshes and those without materials (chapter IV) are
+    // folders of their own.
+    const auto folder = [](const std::string& path) { return path.substr(0, path.rfind('/') + 1); };
     std::vector<const CatalogEntry*> levels;
     for (const CatalogEntry& r : view.related) {
-      if (r.kind == "fe" && r.format == e.format && r.facts.level) levels.push_back(&r);
+      if (r.kind == "fe" && r.format == e.format && r.facts.level && folder(r.path) == folder(e.path)) {
+        levels.push_back(&r);
+      }
     }
     if (e.facts.level && std::none_of(levels.begin(), levels.end(), [&](auto* r) { return r->id == e.id; })) {
       levels.push_back(&e);

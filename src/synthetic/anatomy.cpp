@@ -233,6 +233,10 @@ std::string_view bone_word(Bone bone) {
   return "";
 }
 
+std::string bone_model_name(Bone bone, Side side) {
+  return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
+}
+
 double bone_distance(Bone bone, Side side, const Eigen::Vector3d& p) {
   return right_bone(bone, side == Side::right ? p : mirrored(p));
 }

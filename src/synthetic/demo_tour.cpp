@@ -76,12 +76,8 @@ RigidTransform transform_of(const json& rows) {
 
 V vector_of(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
 
-std::string model_name(Bone bone, Side side) {
-  return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
-}
-
 fs::path model_path(const fs::path& root, Bone bone, Side side, const char* resolution) {
-  const std::string name = model_name(bone, side);
+  const std::string name = bone_model_name(bone, side);
   return root / "DATA/vakhum_stl" / (subj() + "_" + name + "_" + resolution + ".zip") / (name + ".stl");
 }
 
@@ -205,7 +201,7 @@ void bones_chapter(Context& c) {
       }
       if (bone_worst > worst) {
         worst = bone_worst;
-        worst_bone = model_name(bone, side);
+        worst_bone = bone_model_name(bone, side);
       }
       const MeshReport report = check_mesh(full);
       if (report.boundary_edge_count == 0 && report.non_manifold_edge_count == 0) ++closed;
@@ -234,28 +230,45 @@ void bones_chapter(Context& c) {
 void fe_chapter(Context& c) {
   const json& levels = c.truth["fe_levels"];
   if (levels.empty()) return;
-  const int level = levels.back()["level"].get<int>();
+  // The right femur's finest level if it was meshed, else the first bone's.
+  const bool has_femur = std::any_of(levels.begin(), levels.end(), [](const json& l) { return l["bone"] == "femur_r"; });
+  const std::string name = has_femur ? "femur_r" : levels.front()["bone"].get<std::string>();
+  int level = 0;
+  for (const json& l : levels) {
+    if (l["bone"] == name) level = std::max(level, l["level"].get<int>());
+  }
+  Bone bone = Bone::femur;
+  Side side = Side::right;
+  for (Bone b : all_bones) {
+    for (Side s : {Side::right, Side::left}) {
+      if (bone_model_name(b, s) == name) {
+        bone = b;
+        side = s;
+      }
+    }
+  }
   const FeMesh mesh = read_fe_mesh(c.root / "DATA/vakhum_fem" / (subj() + "_fem.zip") /
-                                   ("femur_r_level" + std::to_string(level) + ".neu"));
-  const TriMesh surface = read_mesh(model_path(c.root, Bone::femur, Side::right, "full"));
+                                   (name + "_level" + std::to_string(level) + ".neu"));
+  const TriMesh surface = read_mesh(model_path(c.root, bone, side, "full"));
   const FeQuality quality = fe_quality(mesh, &surface);
-  // The analytic volume of the femur, midpoint rule on a 1 mm grid.
-  const Eigen::AlignedBox3d box = bone_box(Bone::femur, Side::right);
+  // The analytic volume of the bone, midpoint rule on a 1 mm grid.
+  const Eigen::AlignedBox3d box = bone_box(bone, side);
   double analytic = 0;
   for (double x = box.min().x() + 0.5; x < box.max().x(); x += 1.0) {
     for (double y = box.min().y() + 0.5; y < box.max().y(); y += 1.0) {
       for (double z = box.min().z() + 0.5; z < box.max().z(); z += 1.0) {
-        if (bone_distance(Bone::femur, Side::right, V(x, y, z)) < 0) analytic += 1.0;
+        if (bone_distance(bone, side, V(x, y, z)) < 0) analytic += 1.0;
       }
     }
   }
   const double to_surface = 100.0 * (quality.surface->volume_ratio - 1.0);
   const double surface_to_analytic = 100.0 * (quality.surface->surface_volume - analytic) / analytic;
-  c.line("IV", "femur_r level " + std::to_string(level) + ": " + std::to_string(mesh.elements.size()) +
+  c.line("IV", std::to_string(levels.size()) + " meshes; " + name + " level " + std::to_string(level) + ": " +
+                   std::to_string(mesh.elements.size()) +
                    " hexahedra, " + std::to_string(mesh.materials.size()) + " BONEMAT materials, min scaled Jacobian " +
                    mm(quality.scaled_jacobian_min) + "; volume " + mm(to_surface) + " % of the surface model's (goal 1 %)" +
                    ", boundary Hausdorff " + mm(quality.surface->hausdorff) + " mm; the surface model holds " +
-                   mm(surface_to_analytic) + " % more than the analytic femur (the 250 HU threshold lies outside the" +
+                   mm(surface_to_analytic) + " % more than the analytic bone (the 250 HU threshold lies outside the" +
                    " partial-volume edge)",
          std::abs(to_surface) < 1.0 && quality.scaled_jacobian_min >= 0.2);
 }
@@ -321,7 +334,7 @@ void kinematics_chapter(Context& c) {
   std::vector<PosedBone> posed;
   for (Side side : {Side::right, Side::left}) {
     for (Bone bone : all_bones) {
-      const std::string bone_name = model_name(bone, side);
+      const std::string bone_name = bone_model_name(bone, side);
       const std::string segment = table3_segment_of(*find_bone(bone_name));
       PosedBone p{bone_name, pgd_segment_of(segment), read_mesh(model_path(c.root, bone, side, "small"))};
       const RigidTransform eq9 = ct_to_kinematics(table, subject_name, segment);

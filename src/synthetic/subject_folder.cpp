@@ -21,6 +21,8 @@ fs::path subject_cache_folder(const SubjectOptions& options) {
   std::string key = std::string(subject_name) + (options.ct.full_size ? "-512" : "-256") + "-noise" +
                     std::to_string(options.marker_noise_mm) + "-seed" + std::to_string(options.seed) + "-fe";
   for (int level : options.fe_levels) key += std::to_string(level);
+  for (const std::string& bone : options.fe_bones) key += "-" + bone;
+  key += "-layout2";  // the tree's layout: a cache made before a change of it is not reused
   return base / "vakhum" / key;
 }
 

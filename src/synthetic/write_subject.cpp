@@ -10,12 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "vakhum/fe/align_fe_mesh.h"
 #include "vakhum/fe/bonemat.h"
+#include "vakhum/fe/fe_render.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/fe/hex_mesh.h"
 #include "vakhum/geometry/rotation_vector.h"
 #include "vakhum/imaging/dicom_series_writer.h"
 #include "vakhum/imaging/isosurface.h"
+#include "vakhum/imaging/tiff_writer.h"
 #include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/zip_writer.h"
@@ -77,7 +80,7 @@ class Tree {
 
   /// The bytes a path writer gives (the mesh and FE writers take paths).
   std::string through_file(const std::string& name, const std::function<void(const fs::path&)>& write) {
-    const fs::path path = root_ / ".scratch" / name;
+    const fs::path path = root_ / ".scratch" / fs::path(name).filename();
     write(path);
     std::string bytes = read_bytes(path);
     fs::remove(path);
@@ -120,11 +123,6 @@ ordered_json transform_json(const RigidTransform& t) {
   }
   rows.push_back({0.0, 0.0, 0.0, 1.0});
   return rows;
-}
-
-/// The bone model's name in the files: "femur_r".
-std::string bone_model_name(Bone bone, Side side) {
-  return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
 }
 
 /// The Table 2 row of a bone (the forefoot block counts as a foot).
@@ -258,27 +256,64 @@ void write_landmarks(Tree& tree, const std::vector<CtDatasetPlan>& plans, const 
 
 // ---- chapter IV ------------------------------------------------------------
 
-ordered_json write_fe(Tree& tree, const BoneModel& femur, const Volume& ct, const SubjectOptions& options,
-              const std::string& subj) {
+// Each chosen bone at each level, as the guide's vakhum_fem holds its
+// meshes: with BONEMAT materials mapped from the bone's own CT dataset in
+// NEUTRAL, NASTRAN and ANSYS (.neu, .bdf, .cdb), in that dataset's frame;
+// the NEUTRAL mesh without materials (without_materials/), for users who
+// map their own; a TIFF picture coloured by E ("an image of each mesh");
+// and, for the bones of the lower dataset, the meshes with materials
+// registered to the upper one with C_low->up (registered/).
+ordered_json write_fe(Tree& tree, const std::vector<BoneModel>& models, const std::vector<Volume>& volumes,
+                      const SubjectOptions& options, const std::string& subj) {
+  const auto listed = [&](const std::string& name) {
+    return std::find(options.fe_bones.begin(), options.fe_bones.end(), name) != options.fe_bones.end();
+  };
+  std::vector<const BoneModel*> chosen;
+  for (const BoneModel& m : models) {
+    if (listed("all") || listed(bone_model_name(m.bone, m.side))) chosen.push_back(&m);
+  }
+  const Eigen::Matrix4d low_to_up = subject_alignment().matrix;
   std::vector<ZipOutputMember> members;
   ordered_json levels = ordered_json::array();
-  for (int level : options.fe_levels) {
-    HexMeshOptions hex;
-    hex.level = level;
-    hex.name = "femur_r";
-    const FeMesh mesh = hex_mesh(femur.full, hex);
-    const BonematResult mapped = map_materials(mesh, ct, {});
-    const std::string stem = "femur_r_level" + std::to_string(level);
-    for (const char* extension : {".neu", ".bdf", ".cdb"}) {
-      const std::string member = stem + extension;
-      members.push_back({member, tree.through_file(member, [&](const fs::path& p) { write_fe_mesh(mapped.mesh, p); }),
-                         ZipMethod::deflate});
+  const auto add = [&](const std::string& member, const std::function<void(const fs::path&)>& write) {
+    members.push_back({member, tree.through_file(member, write), ZipMethod::deflate});
+  };
+  for (const BoneModel* m : chosen) {
+    const std::string name = bone_model_name(m->bone, m->side);
+    const int dataset = dataset_of(m->bone);
+    for (int level : options.fe_levels) {
+      HexMeshOptions hex;
+      hex.level = level;
+      hex.name = name;
+      const FeMesh mesh = hex_mesh(m->full, hex);
+      const BonematResult mapped = map_materials(mesh, volumes[static_cast<std::size_t>(dataset - 1)], {});
+      const std::string stem = name + "_level" + std::to_string(level);
+      for (const char* extension : {".neu", ".bdf", ".cdb"}) {
+        add(stem + extension, [&](const fs::path& p) { write_fe_mesh(mapped.mesh, p); });
+      }
+      add("without_materials/" + stem + ".neu", [&](const fs::path& p) { write_fe_mesh(mesh, p); });
+      FeRenderOptions picture;
+      picture.colouring = FeColouring::modulus;
+      picture.width = 800;
+      picture.height = 700;
+      picture.title = subj + " " + stem + ".neu (FE level " + std::to_string(level) + ")";
+      add(stem + ".tiff", [&](const fs::path& p) {
+        write_tiff_rgb8(p, render_fe_mesh(mapped.mesh, picture), picture.title);
+      });
+      if (dataset == 2) {
+        const FeMesh registered = align_fe_mesh(mapped.mesh, low_to_up, "C_low->up");
+        for (const char* extension : {".neu", ".bdf", ".cdb"}) {
+          add("registered/" + stem + extension, [&](const fs::path& p) { write_fe_mesh(registered, p); });
+        }
+      }
+      levels.push_back({{"bone", name},
+                        {"dataset", dataset},
+                        {"level", level},
+                        {"nodes", mesh.nodes.size()},
+                        {"elements", mesh.elements.size()},
+                        {"materials", mapped.mesh.materials.size()}});
+      report(options, "FE meshes", levels.size(), chosen.size() * options.fe_levels.size());
     }
-    levels.push_back({{"level", level},
-                      {"nodes", mesh.nodes.size()},
-                      {"elements", mesh.elements.size()},
-                      {"materials", mapped.mesh.materials.size()}});
-    report(options, "FE meshes", levels.size(), options.fe_levels.size());
   }
   tree.archive(fs::path("DATA/vakhum_fem") / (subj + "_fem.zip"), members);
   return levels;
@@ -318,6 +353,12 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   if (fs::exists(root) && !fs::is_empty(root)) {
     throw InputError(root.string() + ": the synthetic subject needs an empty folder");
   }
+  for (const std::string& name : options.fe_bones) {
+    if (name == "all") continue;
+    bool known = false;
+    for (Bone bone : all_bones) known |= name == bone_model_name(bone, Side::right) || name == bone_model_name(bone, Side::left);
+    if (!known) throw InputError("FE bone '" + name + "': expected a bone model name such as femur_r or tibia_l, or all");
+  }
   SubjectSummary summary;
   Tree tree(root, summary);
   const std::string subj = short_name(subject_name);
@@ -342,13 +383,10 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
   const RegistrationTable registration = subject_registration(std::string(subject_name), plans);
   write_landmarks(tree, plans, registration, subj);
 
-  // Chapter IV: the right femur's hexahedral meshes with materials from dataset1.
+  // Chapter IV: hexahedral meshes with materials from each bone's dataset.
   ordered_json fe_levels = ordered_json::array();
-  if (!options.fe_levels.empty()) {
-    const auto femur = std::find_if(models.begin(), models.end(), [](const BoneModel& m) {
-      return m.bone == Bone::femur && m.side == Side::right;
-    });
-    fe_levels = write_fe(tree, *femur, volumes[0], options, subj);
+  if (!options.fe_levels.empty() && !options.fe_bones.empty()) {
+    fe_levels = write_fe(tree, models, volumes, options, subj);
   }
 
   // Chapter VI: the trials, registered to the second morphology, and their simulations.

@@ -15,7 +15,7 @@ if [[ -f $tree/.written && $tree/.written -nt $vakhum && $tree/.written -nt $wri
   exit 0
 fi
 rm -rf "$tree"
-"$writer" demo --subject --fe-levels 1,2,3 --mkdir --quiet -o "$tree"
+"$writer" demo --subject --fe-levels 1,2,3 --fe-bones femur_r,tibia_l --mkdir --quiet -o "$tree"
 "$vakhum" db index "$tree" --quiet >/dev/null
 touch "$tree/.written"
 echo "browser tree: wrote and catalogued $tree"

@@ -4,7 +4,8 @@
 # spacing, thickness against truth.json), meshio every STL, tovrmlx3d
 # (view3dscene's parser) the VRML; the catalog recovers every name's facts.
 # $VAKHUM is the binary; $VAKHUM_TREE the subject that the CTest fixture
-# browser_tree wrote with `demo --subject --fe-levels 1,2,3`
+# browser_tree wrote with `demo --subject --fe-levels 1,2,3 --fe-bones
+# femur_r,tibia_l`
 # (tests/browser/write_tree.sh): this script checks a copy of it, and writes
 # the subject once more with the same options, which must give the same
 # bytes. (Writing a subject is the suite's costliest step, so it is done
@@ -30,7 +31,8 @@ peer() {  # peer NAME MODULE: true if MODULE imports; under CI=true a missing pe
 subject="$work/subject"
 mkdir "$subject"
 cp -r "$VAKHUM_TREE/DOC" "$VAKHUM_TREE/DATA" "$subject/"
-check "demo --subject exits 0" exits 0 "$WRITER" --quiet demo --subject --fe-levels 1,2,3 -o "$work/again"
+check "demo --subject exits 0" exits 0 "$WRITER" --quiet demo --subject --fe-levels 1,2,3 --fe-bones femur_r,tibia_l \
+  -o "$work/again"
 check "two runs are bit-identical" diff -r "$subject" "$work/again"
 check "no scratch left behind" test ! -e "$work/again/.scratch"
 check "a second --subject into a foreign folder exits 2" exits 2 "$VAKHUM" demo --subject -o "$work"
@@ -42,6 +44,67 @@ check "the trials" test -s "$subject/DATA/vakhum_pgd_invivo/subj901_pgd_invivo.z
 check "the registered trials" test -s "$subject/DATA/vakhum_pgd_register/subj901-902_pgd_register.zip"
 check "the simulations" test -s "$subject/DATA/vakhum_simulation/subj901_simulation.zip"
 check "the FE meshes" test -s "$subject/DATA/vakhum_fem/subj901_fem.zip"
+check "an unknown --fe-bones exits 2" exits 2 "$VAKHUM" demo --subject --fe-bones femur_x -o "$work/no_subject"
+
+# Chapter IV as the guide's vakhum_fem holds it: each bone at each level
+# with materials in NEUTRAL, NASTRAN and ANSYS, the NEUTRAL mesh without
+# materials, a TIFF picture, and the lower dataset's bones (the tibia) also
+# registered with C_low->up. Checked by file name, by the Patran packets
+# (type 3, materials, in columns 1-2), by VTK's TIFF reader, and by meshio's
+# NASTRAN reader against the alignment file's matrix.
+check "chapter IV: every bone, level and form of the guide" "$PY" - "$subject" <<'PYEOF'
+import sys, zipfile
+z = zipfile.ZipFile(sys.argv[1] + '/DATA/vakhum_fem/subj901_fem.zip')
+names = set(z.namelist())
+want = set()
+for bone in ('femur_r', 'tibia_l'):
+    for level in (1, 2, 3):
+        stem = f'{bone}_level{level}'
+        want |= {stem + '.neu', stem + '.bdf', stem + '.cdb', 'without_materials/' + stem + '.neu', stem + '.tiff'}
+        if bone == 'tibia_l':
+            want |= {'registered/' + stem + e for e in ('.neu', '.bdf', '.cdb')}
+packets = lambda name: {line[:2] for line in z.read(name).decode().splitlines()}
+ok = names == want
+ok &= ' 3' in packets('femur_r_level1.neu') and ' 3' not in packets('without_materials/femur_r_level1.neu')
+sys.exit(0 if ok else 1)
+PYEOF
+if peer "VTK reads the FE pictures" vtk; then
+  check "VTK reads every FE picture, 800 x 700" "$PY" - "$subject" <<'PYEOF'
+import os, sys, tempfile, zipfile
+import vtk
+z = zipfile.ZipFile(sys.argv[1] + '/DATA/vakhum_fem/subj901_fem.zip')
+ok = True
+for name in (n for n in z.namelist() if n.endswith('.tiff')):
+    with tempfile.TemporaryDirectory() as t:
+        f = os.path.join(t, 'picture.tiff')
+        open(f, 'wb').write(z.read(name))
+        reader = vtk.vtkTIFFReader()
+        reader.SetFileName(f)
+        reader.Update()
+        ok &= reader.GetOutput().GetDimensions()[:2] == (800, 700)
+sys.exit(0 if ok else 1)
+PYEOF
+fi
+if peer "meshio reads the registered meshes" meshio; then
+  check "the registered tibia is C_low->up of the tibia, node by node" "$PY" - "$subject" <<'PYEOF'
+import os, sys, tempfile, zipfile
+import meshio, numpy as np
+root = sys.argv[1]
+text = zipfile.ZipFile(root + '/DATA/vakhum_landmarks/subj901_landmarks.zip').read('subj901_alignment.txt').decode()
+rows = [list(map(float, l.split())) for l in text.splitlines() if l and l[0] in '-0123456789']
+c = np.array(rows)
+z = zipfile.ZipFile(root + '/DATA/vakhum_fem/subj901_fem.zip')
+def points(name):
+    with tempfile.TemporaryDirectory() as t:
+        f = os.path.join(t, 'mesh.bdf')
+        open(f, 'wb').write(z.read(name))
+        return meshio.read(f).points
+low, up = points('tibia_l_level2.bdf'), points('registered/tibia_l_level2.bdf')
+moved = low @ c[:3, :3].T + c[:3, 3]
+ok = c.shape == (4, 4) and low.shape == up.shape and np.abs(moved - up).max() < 1e-6 and np.abs(low - up).max() > 1
+sys.exit(0 if ok else 1)
+PYEOF
+fi
 
 # Chapter I: the catalog understands every file.
 check "db index exits 0" exits 0 "$VAKHUM" --quiet db index "$subject"

@@ -66,6 +66,7 @@ std::vector<CatalogEntry> synthetic_tree() {
     for (const auto& [extension, format] : {std::pair{"neu", "patran"}, {"bdf", "nastran"}, {"cdb", "ansys-cdb"}}) {
       add("DATA/vakhum_fem/subj901_fem.zip/femur_r_level" + std::to_string(level) + "." + extension, "fe", format);
     }
+    add("DATA/vakhum_fem/subj901_fem.zip/registered/femur_r_level" + std::to_string(level) + ".bdf", "fe", "nastran");
   }
   add("DATA/vakhum_landmarks/subj901_landmarks.zip/subj901_dataset1_landmarks_right.txt", "landmarks", "text");
   add("DATA/vakhum_landmarks/subj901_landmarks.zip/subj901_alignment.txt", "alignment", "text");
@@ -152,6 +153,7 @@ TEST(SitePages, the_subject_page_lists_what_exists_for_the_synthetic_subject) {
   ASSERT_NE(femur, std::string::npos);
   const std::string fe_row = fe.substr(femur, fe.find("</tr>", femur) - femur);
   EXPECT_EQ(count(fe_row, ">NASTRAN</a>"), 4u);
+  EXPECT_EQ(count(fe_row, ">NASTRAN \\(registered\\)</a>"), 4u);  // the variants in folders of the archive
   EXPECT_EQ(count(fe_row, "<td></td>"), 2u);
   // Trials: in vivo walking and sit-to-stand (raw), and the walking registered to subject902, raw and smoothed.
   const std::string trials = section(page, "trials");
@@ -201,7 +203,7 @@ TEST(SitePages, an_fe_entry_switches_between_its_levels_and_a_trial_to_its_twin)
   const std::size_t levels = page.find("id=\"levels\"");
   ASSERT_NE(levels, std::string::npos);
   const std::string span = page.substr(levels, page.find("</span>", levels) - levels);
-  EXPECT_EQ(count(span, "class=\"level\">[134]</a>"), 3u);  // the same format's other levels
+  EXPECT_EQ(count(span, "class=\"level\">[134]</a>"), 3u);  // the same format's other levels in the same folder
   EXPECT_NE(span.find("<strong aria-current=\"page\">2</strong>"), std::string::npos);
   EXPECT_NE(page.find("data-view=\"fe\" data-glb=\"/api/entries/" + std::to_string(level2.id) + "/preview.glb\""),
             std::string::npos);

@@ -43,7 +43,7 @@ TEST(SubjectCacheFolder, is_under_xdg_cache_home_else_home_dot_cache_and_names_t
   SubjectOptions options;
   {
     const ScopedEnvironment xdg("XDG_CACHE_HOME", "/tmp/xdg");
-    EXPECT_EQ(subject_cache_folder(options), fs::path("/tmp/xdg/vakhum/subject901-256-noise0.500000-seed2002-fe1234"));
+    EXPECT_EQ(subject_cache_folder(options), fs::path("/tmp/xdg/vakhum/subject901-256-noise0.500000-seed2002-fe1234-femur_r-layout2"));
   }
   const ScopedEnvironment xdg("XDG_CACHE_HOME", "");
   const ScopedEnvironment home("HOME", "/home/u");
@@ -51,7 +51,9 @@ TEST(SubjectCacheFolder, is_under_xdg_cache_home_else_home_dot_cache_and_names_t
   options.marker_noise_mm = 0.0;
   options.seed = 7;
   options.fe_levels = {2, 6};
-  EXPECT_EQ(subject_cache_folder(options), fs::path("/home/u/.cache/vakhum/subject901-512-noise0.000000-seed7-fe26"));
+  options.fe_bones = {"all"};
+  EXPECT_EQ(subject_cache_folder(options),
+            fs::path("/home/u/.cache/vakhum/subject901-512-noise0.000000-seed7-fe26-all-layout2"));
 }
 
 TEST(SyntheticSubjectFolder, a_folder_that_holds_a_subject_is_used_as_it_is) {

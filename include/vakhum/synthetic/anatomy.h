@@ -42,6 +42,9 @@ inline constexpr std::array<Bone, 8> all_bones = {Bone::hemipelvis, Bone::femur,
 /// iliac, femur, patella, tibia, fibula, talus, calcaneus, forefoot.
 std::string_view bone_word(Bone bone);
 
+/// The name of a bone's models and meshes in the files: "femur_r", "iliac_l".
+std::string bone_model_name(Bone bone, Side side);
+
 /// Signed distance to a bone's outer surface, mm, negative inside; `p` in
 /// the standing global frame.
 double bone_distance(Bone bone, Side side, const Eigen::Vector3d& p);

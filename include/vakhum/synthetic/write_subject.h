@@ -9,7 +9,8 @@
 //   DATA/vakhum_dicom/subj901_dataset{1,2}_sequence{1,2,3}.zip    CT (chapter II)
 //   DATA/vakhum_stl|surf|vrml/subj901_<bone>_<r|l>_<full|medium|small>.zip   (chapter III)
 //   DATA/vakhum_landmarks/subj901_landmarks.zip                  landmarks, alignment, Table 3
-//   DATA/vakhum_fem/subj901_fem.zip                              hexahedral meshes with materials (chapter IV)
+//   DATA/vakhum_fem/subj901_fem.zip                              hexahedral meshes with materials, without
+//                                                                (without_materials/), registered (registered/), TIFFs (chapter IV)
 //   DATA/vakhum_pgd_invivo/subj901_pgd_invivo.zip                walking and sit-to-stand (chapter VI)
 //   DATA/vakhum_pgd_register/subj901-902_pgd_register.zip       raw/ and smoothed/ (§6.4)
 //   DATA/vakhum_simulation/subj901_simulation.zip                HANIMsimulation/ seg, bon, sm
@@ -37,7 +38,12 @@ struct SubjectOptions {
   SyntheticCtOptions ct;          ///< size, noise and seed of the CT
   double marker_noise_mm = 0.5;   ///< skin-marker noise of the trials; 0: exact
   std::uint64_t seed = 2002;      ///< the seed of the marker noise (the CT has its own)
-  std::vector<int> fe_levels = {1, 2, 3, 4};  ///< chapter IV levels of the right femur
+  /// Chapter IV: the levels (1-6) of each bone in `fe_bones`, and those
+  /// bones by model name ("femur_r", "tibia_l", ...; "all": every bone
+  /// model). The default keeps the whole subject within its 30 s; the
+  /// guide's full set is `fe_levels` 1-6 with `fe_bones` {"all"}.
+  std::vector<int> fe_levels = {1, 2, 3, 4};
+  std::vector<std::string> fe_bones = {"femur_r"};
   double walking_s = 3.3;         ///< three gait cycles
   double sit_to_stand_s = 4.0;    ///< one rise and sit
   double surface_threshold = 250.0;  ///< HU of the bone surfaces (chapter III)
