@@ -124,6 +124,7 @@ void bind_database(py::module_& m) {
   def_fact(entry, "smoothed", &NameFacts::smoothed, "True for smoothed kinematics, False for raw.");
   entry
       .def("to_dict", [](const CatalogEntry& e) { return to_python(entry_json(e)); },
+           "Guide chapter I (the catalog): "
            "The entry object of `vakhum db ls --json` / `db show --json` (docs/database-layout.md): every key\n"
            "present, a fact the name does not give None.")
       .def("__repr__", [](const CatalogEntry& e) { return "<vakhum.CatalogEntry " + e.kind + " " + e.path + ">"; });
@@ -157,6 +158,7 @@ void bind_database(py::module_& m) {
           py::arg("task") = py::none(), py::arg("simulation") = py::none(), py::arg("level") = py::none(),
           py::arg("dataset") = py::none(), py::arg("sequence") = py::none(), py::arg("smoothed") = py::none(),
           py::arg("query") = "",
+          "Guide chapter I (the catalog): "
           "The entries that pass every filter given, by path: the options of `vakhum db ls`, spelled as in\n"
           "names (subject='subj006', side='r', bone='femur_r'); query is the full-text search (`db ls\n"
           "--query`, SQLite FTS5 syntax: 'jump', 'femu*', 'femur right', 'femur OR tibia').\n"
@@ -167,7 +169,8 @@ void bind_database(py::module_& m) {
             py::gil_scoped_release release;
             return c.entry(path);
           },
-          py::arg("path"), "The entry at `path` (relative to the root, '/'-separated), or None.")
+          py::arg("path"), "Guide chapter I (the catalog): "
+                           "The entry at `path` (relative to the root, '/'-separated), or None.")
       .def(
           "entry",
           [](const Catalog& c, std::int64_t id) {
@@ -176,6 +179,7 @@ void bind_database(py::module_& m) {
           },
           py::arg("id"), "The entry with the row id `id`, or None.")
       .def("subjects", &Catalog::subjects, py::call_guard<py::gil_scoped_release>(),
+           "Guide chapter I (the catalog): "
            "The subjects with their entry counts: {'subject006': 42, ...}.")
       .def(
           "kind_counts",
@@ -196,8 +200,10 @@ void bind_database(py::module_& m) {
             }
             return out;
           },
+          "Guide chapter I (the catalog): "
           "Entry counts per section and kind: [{'section', 'kind', 'entries', 'problems'}, ...].")
       .def("problems", &Catalog::problems, py::call_guard<py::gil_scoped_release>(),
+           "Guide chapter I (the catalog): "
            "'PATH: problem' of every entry that has one, by path.")
       .def("__repr__", [](const Catalog& c) { return "<vakhum.Catalog " + c.location() + ">"; });
 
@@ -212,6 +218,7 @@ void bind_database(py::module_& m) {
       "index_repository(ROOT)) or a PostgreSQL URL / connection string. read_only=False creates or\n"
       "migrates it. InputError for a file that is not a catalog or a newer schema.");
   m.def("default_catalog_path", &default_catalog_path, py::arg("root"),
+        "Guide chapter I (the repository): "
         "The default catalog of a tree: ROOT/.vakhum/catalog.sqlite.");
   m.def(
       "index_repository",
@@ -246,6 +253,7 @@ void bind_database(py::module_& m) {
         return out;
       },
       py::arg("root"), py::arg("catalog") = py::none(), py::arg("threads") = 0,
+      "Guide chapter I (the repository): "
       "Re-reads every entry and checks its size and sha256, as `vakhum db check --json`: a list of\n"
       "{'path', 'problem'} (unreadable, changed since the index, not in the catalog, name not understood).");
   m.def(
@@ -257,6 +265,7 @@ void bind_database(py::module_& m) {
       "unknown_words. name_facts('vakhum_subj006-025jump.pgd')['registered_to'] == 'subject025'. kind\n"
       "('ct', 'pgd', 'fe', 'landmarks', ...) chooses between readings of a word.");
   m.def("entry_input", &entry_input, py::arg("root"), py::arg("entry"),
+        "Guide chapter I (the repository): "
         "The path that every reader of vakhum takes for an entry of the tree at `root`: ROOT/PATH, archive\n"
         "members as ROOT/ARCHIVE.zip/MEMBER (read in place), e.g. read_pgd(entry_input(root, e)).");
   m.def(
@@ -270,6 +279,7 @@ void bind_database(py::module_& m) {
         return py::bytes(bytes);
       },
       py::arg("root"), py::arg("entry"),
+      "Guide chapter I (the repository): "
       "The bytes of an entry (a loose file or an archive member), as `vakhum db get` writes them; InputError\n"
       "when they no longer have the entry's sha256 (the tree changed since the index).");
 }

@@ -330,7 +330,8 @@ void bind_fe(py::module_& m) {
            [](const BonematResult& r, const std::filesystem::path& path) {
              write_material_frequency(r.binning.groups, path);
            },
-           py::arg("path"), "Writes BONEMAT's frequency file: rho, E and element count per material.");
+           py::arg("path"), "Guide chapter IV (BONEMAT materials): "
+                            "Writes BONEMAT's frequency file: rho, E and element count per material.");
 
   m.def("bonemat_map", &bonemat_map, py::arg("mesh"), py::arg("ct"), py::kw_only(), py::arg("params") = py::none(), py::arg("method") = py::none(), py::arg("steps") = py::none(),
         py::arg("gap") = py::none(), py::arg("grouping") = py::none(), py::arg("max_materials") = py::none(),

@@ -233,6 +233,7 @@ void bind_imaging(py::module_& m) {
             return owning_array<float>(std::move(hu), {static_cast<py::ssize_t>(at.size())}, {1});
           },
           py::arg("points"),
+          "Guide chapter II (a CT dataset as a volume): "
           "HU at CT-frame points (shape (n, 3), mm), trilinear across the true slice positions (guide\n"
           "Figure 1; imaging/volume_sampler.h): shape (n,) float32, NaN outside the voxel centres.")
       .def("__repr__", [](const Volume& v) {
@@ -278,20 +279,25 @@ void bind_imaging(py::module_& m) {
         "§3.2), every spacing mm (one number, or (column, row, slice)); trilinear across the true slice\n"
         "positions, rounded to the nearest HU. What `vakhum ct export --spacing` does.");
   m.def("read_nrrd", &read_nrrd, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter II (a CT dataset as a volume): "
         "Reads a 3-D int16 NRRD (attached header, raw or gzip, LPS or RAS space, converted to LPS) as a Volume.");
   m.def("write_nrrd", &write_nrrd, py::arg("volume"), py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter II (a CT dataset as a volume): "
         "Writes the volume as NRRD (3D Slicer; `vakhum ct export -o X.nrrd`): int16, space LPS, space\n"
         "directions = spacing x axes, space origin = centre of voxel (0,0,0), mm, atomically. InputError\n"
         "for unevenly spaced slices: resample_volume() first.");
   m.def("read_nifti", &read_nifti, py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter II (a CT dataset as a volume): "
         "Reads a 3-D int16 NIfTI-1 file (.nii or .nii.gz) as a Volume (RAS converted to LPS; sform, else\n"
         "qform, else pixdim).");
   m.def("write_nifti", &write_nifti, py::arg("volume"), py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter II (a CT dataset as a volume): "
         "Writes the volume as NIfTI-1 (`vakhum ct export -o X.nii[.gz]`; gzip for .gz): int16 HU, sform and\n"
         "qform in RAS mm (x and y negated from the CT frame's LPS), atomically. InputError for unevenly\n"
         "spaced slices: resample_volume() first.");
 
   py::class_<SlicePlane>(m, "SlicePlane",
+                         "Guide chapter II (slices in any plane): "
                          "A plane of the CT frame (imaging/reslice.h): a point, u along the image columns (left to\n"
                          "right) and v along the rows (top to bottom), unit and orthogonal, mm; normal = u x v.")
       .def(py::init([](const InputArray& point, const InputArray& u, const InputArray& v) {
@@ -310,6 +316,7 @@ void bind_imaging(py::module_& m) {
         return standard_plane(v, k, at ? *at : centre_coordinate(v, k));
       },
       py::arg("volume"), py::arg("kind"), py::arg("at") = py::none(),
+      "Guide chapter II (slices in any plane): "
       "The 'axial', 'frontal' ('coronal') or 'sagittal' plane at coordinate `at` (mm, CT frame) along\n"
       "the volume axis it is normal to (z, y, x); default the volume's centre. Axial: u = x, v = y (seen\n"
       "from the feet); frontal: u = x, v = -z (head up); sagittal: u = y, v = -z.");
@@ -318,15 +325,18 @@ void bind_imaging(py::module_& m) {
           return oblique_plane(v, to_vector3(point, "point"), to_vector3(normal, "normal"));
         },
         py::arg("volume"), py::arg("point"), py::arg("normal"),
+        "Guide chapter II (slices in any plane): "
         "The plane through point normal to normal (mm, CT frame); v is -z (head up) projected onto it.");
   m.def("plane_through",
         [](const Volume& v, const InputArray& a, const InputArray& b, const InputArray& c) {
           return plane_through(v, to_vector3(a, "a"), to_vector3(b, "b"), to_vector3(c, "c"));
         },
         py::arg("volume"), py::arg("a"), py::arg("b"), py::arg("c"),
+        "Guide chapter II (slices in any plane): "
         "The plane through three points (mm, CT frame), normal (b - a) x (c - a); InputError if collinear.");
 
   py::class_<SliceImage>(m, "SliceImage",
+                         "Guide chapter II (slices in any plane): "
                          "A resliced image in HU with its place in the CT frame (imaging/reslice.h): pixel (column c,\n"
                          "row r) is at origin + u * c * pixel + v * r * pixel, mm.")
       .def_property_readonly(
@@ -366,6 +376,7 @@ void bind_imaging(py::module_& m) {
       },
       py::arg("volume"), py::arg("plane") = "frontal", py::arg("at") = py::none(), py::arg("pixel") = 0.0,
       py::arg("slab") = 0.0, py::arg("slab_mode") = "mip",
+      "Guide chapter II (slices in any plane): "
       "A slice of the volume in any plane (guide Figure 1), trilinear across the true slice positions,\n"
       "as `vakhum ct slice` makes it: plane a SlicePlane, or 'axial'/'frontal'/'sagittal' at `at` mm\n"
       "(standard_plane). The image covers the volume's projection onto the plane, every `pixel` mm\n"
@@ -394,12 +405,15 @@ void bind_imaging(py::module_& m) {
       },
       py::arg("volume"), py::arg("min_hu") = 2000.0, py::arg("ball_hu") = 2500.0, py::arg("min_radius") = 1.0,
       py::arg("max_radius") = 5.0, py::arg("threads") = 0,
+      "Guide chapter V (the fiducials that give C_low->up): "
       "The aluminium balls of a volume (`vakhum ct fiducials`; docs/fiducials.md): components at or\n"
       "above min_hu HU, each centre a sub-voxel least-squares fit of a partial-volume sphere model in\n"
       "the CT frame, mm; ordered by slice, row, column. InputError when the threshold takes in bone.");
   m.def("read_fiducial_table", &read_fiducial_table, py::arg("path"),
+        "Guide chapter V (the fiducials that give C_low->up): "
         "Reads a fiducial table (docs/fiducials.md: columns n x y z radius peak_hu voxels, CT frame, mm).");
   m.def("write_fiducial_table", &write_fiducial_table, py::arg("fiducials"), py::arg("path"), py::arg("comment") = "",
+        "Guide chapter V (the fiducials that give C_low->up): "
         "Writes a fiducial table (docs/fiducials.md) atomically, as `vakhum ct fiducials -o` does.");
 }
 

@@ -115,6 +115,7 @@ void bind_kinematics(py::module_& m) {
             set_calibration_landmark(t, landmark, to_vector3(position, "set_landmark"));
           },
           py::arg("landmark"), py::arg("position"),
+          "Guide chapter VI (the PGD file): "
           "Adds or replaces the CAL record of a landmark: position (3,) in its segment's technical frame, mm.")
       .def(
           "set_urp",
@@ -155,9 +156,11 @@ void bind_kinematics(py::module_& m) {
           },
           "The CAL landmarks: code -> position (3,) in its segment's technical frame, mm.")
       .def("frame_count", [](const Trial& t, std::string_view segment) { return segment_dof(t, segment).frame_count(); },
-           py::arg("segment"), "Frames of the segment's DOF record (InputError if it has none).")
+           py::arg("segment"), "Guide chapter VI (the PGD file): "
+                               "Frames of the segment's DOF record (InputError if it has none).")
       .def("interval", [](const Trial& t, std::string_view segment) { return segment_dof(t, segment).interval; },
-           py::arg("segment"), "Seconds between frames of the segment's DOF record.")
+           py::arg("segment"), "Guide chapter VI (the PGD file): "
+                               "Seconds between frames of the segment's DOF record.")
       .def(
           "dof",
           [](py::object self, std::string_view segment) {
@@ -260,10 +263,13 @@ void bind_kinematics(py::module_& m) {
       "Reads a PGD trial (guide chapter VI; docs/pgd-format.md), plain or gzip-compressed, also from\n"
       "inside a .zip archive (DATA/vakhum_pgd_invivo/x.zip/member.pgd). ParseError with file:line.");
   m.def("parse_pgd", &parse_pgd, py::arg("text"), py::arg("source_name") = "<string>",
-        py::call_guard<py::gil_scoped_release>(), "Parses PGD text; source_name names it in error messages.");
+        py::call_guard<py::gil_scoped_release>(), "Guide chapter VI (the PGD file): "
+                                                  "Parses PGD text; source_name names it in error messages.");
   m.def("format_pgd", &format_pgd, py::arg("trial"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter VI (the PGD file): "
         "The canonical PGD text of a trial (a canonical file reads and writes back byte for byte).");
   m.def("write_pgd", &write_pgd, py::arg("trial"), py::arg("path"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter VI (the PGD file): "
         "Writes a trial as PGD, atomically (a failure leaves nothing).");
   m.def("example_trial", &example_trial,
         "The example walking trial bundled with vakhum: 7 segments, carrying the guide's §6.2-6.3\n"
@@ -301,6 +307,7 @@ void bind_kinematics(py::module_& m) {
         return result;
       },
       py::arg("path"),
+      "Guide chapter VI (trials exchanged with OpenSim): "
       "Reads an OpenSim TRC marker file (docs/opensim.md): a dict with 'rate' (Hz), 'units', 'time' (frames,)\n"
       "in s, and 'markers': name -> (frames, 3) positions in the file's units (NaN where not seen).");
   m.def(
@@ -318,6 +325,7 @@ void bind_kinematics(py::module_& m) {
       py::arg("trial"), py::arg("path"), py::arg("sides") = std::vector<std::string>{"right", "left"},
       py::arg("hip_centre") = "femoral_head", py::arg("assign") = LandmarkAssignment{},
       py::arg("knee_flexion_negative") = false,
+      "Guide chapter VII (the frame annex: joint angles): "
       "The joint angles of joint_angles() written as `vakhum pgd angles -o` does, by extension: .csv, or an\n"
       "OpenSim storage file .mot/.sto (docs/opensim.md: inDegrees=yes, columns hip_flexion_r, ...,\n"
       "knee_angle_r, ...); knee_flexion_negative gives gait2392's knee_angle sign. Degrees. Atomic.");
@@ -340,9 +348,11 @@ void bind_kinematics(py::module_& m) {
         return result;
       },
       py::arg("path"),
+      "Guide chapter VI (trials exchanged with OpenSim): "
       "Reads an OpenSim storage file (.mot/.sto, docs/opensim.md): a dict with 'name', 'in_degrees',\n"
       "'columns' (the labels after time), 'time' (rows,) in s and 'values' (rows, columns).");
   m.def("smooth_trial", &smooth_trial, py::arg("trial"), py::arg("cutoff_hz"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter VI (§6.4, the smoothed trials): "
         "The trial with every DOF record low-pass filtered (the 'sm' simulations of vakhum_simulation):\n"
         "order-2 Butterworth, forward and backward, as scipy.signal.filtfilt; rotations through\n"
         "continuous quaternions (kinematics/smoothing.h).");
@@ -351,6 +361,7 @@ void bind_kinematics(py::module_& m) {
         py::arg("landmark"), py::arg("assign") = LandmarkAssignment{},
         "The segment code of a CAL landmark (guide §6.1, Table 4), or '' if it has none.");
   m.def("segment_name", [](std::string_view code) { return std::string(segment_name(code)); }, py::arg("code"),
+        "Guide chapter VI (Table 4, the segment codes): "
         "'IPE' -> 'pelvis', 'RTH' -> 'right thigh', ...");
   m.attr("segment_codes") = py::tuple(py::cast(std::vector<std::string>(segment_codes.begin(), segment_codes.end())));
 }

@@ -118,11 +118,14 @@ void bind_landmarks(py::module_& m) {
         "the guide prints it (Tables 4, 6, 7, 8: groups of columns side by side). ParseError with file:line.");
   m.def("parse_landmark_table", &parse_landmark_table, py::arg("text"), py::arg("source_name") = "<string>",
         py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter VII (Table 6, the landmark files): "
         "Parses landmark table text (the formats of read_landmark_table); source_name names it in errors.");
   m.def("format_landmark_table", &format_landmark_table, py::arg("table"), py::call_guard<py::gil_scoped_release>(),
+        "Guide chapter VII (Table 6, the landmark files): "
         "The canonical TSV of a table (docs/landmark-tables.md): header, rows by N, mm rounded to 1e-6.");
   m.def("write_landmark_table", &write_landmark_table, py::arg("table"), py::arg("path"),
-        py::call_guard<py::gil_scoped_release>(), "Writes the canonical TSV of a table, atomically.");
+        py::call_guard<py::gil_scoped_release>(), "Guide chapter VII (Table 6, the landmark files): "
+                                                  "Writes the canonical TSV of a table, atomically.");
   m.def(
       "infer_protocol", [](const LandmarkTable& t) { return std::string(protocol_name(infer_protocol(t))); },
       py::arg("table"),

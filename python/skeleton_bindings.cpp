@@ -208,15 +208,20 @@ void bind_skeleton(py::module_& m) {
           "(||L^T L - I||, det L, rigid): how far the linear part L is from a rotation; rigid when both\n"
           "errors are within 1e-4.");
   m.def("read_alignment", &read_alignment, py::arg("path"),
+        "Guide chapter V (C_low->up): "
         "Reads an alignment file (docs/alignment-format.md); ParseError naming the file and line.");
   m.def("parse_alignment", &parse_alignment, py::arg("text"), py::arg("name") = "<string>",
+        "Guide chapter V (C_low->up): "
         "Parses alignment text; name is the file name used in messages.");
   m.def("format_alignment", &format_alignment, py::arg("alignment"),
+        "Guide chapter V (C_low->up): "
         "The canonical alignment text: a comment, `from LOW to UP`, 4 rows of 4 numbers (each the shortest\n"
         "text that reads back exactly).");
   m.def("write_alignment", &write_alignment, py::arg("alignment"), py::arg("path"),
+        "Guide chapter V (C_low->up): "
         "Writes format_alignment() atomically.");
   m.def("inverse_alignment", &inverse_alignment, py::arg("alignment"),
+        "Guide chapter V (C_low->up): "
         "C^-1: the alignment up -> low, frames swapped (a general inverse; InputError if singular).");
   m.def(
       "align_mesh",
@@ -311,6 +316,7 @@ void bind_skeleton(py::module_& m) {
             return *row;
           },
           py::arg("subject"), py::arg("segment"),
+          "Guide §6.4 (Table 3): "
           "The row of a subject and segment (any spelling: 'S6', 'Right Thigh'), or None.");
   m.def("read_registration_table", &read_registration_table, py::arg("path"),
         "Reads Table 3 (docs/registration-table.md): the guide's printed layout or the TSV\n"
@@ -318,8 +324,10 @@ void bind_skeleton(py::module_& m) {
   m.def("parse_registration_table", &parse_registration_table, py::arg("text"), py::arg("name") = "<string>",
         "Parses Table 3 text, either layout; name is used in messages.");
   m.def("format_registration_table_tsv", &format_registration_table_tsv, py::arg("table"),
+        "Guide §6.4 (Table 3): "
         "The canonical TSV of a registration table.");
   m.def("write_registration_table_tsv", &write_registration_table_tsv, py::arg("table"), py::arg("path"),
+        "Guide §6.4 (Table 3): "
         "Writes the canonical TSV atomically.");
   m.def(
       "ct_to_kinematics",

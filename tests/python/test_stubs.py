@@ -1,7 +1,10 @@
 """The type stubs (python/vakhum/__init__.pyi) declare exactly the module's
-public names, and every public function and class has a docstring."""
+public names, and every public function and class has a docstring that names
+what of the guide it implements: an equation, a chapter, a section or a
+table (issue 12)."""
 import ast
 import inspect
+import re
 from pathlib import Path
 
 import vakhum
@@ -47,12 +50,18 @@ def test_stubs_name_every_method_and_no_other():
         assert sorted(actual - members) == [], f"{name}: not in the stubs"
 
 
-def test_every_function_and_class_has_a_docstring():
+GUIDE_REFERENCE = re.compile(r"Eq\. ?\d|[Cc]hapter [IVX]+|§\d|Table \d")
+
+
+def test_every_function_and_class_has_a_docstring_that_names_the_guide():
     for name in public(dir(compiled)):
         value = getattr(compiled, name)
         if callable(value):
             assert (value.__doc__ or "").strip(), f"{name} has no docstring"
+            if not (inspect.isclass(value) and issubclass(value, BaseException)):
+                assert GUIDE_REFERENCE.search(value.__doc__), f"{name}: the docstring names no equation or chapter"
         if inspect.isclass(value) and not issubclass(value, BaseException):
             for member, function in inspect.getmembers(value):
                 if not member.startswith("_") and callable(function):
                     assert (function.__doc__ or "").strip(), f"{name}.{member} has no docstring"
+                    assert GUIDE_REFERENCE.search(function.__doc__), f"{name}.{member}: names no equation or chapter"
