@@ -61,13 +61,6 @@ std::uint64_t load_eight(const char* p) {
   return word;
 }
 
-// Whether all eight bytes are '0'..'9' (0x30..0x39): the high nibble is 3,
-// and adding 6 does not carry into it.
-bool is_eight_digits(std::uint64_t word) {
-  return ((word & 0xF0F0F0F0F0F0F0F0u) | (((word + 0x0606060606060606u) & 0xF0F0F0F0F0F0F0F0u) >> 4)) ==
-         0x3333333333333333u;
-}
-
 // The number the eight digits spell: pairs, then fours, then the eight
 // combined by multiplication (the SWAR method of Lemire's fast_float).
 std::uint32_t value_of_eight_digits(std::uint64_t word) {
@@ -76,6 +69,16 @@ std::uint32_t value_of_eight_digits(std::uint64_t word) {
   const std::uint64_t mask = 0x000000FF000000FFu;
   const std::uint64_t mul1 = 100 + (1000000ull << 32), mul2 = 1 + (10000ull << 32);
   return static_cast<std::uint32_t>(((word & mask) * mul1 + ((word >> 16) & mask) * mul2) >> 32);
+}
+
+// How many of the eight characters, from the first, are digits (0 to 8):
+// a byte is a digit when byte ^ '0' is below 10, which adding 0x76 to its
+// low 7 bits shows in bit 7 (no carry leaves a byte), as does a byte of
+// 0x80 or more.
+int leading_digits(std::uint64_t word) {
+  const std::uint64_t x = word ^ 0x3030303030303030u;
+  const std::uint64_t not_digit = (((x & 0x7F7F7F7F7F7F7F7Fu) + 0x7676767676767676u) | x) & 0x8080808080808080u;
+  return not_digit == 0 ? 8 : std::countr_zero(not_digit) / 8;
 }
 
 // 17 to 19 digits (2^53 < m < 10^19, most doubles printed in full): m and
@@ -112,9 +115,19 @@ std::from_chars_result scan_double(const char* first, const char* last, double& 
   const bool negative = p != last && *p == '-';
   if (negative) ++p;
   std::uint64_t mantissa = 0;  // wraps past 19 digits, which then go to from_chars
-  const auto add_digits = [&](int& count) {  // eight at a time while they last, then one by one
-    for (std::uint64_t eight; last - p >= 8 && (eight = load_eight(p), is_eight_digits(eight)); p += 8, count += 8) {
-      mantissa = 100000000 * mantissa + value_of_eight_digits(eight);
+  static constexpr std::uint64_t powers_of_ten_int[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  const auto add_digits = [&](int& count) {
+    // Eight characters at a time: their leading digits, right-aligned in
+    // a word of '0's, are one value_of_eight_digits; a run of eight goes on.
+    while (last - p >= 8) {
+      const std::uint64_t eight = load_eight(p);
+      const int n = leading_digits(eight);
+      if (n == 0) return;
+      const std::uint64_t aligned = n == 8 ? eight : (eight << (8 * (8 - n))) | (0x3030303030303030u >> (8 * n));
+      mantissa = powers_of_ten_int[n] * mantissa + value_of_eight_digits(aligned);
+      p += n;
+      count += n;
+      if (n < 8) return;
     }
     for (; p != last && static_cast<unsigned>(*p - '0') < 10; ++p, ++count) mantissa = 10 * mantissa + (*p - '0');
   };

@@ -11,8 +11,11 @@ namespace vakhum {
 namespace {
 
 // scan_double against libstdc++'s std::from_chars: the same value (bit for
-// bit, signed zeros included), the same end and the same error.
-void expect_like_from_chars(const std::string& text) {
+// bit, signed zeros included), the same end and the same error; for the
+// text alone, and followed by bytes that end a number (or go on with it),
+// as in a file, where eight bytes at a time are read past a short number:
+// the bytes just below '0' and above '9', and bytes of 0x80 and over.
+void expect_one_like_from_chars(const std::string& text) {
   double expected = -123.0, got = -123.0;
   const auto want = std::from_chars(text.data(), text.data() + text.size(), expected, std::chars_format::general);
   const auto have = scan_double(text.data(), text.data() + text.size(), got);
@@ -20,6 +23,12 @@ void expect_like_from_chars(const std::string& text) {
   ASSERT_EQ(have.ptr, want.ptr) << "'" << text << "'";
   if (want.ec == std::errc()) {
     ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << "'" << text << "': " << got << " vs " << expected;
+  }
+}
+
+void expect_like_from_chars(const std::string& text) {
+  for (const char* tail : {"", " 12345678", "\t-1.5\n", "/0123456", ":9876543", "\xb0\xb9\x80\xff\x30\x39x", "e+"}) {
+    expect_one_like_from_chars(text + tail);
   }
 }
 
