@@ -10,9 +10,9 @@
 namespace vakhum {
 namespace {
 
-constexpr std::size_t block = std::size_t{1} << 16;
+constexpr std::size_t summary_block = std::size_t{1} << 16;
 
-std::size_t block_count(std::size_t n) { return (n + block - 1) / block; }
+std::size_t block_count(std::size_t n) { return (n + summary_block - 1) / summary_block; }
 
 }  // namespace
 
@@ -25,8 +25,8 @@ MeshSummary mesh_summary(const TriMesh& mesh, std::size_t threads) {
   const std::size_t vertex_blocks = block_count(mesh.vertices.size());
   std::vector<Eigen::AlignedBox3d> boxes(vertex_blocks);
   parallel_for(vertex_blocks, threads, [&](std::size_t b, std::size_t) {
-    const std::size_t last = std::min(mesh.vertices.size(), (b + 1) * block);
-    for (std::size_t v = b * block; v < last; ++v) boxes[b].extend(mesh.vertices[v]);
+    const std::size_t last = std::min(mesh.vertices.size(), (b + 1) * summary_block);
+    for (std::size_t v = b * summary_block; v < last; ++v) boxes[b].extend(mesh.vertices[v]);
   });
   for (const Eigen::AlignedBox3d& box : boxes) summary.bounding_box.extend(box);
 
@@ -35,9 +35,9 @@ MeshSummary mesh_summary(const TriMesh& mesh, std::size_t threads) {
   const std::size_t facet_blocks = block_count(mesh.triangles.size());
   std::vector<double> areas(facet_blocks, 0.0), volumes(facet_blocks, 0.0);
   parallel_for(facet_blocks, threads, [&](std::size_t b, std::size_t) {
-    const std::size_t last = std::min(mesh.triangles.size(), (b + 1) * block);
+    const std::size_t last = std::min(mesh.triangles.size(), (b + 1) * summary_block);
     double area = 0.0, volume = 0.0;
-    for (std::size_t f = b * block; f < last; ++f) {
+    for (std::size_t f = b * summary_block; f < last; ++f) {
       const auto& t = mesh.triangles[f];
       const Eigen::Vector3d a = mesh.vertices[t[0]] - origin;
       const Eigen::Vector3d p = mesh.vertices[t[1]] - origin;
