@@ -200,7 +200,8 @@ void add_ls_command(CLI::App& db, Action& run) {
       ->check(CLI::IsMember({"doc", "ct", "landmarks", "alignment", "registration", "mesh", "fe", "pgd", "simulation",
                              "other"}));
   ls->add_option("--format", o->filter.format, "dicom, stl, surf, vrml, obj, ply, pgd, nastran, neutral, ansys, ...");
-  ls->add_option("--bone", o->filter.bone, "femur, tibia, ... (any spelling of the bone names; a side in it, femur_r, filters by that side too)");
+  ls->add_option("--bone", o->filter.bone,
+                 "femur, tibia, ... (any spelling of the bone names; a side in it, femur_r, filters by that side too)");
   ls->add_option("--side", o->filter.side, "right, left, r, l");
   ls->add_option("--resolution", o->filter.resolution, "full, medium, small (Table 2)")
       ->check(CLI::IsMember({"full", "medium", "small"}));

@@ -133,16 +133,15 @@ void add_demo_command(CLI::App& app, const Globals& globals, Action& run) {
       ->delimiter(',')
       ->check(CLI::Range(1, 6))
       ->capture_default_str();
-  std::vector<std::string> bone_names = {"all"};
-  for (synthetic::Bone bone : synthetic::all_bones) {
-    for (Side side : {Side::right, Side::left}) {
-      bone_names.push_back(synthetic::bone_model_name(bone, side));
-    }
-  }
   demo_app->add_option("--fe-bones", o->fe_bones,
                        "Bones to mesh for chapter IV, comma-separated (femur_r, tibia_l, ...), or all: every bone")
       ->delimiter(',')
-      ->check(CLI::IsMember(bone_names))
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            if (name == "all" || synthetic::bone_model_of(name)) return std::string();
+            return "'" + name + "': expected femur_r, tibia_l, ... or all";
+          },
+          "BONE"))
       ->capture_default_str();
   demo_app->add_flag("--mkdir", o->mkdir, "Create the missing folders above the output folder");
   demo_app->add_flag("--json", o->json, "Print the chapters and files as JSON");

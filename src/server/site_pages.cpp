@@ -341,8 +341,9 @@ std::string grid_html(const std::vector<const CatalogEntry*>& entries, const std
           if (i) html += ' ';
           const CatalogEntry& e = *sorted[i];
           const std::string folder = variant(e);
-          html += link(entry_href(e), upper(e.format.empty() ? "file" : e.format) + (folder.empty() ? "" : " (" + folder + ")"),
-                       "title=\"" + esc(e.path) + "\"");
+          const std::string text =
+              upper(e.format.empty() ? "file" : e.format) + (folder.empty() ? "" : " (" + folder + ")");
+          html += link(entry_href(e), text, "title=\"" + esc(e.path) + "\"");
         }
       }
       html += "</td>";

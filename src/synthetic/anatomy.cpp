@@ -237,6 +237,15 @@ std::string bone_model_name(Bone bone, Side side) {
   return std::string(bone_word(bone)) + (side == Side::right ? "_r" : "_l");
 }
 
+std::optional<BoneModelId> bone_model_of(std::string_view name) {
+  for (Bone bone : all_bones) {
+    for (Side side : {Side::right, Side::left}) {
+      if (name == bone_model_name(bone, side)) return BoneModelId{bone, side};
+    }
+  }
+  return std::nullopt;
+}
+
 double bone_distance(Bone bone, Side side, const Eigen::Vector3d& p) {
   return right_bone(bone, side == Side::right ? p : mirrored(p));
 }

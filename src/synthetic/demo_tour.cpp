@@ -231,22 +231,18 @@ void fe_chapter(Context& c) {
   const json& levels = c.truth["fe_levels"];
   if (levels.empty()) return;
   // The right femur's finest level if it was meshed, else the first bone's.
-  const bool has_femur = std::any_of(levels.begin(), levels.end(), [](const json& l) { return l["bone"] == "femur_r"; });
+  const bool has_femur =
+      std::any_of(levels.begin(), levels.end(), [](const json& l) { return l["bone"] == "femur_r"; });
   const std::string name = has_femur ? "femur_r" : levels.front()["bone"].get<std::string>();
   int level = 0;
   for (const json& l : levels) {
     if (l["bone"] == name) level = std::max(level, l["level"].get<int>());
   }
-  Bone bone = Bone::femur;
-  Side side = Side::right;
-  for (Bone b : all_bones) {
-    for (Side s : {Side::right, Side::left}) {
-      if (bone_model_name(b, s) == name) {
-        bone = b;
-        side = s;
-      }
-    }
+  const std::optional<BoneModelId> model = bone_model_of(name);
+  if (!model) {
+    throw InputError((c.root / "DOC/truth.json").string() + ": fe_levels names no bone model: '" + name + "'");
   }
+  const auto [bone, side] = *model;
   const FeMesh mesh = read_fe_mesh(c.root / "DATA/vakhum_fem" / (subj() + "_fem.zip") /
                                    (name + "_level" + std::to_string(level) + ".neu"));
   const TriMesh surface = read_mesh(model_path(c.root, bone, side, "full"));

@@ -354,10 +354,9 @@ SubjectSummary write_synthetic_subject(const fs::path& root, const SubjectOption
     throw InputError(root.string() + ": the synthetic subject needs an empty folder");
   }
   for (const std::string& name : options.fe_bones) {
-    if (name == "all") continue;
-    bool known = false;
-    for (Bone bone : all_bones) known |= name == bone_model_name(bone, Side::right) || name == bone_model_name(bone, Side::left);
-    if (!known) throw InputError("FE bone '" + name + "': expected a bone model name such as femur_r or tibia_l, or all");
+    if (name != "all" && !bone_model_of(name)) {
+      throw InputError("FE bone '" + name + "': expected a bone model name such as femur_r or tibia_l, or all");
+    }
   }
   SubjectSummary summary;
   Tree tree(root, summary);

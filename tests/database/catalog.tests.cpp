@@ -242,7 +242,8 @@ TEST_P(CatalogOn, a_bone_name_with_a_side_lists_that_side_only) {
   EntryFilter contradiction;
   contradiction.bone = "femur_r";
   contradiction.side = "left";
-  test::expect_input_error([&] { normalised_filter(contradiction); }, "--bone 'femur_r' names the right side, --side the left");
+  test::expect_input_error([&] { normalised_filter(contradiction); },
+                           "--bone 'femur_r' names the right side, --side the left");
 }
 
 TEST_P(CatalogOn, the_kind_comes_from_the_content_wherever_the_file_sits) {

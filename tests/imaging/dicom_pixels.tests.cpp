@@ -55,7 +55,8 @@ TEST(DicomPixels, uncompressed_rle_and_jpeg_lossless_decode_to_the_same_hounsfie
 TEST(DicomPixels, a_transfer_syntax_gdcm_cannot_decode_is_refused_by_name) {
   ScratchDirectory scratch;
   // Same length UID: JPEG Lossless SV1 (...4.70) becomes JPIP Referenced (...4.94).
-  std::string bytes = read_file(test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
+  std::string bytes = read_file(
+      test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
   const std::size_t at = bytes.find("1.2.840.10008.1.2.4.70");
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 22, "1.2.840.10008.1.2.4.94");

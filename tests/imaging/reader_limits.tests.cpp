@@ -441,7 +441,8 @@ TEST(DicomPixels, a_jpeg_or_jpeg_ls_frame_header_that_contradicts_the_header_is_
 // abort, found by fuzzing): the JPEG header is walked to its scan.
 TEST(DicomPixels, bytes_between_the_marker_segments_of_a_jpeg_header_are_refused_before_gdcm_reads_it) {
   ScratchDirectory scratch;
-  const std::string bytes = read_file(test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
+  const std::string bytes = read_file(
+      test::write_one_slice(scratch / "ct", gdcm::TransferSyntax::JPEGLosslessProcess14_1));
   const std::size_t frame = bytes.find("\xff\xc3");  // SOF3, 11 bytes for one component: the next marker after it
   ASSERT_NE(frame, std::string::npos);
   const std::size_t next = frame + 2 + 11;

@@ -25,6 +25,27 @@ double extent(Bone bone, Side side, const V& from, const V& direction) {
   return t;
 }
 
+// The file names of the models (the FE set's --fe-bones): the guide's bone
+// words with _r or _l, and nothing else.
+TEST(SyntheticAnatomy, bone_model_names_read_back_to_their_bone_and_side) {
+  EXPECT_EQ(bone_model_name(Bone::hemipelvis, Side::left), "iliac_l");
+  EXPECT_EQ(bone_model_name(Bone::forefoot, Side::right), "forefoot_r");
+  std::size_t names = 0;
+  for (Bone bone : all_bones) {
+    for (Side side : {Side::right, Side::left}) {
+      const auto model = bone_model_of(bone_model_name(bone, side));
+      ASSERT_TRUE(model.has_value());
+      EXPECT_EQ(model->bone, bone);
+      EXPECT_EQ(model->side, side);
+      ++names;
+    }
+  }
+  EXPECT_EQ(names, 16u);
+  for (const char* other : {"femur", "femur_x", "right_femur", "Femur_r", "femur_r ", "", "all"}) {
+    EXPECT_FALSE(bone_model_of(other).has_value()) << other;
+  }
+}
+
 TEST(SyntheticAnatomy, has_adult_dimensions) {
   const auto lm = standing_landmarks();
   // The femoral head: 23 mm radius around RFH.

@@ -43,7 +43,8 @@ TEST(SubjectCacheFolder, is_under_xdg_cache_home_else_home_dot_cache_and_names_t
   SubjectOptions options;
   {
     const ScopedEnvironment xdg("XDG_CACHE_HOME", "/tmp/xdg");
-    EXPECT_EQ(subject_cache_folder(options), fs::path("/tmp/xdg/vakhum/subject901-256-noise0.500000-seed2002-fe1234-femur_r-layout2"));
+    EXPECT_EQ(subject_cache_folder(options),
+              fs::path("/tmp/xdg/vakhum/subject901-256-noise0.500000-seed2002-fe1234-femur_r-layout2"));
   }
   const ScopedEnvironment xdg("XDG_CACHE_HOME", "");
   const ScopedEnvironment home("HOME", "/home/u");

@@ -20,6 +20,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,14 @@ std::string_view bone_word(Bone bone);
 
 /// The name of a bone's models and meshes in the files: "femur_r", "iliac_l".
 std::string bone_model_name(Bone bone, Side side);
+
+/// A bone model's bone and side from its name (bone_model_name's inverse);
+/// nullopt for any other name.
+struct BoneModelId {
+  Bone bone;
+  Side side;
+};
+std::optional<BoneModelId> bone_model_of(std::string_view name);
 
 /// Signed distance to a bone's outer surface, mm, negative inside; `p` in
 /// the standing global frame.

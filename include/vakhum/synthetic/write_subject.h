@@ -9,8 +9,8 @@
 //   DATA/vakhum_dicom/subj901_dataset{1,2}_sequence{1,2,3}.zip    CT (chapter II)
 //   DATA/vakhum_stl|surf|vrml/subj901_<bone>_<r|l>_<full|medium|small>.zip   (chapter III)
 //   DATA/vakhum_landmarks/subj901_landmarks.zip                  landmarks, alignment, Table 3
-//   DATA/vakhum_fem/subj901_fem.zip                              hexahedral meshes with materials, without
-//                                                                (without_materials/), registered (registered/), TIFFs (chapter IV)
+//   DATA/vakhum_fem/subj901_fem.zip                              hexahedral meshes (chapter IV): with materials,
+//                                                                without_materials/, registered/, TIFF pictures
 //   DATA/vakhum_pgd_invivo/subj901_pgd_invivo.zip                walking and sit-to-stand (chapter VI)
 //   DATA/vakhum_pgd_register/subj901-902_pgd_register.zip       raw/ and smoothed/ (§6.4)
 //   DATA/vakhum_simulation/subj901_simulation.zip                HANIMsimulation/ seg, bon, sm
