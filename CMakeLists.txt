@@ -123,6 +123,7 @@ add_library(vakhum
   src/surface/mesh_json.cpp
   src/surface/mesh_distance.cpp
   src/io/parse_error.cpp
+  src/io/loadable_module.cpp
   src/io/ascii_case.cpp
   src/io/atomic_output.cpp
   src/io/mapped_file.cpp
@@ -187,12 +188,9 @@ add_library(vakhum
   src/surface/vrml_writer.cpp
   src/imaging/volume.cpp
   src/imaging/voxel_allocator.cpp
-  src/imaging/dicom_screen.cpp
-  src/imaging/dicom_header.cpp
+  src/imaging/dicom_module.cpp
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp
-  src/imaging/dicom_pixels.cpp
-  src/imaging/dicom_series_writer.cpp
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp
   src/imaging/volume_resampling.cpp
@@ -236,7 +234,6 @@ add_library(vakhum
   src/database/entry_content.cpp
   src/database/catalog.cpp
   src/database/sqlite_catalog.cpp
-  src/database/postgres_catalog.cpp
   src/database/text_search.cpp
   src/database/index_repository.cpp
   src/database/entry_dataset.cpp
@@ -303,14 +300,11 @@ target_include_directories(vakhum PUBLIC
   $<INSTALL_INTERFACE:include>)
 # nlohmann_json is public: the catalog entries carry their figures as JSON.
 target_link_libraries(vakhum PUBLIC Eigen3::Eigen Threads::Threads ZLIB::ZLIB nlohmann_json::nlohmann_json)
-target_link_libraries(vakhum PRIVATE gdcmMSFF PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 ${LIBPQXX_LINK_LIBRARIES} OpenSSL::Crypto TIFF::TIFF
+target_link_libraries(vakhum PRIVATE PNG::PNG PkgConfig::LIBZIP SQLite::SQLite3 OpenSSL::Crypto TIFF::TIFF
                                      PkgConfig::CMARK_GFM
-                                     ${FREETYPE_LIBRARIES})
-# FreeType's and libpqxx's headers only where they are used, so that their
-# include folders do not change the command line (and the ccache key) of
-# every source.
-set_source_files_properties(src/database/postgres_catalog.cpp PROPERTIES
-                            INCLUDE_DIRECTORIES "${LIBPQXX_INCLUDE_DIRS}")
+                                     ${FREETYPE_LIBRARIES} ${CMAKE_DL_LIBS})
+# FreeType's headers only where they are used, so that their include folders
+# do not change the command line (and the ccache key) of every source.
 set_source_files_properties(src/imaging/raster_text.cpp PROPERTIES
                             INCLUDE_DIRECTORIES "${FREETYPE_INCLUDE_DIRS}"
                             COMPILE_DEFINITIONS VAKHUM_FONT_FILE="${VAKHUM_FONT_FILE}")
@@ -321,13 +315,46 @@ set_source_files_properties(src/server/site.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(vakhum PRIVATE Boost::headers)
 vakhum_strict_warnings(vakhum)
 set_target_properties(vakhum PROPERTIES UNITY_BUILD ${VAKHUM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 16)
-if(VAKHUM_PYTHON)
-  # The static library goes into the Python module, a shared object. Without
-  # semantic interposition the compiler still inlines and calls directly as
-  # it does for the executable.
-  set_target_properties(vakhum PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(vakhum PRIVATE -fno-semantic-interposition)
-endif()
+# The static library goes into shared objects: the modules below and the
+# Python module. Without semantic interposition the compiler still inlines
+# and calls directly as it does for the executable.
+set_target_properties(vakhum PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(vakhum PRIVATE -fno-semantic-interposition)
+
+# The loadable modules (src/io/loadable_module.h, docs/building.md): GDCM and
+# libpqxx cost some 25 ms at every start-up (GDCM's dictionaries, libpq's
+# Kerberos, LDAP and GnuTLS), so they are loaded when DICOM or a PostgreSQL
+# catalog is first used. Each module holds its sources and the parts of the
+# static library they call, its symbols hidden but for its entry function;
+# it is looked for in this build folder or the installed $libdir/vakhum.
+set(VAKHUM_INSTALL_MODULE_DIR ${CMAKE_INSTALL_FULL_LIBDIR}/vakhum)
+set_source_files_properties(src/io/loadable_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "VAKHUM_BUILD_MODULE_DIR=\"${CMAKE_CURRENT_BINARY_DIR}\";VAKHUM_INSTALL_MODULE_DIR=\"${VAKHUM_INSTALL_MODULE_DIR}\";VAKHUM_INSTALL_MODULE_SUBDIR=\"${CMAKE_INSTALL_LIBDIR}/vakhum\"")
+target_compile_definitions(vakhum PRIVATE VAKHUM_VERSION="${PROJECT_VERSION}")
+# The forwarders define the module's public functions again: kept out of the
+# unity batches, so that a module never links them for another symbol.
+set_source_files_properties(src/imaging/dicom_module.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+function(vakhum_module name)
+  add_library(${name} MODULE ${ARGN})
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                                           CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_compile_definitions(${name} PRIVATE VAKHUM_VERSION="${PROJECT_VERSION}")
+  target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+  target_link_libraries(${name} PRIVATE vakhum)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL -Wl,--as-needed)
+  vakhum_strict_warnings(${name})
+  install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/vakhum)
+endfunction()
+vakhum_module(vakhum_dicom
+  src/imaging/dicom_screen.cpp
+  src/imaging/dicom_header.cpp
+  src/imaging/dicom_pixels.cpp
+  src/imaging/dicom_series_writer.cpp
+  src/imaging/dicom_module_entry.cpp)
+target_link_libraries(vakhum_dicom PRIVATE gdcmMSFF)
+vakhum_module(vakhum_postgres src/database/postgres_catalog.cpp)
+target_link_libraries(vakhum_postgres PRIVATE ${LIBPQXX_LINK_LIBRARIES})
+target_include_directories(vakhum_postgres PRIVATE ${LIBPQXX_INCLUDE_DIRS})
 
 add_executable(vakhum_cli
   cli/main.cpp
@@ -356,6 +383,7 @@ add_executable(vakhum_cli
 )
 set_target_properties(vakhum_cli PROPERTIES OUTPUT_NAME vakhum)
 target_link_libraries(vakhum_cli PRIVATE vakhum::vakhum CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_dependencies(vakhum_cli vakhum_dicom vakhum_postgres)  # loaded at run time
 vakhum_strict_warnings(vakhum_cli)
 target_precompile_headers(vakhum_cli PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <CLI/CLI.hpp>)
 set_target_properties(vakhum_cli PROPERTIES UNITY_BUILD ${VAKHUM_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)

@@ -21,6 +21,7 @@ set_target_properties(vakhum_python PROPERTIES
   OUTPUT_NAME _vakhum
   LIBRARY_OUTPUT_DIRECTORY ${VAKHUM_PYTHON_PACKAGE_DIR})
 target_link_libraries(vakhum_python PRIVATE vakhum::vakhum)
+add_dependencies(vakhum_python vakhum_dicom vakhum_postgres)  # loaded at run time
 target_include_directories(vakhum_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 vakhum_strict_warnings(vakhum_python)
 target_precompile_headers(vakhum_python PRIVATE ${VAKHUM_PRECOMPILED_HEADERS} <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h>)

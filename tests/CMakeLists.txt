@@ -97,6 +97,7 @@ add_executable(vakhum_tests
   synthetic/gait_trial.tests.cpp
   server/site_pages.tests.cpp
 )
+add_dependencies(vakhum_tests vakhum_dicom vakhum_postgres)  # loaded at run time
 target_link_libraries(vakhum_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main
                                            gdcmMSFF PNG::PNG)  # the CT tests write DICOM fixtures, read PNGs
 target_link_libraries(vakhum_tests PRIVATE nlohmann_json::nlohmann_json)  # the glTF tests read the JSON chunk
@@ -154,6 +155,7 @@ add_executable(vakhum_conformance_tests
   conformance/fe_mesh_conformance.tests.cpp
 )
 target_link_libraries(vakhum_conformance_tests PRIVATE vakhum::vakhum GTest::gtest GTest::gtest_main)
+add_dependencies(vakhum_conformance_tests vakhum_dicom vakhum_postgres)  # loaded at run time
 target_compile_definitions(vakhum_conformance_tests PRIVATE
   VAKHUM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   VAKHUM_SEED_DIR="${CMAKE_SOURCE_DIR}/../shared/seed"

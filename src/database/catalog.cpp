@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "catalog_rows.h"
+#include "postgres_module.h"
 #include "vakhum/io/ascii_case.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/skeleton/bone_names.h"
@@ -151,7 +152,12 @@ bool is_postgres_location(const std::string& location) {
 }
 
 std::unique_ptr<Catalog> open_catalog(const std::string& location, bool read_only) {
-  if (is_postgres_location(location)) return catalog_rows::open_postgres_catalog(location, read_only);
+  if (is_postgres_location(location)) {
+    using catalog_rows::PostgresModule;
+    return module_table<PostgresModule>(catalog_rows::postgres_module_file, catalog_rows::postgres_module_entry,
+                                        "The PostgreSQL catalog", VAKHUM_VERSION)
+        .open_postgres_catalog(location, read_only);
+  }
   return catalog_rows::open_sqlite_catalog(location, read_only);
 }
 

@@ -18,7 +18,8 @@ namespace vakhum::catalog_rows {
 
 /// The SQLite catalog at `file` (sqlite_catalog.cpp).
 std::unique_ptr<Catalog> open_sqlite_catalog(const std::filesystem::path& file, bool read_only);
-/// The PostgreSQL catalog at `location`, a URL or key=value string (postgres_catalog.cpp).
+/// The PostgreSQL catalog at `location`, a URL or key=value string
+/// (postgres_catalog.cpp, in the module vakhum_postgres.so: postgres_module.h).
 std::unique_ptr<Catalog> open_postgres_catalog(const std::string& location, bool read_only);
 
 nlohmann::json facts_json(const NameFacts& facts);

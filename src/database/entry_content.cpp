@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "../io/loadable_module.h"
 #include "vakhum/fe/fe_mesh_io.h"
 #include "vakhum/imaging/dicom_header.h"
 #include "vakhum/io/ascii_case.h"
@@ -149,6 +150,8 @@ EntryContent read_entry_content(const std::filesystem::path& path, std::string_v
   if (part10 || (!text && (bare || in_dicom))) {
     try {
       return dicom_content(path);
+    } catch (const ModuleError&) {  // no DICOM at all: not a problem of this file
+      throw;
     } catch (const std::exception& e) {
       if (part10) return unreadable("ct", "dicom", e);
     }

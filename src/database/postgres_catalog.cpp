@@ -17,6 +17,7 @@
 #include <regex>
 
 #include "catalog_rows.h"
+#include "postgres_module.h"
 #include "vakhum/database/text_search.h"
 #include "vakhum/io/parse_error.h"
 
@@ -334,3 +335,10 @@ std::unique_ptr<Catalog> open_postgres_catalog(const std::string& location, bool
 
 }  // namespace catalog_rows
 }  // namespace vakhum
+
+// The one exported function of vakhum_postgres.so (postgres_module.h).
+extern "C" __attribute__((visibility("default"))) const void* vakhum_postgres_module() {
+  using namespace vakhum::catalog_rows;
+  static const PostgresModule table{{VAKHUM_VERSION, sizeof(PostgresModule)}, &open_postgres_catalog};
+  return &table;
+}

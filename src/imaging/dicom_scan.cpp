@@ -6,6 +6,7 @@
 #include "vakhum/io/parallel.h"
 #include "vakhum/io/input_file.h"
 #include "vakhum/io/parse_error.h"
+#include "../io/loadable_module.h"
 
 namespace vakhum {
 
@@ -28,6 +29,8 @@ DicomScan scan_dicom(const std::filesystem::path& path, std::size_t threads,
           headers[index] = read_dicom_header(files[index]);
         } catch (const ParseError& e) {
           reasons[index] = e.what();
+        } catch (const ModuleError&) {  // no DICOM at all: not a problem of this file
+          throw;
         } catch (const std::exception& e) {  // I/O errors: unreadable file, vanished file
           reasons[index] = files[index].string() + ": " + e.what();
         }

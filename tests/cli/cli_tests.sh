@@ -379,6 +379,22 @@ check "ct info ct.zip: 5 images, 1 dataset" contains "$out" "$zipdir/ct.zip: 5 f
 loose_out=$("$VAKHUM" ct info "$zipdir/loose/ct" 2>&1)
 check "ct info of the archive equals that of the loose folder" \
   test "$(sed 1d <<<"$out" | sed "s|$zipdir/ct.zip|CT|g")" = "$(sed 1d <<<"$loose_out" | sed "s|$zipdir/loose/ct|CT|g")"
+# DICOM is a module loaded on first use (docs/building.md "Loadable modules"):
+# without it the command fails as a broken installation (exit 1), once, and
+# names the module, instead of listing every file as a problem; the start-up
+# of a command without DICOM never loads it.
+mkdir -p "$work/no_modules"
+message=$(VAKHUM_MODULE_DIR="$work/no_modules" "$VAKHUM" ct info "$zipdir/loose/ct" 2>&1)
+check "ct info without the DICOM module: exit 1" test $? -eq 1
+check "ct info without the DICOM module: one line naming it" \
+  test "$(grep -c . <<<"$message")" -eq 1 -a "${message#vakhum: error: DICOM needs the module $work/no_modules/vakhum_dicom.so, which cannot be loaded: }" != "$message"
+check "ct info without the DICOM module: the loader's reason" contains "$message" "No such file or directory"
+check "--version without the modules" env VAKHUM_MODULE_DIR="$work/no_modules" "$VAKHUM" --version
+check "GDCM and libpq are not loaded at start-up" \
+  test "$(LD_DEBUG=libs "$VAKHUM" --version 2>&1 | grep -c 'calling init: .*lib\(gdcm\|pq\)')" -eq 0
+check "GDCM is loaded for DICOM" \
+  test "$(LD_DEBUG=libs "$VAKHUM" ct info "$zipdir/loose/ct" 2>&1 | grep -c 'calling init: .*libgdcmDICT')" -eq 1
+check "mesh info without the modules" env VAKHUM_MODULE_DIR="$work/no_modules" "$VAKHUM" --quiet mesh info "$zipdir/loose/femur.stl"
 out=$("$VAKHUM" ct info "$zipdir/ct.zip/seq2" --json 2>&1)
 check "ct info on a folder inside the archive" python3 -c "
 import json,sys; i=json.loads(sys.argv[1]); sys.exit(0 if i['images'] == 5 else 1)" "$out"

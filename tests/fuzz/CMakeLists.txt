@@ -25,7 +25,7 @@ vakhum_strict_warnings(fuzz_seeds)
 
 # What scripts/fuzz.sh builds to fuzz: the library, the harnesses and the seed writer.
 add_custom_target(fuzz_harnesses)
-add_dependencies(fuzz_harnesses fuzz_seeds)
+add_dependencies(fuzz_harnesses fuzz_seeds vakhum_dicom vakhum_postgres)  # the modules: loaded at run time
 foreach(harness IN LISTS VAKHUM_FUZZ_HARNESSES)
   add_dependencies(fuzz_harnesses fuzz_${harness})
 endforeach()
