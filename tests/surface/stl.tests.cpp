@@ -5,6 +5,8 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <random>
 
 #include "../test_support/expect_error.h"
 #include "../test_support/scratch.h"
@@ -109,6 +111,55 @@ TEST(Stl, vertices_are_welded_by_exact_position_with_minus_zero_as_zero) {
   ASSERT_EQ(mesh.vertices.size(), 4u);
   EXPECT_EQ(mesh.triangles, (std::vector<std::array<std::uint32_t, 3>>{{0, 1, 2}, {0, 2, 3}}));
   EXPECT_EQ(mesh.vertices[3], Eigen::Vector3d(1, 0, double(1e-7f)));
+}
+
+// 200,000 facets over a lattice of 81^3 positions, some corners -0: most
+// positions recur, far apart in the file.
+std::vector<std::array<float, 9>> lattice_facets() {
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> step(-40, 40);
+  std::vector<std::array<float, 9>> facets(200'000);
+  for (auto& facet : facets) {
+    for (float& c : facet) {
+      const int s = step(random);
+      c = s == 0 && random() % 2 ? -0.0f : 0.25f * static_cast<float>(s);
+    }
+  }
+  return facets;
+}
+
+TEST(Stl, binary_numbers_the_vertices_in_the_order_of_their_first_corner) {
+  const std::vector<std::array<float, 9>> facets = lattice_facets();
+  // The oracle: one ordered map over the corners in file order, -0 as 0.
+  std::map<std::array<std::uint32_t, 3>, std::uint32_t> index_of;
+  TriMesh expected;
+  for (const auto& facet : facets) {
+    std::array<std::uint32_t, 3> triangle{};
+    for (int k = 0; k < 3; ++k) {
+      std::array<std::uint32_t, 3> key{};
+      for (int a = 0; a < 3; ++a) key[a] = std::bit_cast<std::uint32_t>(facet[3 * k + a] + 0.0f);
+      const auto [at, added] = index_of.try_emplace(key, static_cast<std::uint32_t>(expected.vertices.size()));
+      if (added) expected.vertices.emplace_back(facet[3 * k] + 0.0f, facet[3 * k + 1] + 0.0f, facet[3 * k + 2] + 0.0f);
+      triangle[k] = at->second;
+    }
+    expected.triangles.push_back(triangle);
+  }
+  const ScratchDirectory dir;
+  const auto path = dir.write("lattice.stl", binary_stl("lattice", facets));
+  const TriMesh mesh = read_stl(path);
+  EXPECT_EQ(mesh.vertices, expected.vertices);
+  EXPECT_EQ(mesh.triangles, expected.triangles);
+}
+
+TEST(Stl, binary_reports_the_first_bad_facet_of_the_file) {
+  std::vector<std::array<float, 9>> facets = lattice_facets();
+  facets[190'000][4] = std::nanf("");
+  facets[100'000][8] = HUGE_VALF;  // the first in the file
+  const ScratchDirectory dir;
+  const auto path = dir.write("bad.stl", binary_stl("bad", facets));
+  test::expect_parse_error([&] { read_stl(path); }, path.string(), 0,
+                           "byte " + std::to_string(84 + 100'000 * 50 + 12 + 8 * 4) +
+                               ": facet 100001, corner 3: coordinate is NaN or infinite");
 }
 
 TEST(Stl, binary_is_told_by_its_size_even_when_the_header_begins_with_solid) {
