@@ -15,12 +15,14 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 #include "vakhum/io/text_scanner.h"
 #include "vakhum/surface/stl.h"
@@ -107,13 +109,20 @@ TriMesh read_binary(std::FILE* file, const std::string& name, std::uint32_t coun
 class TokenStream {
  public:
   TokenStream(std::FILE* file, const std::string& name, std::uintmax_t file_size)
-      : file_(file), name_(name), buffer_(static_cast<std::size_t>(std::min<std::uintmax_t>(chunk_bytes, file_size + 1))) {}
+      : file_(file),
+        name_(name),
+        buffer_(static_cast<std::size_t>(std::min<std::uintmax_t>(chunk_bytes, file_size + 1))),
+        data_(buffer_.data()) {}
+
+  /// The tokens of `text`, read in place (a part of a file already in memory).
+  TokenStream(std::string_view text, const std::string& name)
+      : file_(nullptr), name_(name), data_(text.data()), end_(text.size()), eof_(true) {}
 
   /// The next token; empty at the end of the file.
   std::string_view next() {
     for (;;) {
-      while (begin_ < end_ && is_space(buffer_[begin_])) {
-        if (buffer_[begin_] == '\n') ++line_;
+      while (begin_ < end_ && is_space(data_[begin_])) {
+        if (data_[begin_] == '\n') ++line_;
         ++begin_;
       }
       if (begin_ < end_) break;
@@ -129,9 +138,9 @@ class TokenStream {
     const std::size_t after = begin_ + lower.size();
     if (after > end_) return false;
     for (std::size_t i = 0; i < lower.size(); ++i) {  // (short words: no call to memcmp)
-      if (buffer_[begin_ + i] != lower[i]) return false;
+      if (data_[begin_ + i] != lower[i]) return false;
     }
-    if (after == end_ ? !eof_ : !is_space(buffer_[after])) return false;
+    if (after == end_ ? !eof_ : !is_space(data_[after])) return false;
     begin_ = after;
     return true;
   }
@@ -141,18 +150,18 @@ class TokenStream {
   /// parsed in place, its characters scanned once.
   bool next_number(double& value) {
     if (!look_ahead()) return false;
-    const char* first = buffer_.data() + begin_;
-    const char* last = buffer_.data() + end_;
+    const char* first = data_ + begin_;
+    const char* last = data_ + end_;
     const char* end = scan_number(first, last, value);
     if (end == nullptr || (end == last ? !eof_ : !is_space(*end))) return false;
-    begin_ = static_cast<std::size_t>(end - buffer_.data());
+    begin_ = static_cast<std::size_t>(end - data_);
     return true;
   }
 
   /// The rest of the current line without its blanks at either end (a solid name).
   std::string_view rest_of_line() {
     for (;;) {
-      while (begin_ < end_ && (buffer_[begin_] == ' ' || buffer_[begin_] == '\t')) ++begin_;
+      while (begin_ < end_ && (data_[begin_] == ' ' || data_[begin_] == '\t')) ++begin_;
       if (begin_ < end_) break;
       if (!fill()) return {};
     }
@@ -166,8 +175,8 @@ class TokenStream {
   // follow, so that a short token can be read in place; false at the end.
   bool look_ahead() {
     for (;;) {
-      while (begin_ < end_ && is_space(buffer_[begin_])) {
-        if (buffer_[begin_] == '\n') ++line_;
+      while (begin_ < end_ && is_space(data_[begin_])) {
+        if (data_[begin_] == '\n') ++line_;
         ++begin_;
       }
       if (begin_ < end_) break;
@@ -181,14 +190,14 @@ class TokenStream {
   std::string_view take_until(Stop stop) {
     std::size_t i = begin_;
     for (;;) {
-      while (i < end_ && !stop(buffer_[i])) ++i;
+      while (i < end_ && !stop(data_[i])) ++i;
       if (i < end_) break;
       const std::size_t scanned = i - begin_;
       const bool more = fill();  // moves the partial token to the front
       i = begin_ + scanned;
       if (!more) break;
     }
-    const std::string_view token(buffer_.data() + begin_, i - begin_);
+    const std::string_view token(data_ + begin_, i - begin_);
     begin_ = i;
     return token;
   }
@@ -215,7 +224,8 @@ class TokenStream {
 
   std::FILE* file_;
   const std::string& name_;
-  std::vector<char> buffer_;
+  std::vector<char> buffer_;  // the chunk read from file_, which data_ points to; else empty
+  const char* data_;
   std::size_t begin_ = 0;
   std::size_t end_ = 0;
   std::size_t line_ = 1;
@@ -228,6 +238,11 @@ class AsciiStlParser {
   AsciiStlParser(std::FILE* file, const std::string& name, std::uintmax_t size, std::string hint)
       : tokens_(file, name, size), name_(name), size_(size), hint_(std::move(hint)) {}
 
+  /// A part of a file in memory (parse_part).
+  AsciiStlParser(std::string_view text, const std::string& name)
+      : tokens_(text, name), name_(name), size_(text.size()) {}
+
+  /// The whole file, its corners welded in batches as they are read.
   TriMesh parse() {
     TriMesh mesh;
     // About 250 bytes per facet in the usual layout, half as many vertices as facets.
@@ -248,45 +263,76 @@ class AsciiStlParser {
       points.clear();
       batch_start = mesh.triangles.size();
     };
-    std::string_view token = tokens_.next();
-    if (token.empty()) fail("expected 'solid', found only blanks");
-    while (!token.empty()) {
-      if (!iequals(token, "solid")) fail("expected 'solid' or the end of the file, found " + quoted(token));
-      const auto patch = static_cast<std::uint32_t>(mesh.patches.size());
-      mesh.patches.push_back(MeshPatch{std::string(tokens_.rest_of_line()), "", "", 0});
-      for (;;) {
-        token = tokens_.next();
-        if (iequals(token, "endsolid")) break;
-        if (!iequals(token, "facet")) fail("expected 'facet' or 'endsolid', found " + quoted(token));
-        expect("normal");
-        for (int k = 0; k < 3; ++k) expect_word("a normal component");  // recomputed, never trusted
-        expect("outer");
-        expect("loop");
-        for (int corner = 0; corner < 3; ++corner) {
-          expect("vertex");
-          for (int k = 0; k < 3; ++k) {
-            double value;
-            if (!tokens_.next_number(value)) {  // a long token, or not a number: read as a word
-              const std::string_view number = expect_word("a vertex coordinate");
-              if (!parse_number(number, value)) fail("vertex coordinate " + quoted(number) + " is not a finite number");
-            }
-            points.push_back(value);
-          }
-        }
-        expect("endloop");
-        expect("endfacet");
-        mesh.triangles.push_back({});  // its corners come with the batch
-        mesh.triangle_patch.push_back(patch);
-        if (points.size() == 9 * batch_facets) weld();
-      }
-      tokens_.rest_of_line();  // the name repeated after endsolid
-      token = tokens_.next();
-    }
+    read_solids(
+        false, false,
+        [&](const double* corners) {
+          points.insert(points.end(), corners, corners + 9);
+          mesh.triangles.push_back({});  // its corners come with the batch
+          mesh.triangle_patch.push_back(static_cast<std::uint32_t>(mesh.patches.size() - 1));
+          if (points.size() == 9 * batch_facets) weld();
+        },
+        [&](std::string_view solid) { mesh.patches.push_back(MeshPatch{std::string(solid), "", "", 0}); });
+    if (mesh.patches.empty()) fail("expected 'solid', found only blanks");
     weld();
     return mesh;
   }
 
+  /// A part of the file that begins at a line of a facet (inside a solid),
+  /// or at the file's start when `at_start`: the nine coordinates of each
+  /// facet to `points`, the solids begun in it as (facets before, name) to
+  /// `solids`. Returns whether a solid is open at the part's end.
+  bool parse_part(bool at_start, std::vector<double>& points,
+                  std::vector<std::pair<std::size_t, std::string>>& solids) {
+    return read_solids(
+        !at_start, true, [&](const double* corners) { points.insert(points.end(), corners, corners + 9); },
+        [&](std::string_view solid) { solids.emplace_back(points.size() / 9, solid); });
+  }
+
  private:
+  // The grammar: solids of facets, from inside a solid (its 'solid' line
+  // read) when `inside`. Each facet's nine coordinates go to on_facet, each
+  // solid's name to on_solid. Returns at the end of the tokens, false when
+  // no solid is open; inside one, true when `may_end_inside` (a part cut at
+  // a facet), else an error.
+  template <class OnFacet, class OnSolid>
+  bool read_solids(bool inside, bool may_end_inside, OnFacet&& on_facet, OnSolid&& on_solid) {
+    for (;;) {
+      if (!inside) {
+        const std::string_view token = tokens_.next();
+        if (token.empty()) return false;
+        if (!iequals(token, "solid")) fail("expected 'solid' or the end of the file, found " + quoted(token));
+        on_solid(tokens_.rest_of_line());
+        inside = true;
+      }
+      const std::string_view token = tokens_.next();
+      if (token.empty() && may_end_inside) return true;
+      if (iequals(token, "endsolid")) {
+        tokens_.rest_of_line();  // the name repeated after endsolid
+        inside = false;
+        continue;
+      }
+      if (!iequals(token, "facet")) fail("expected 'facet' or 'endsolid', found " + quoted(token));
+      expect("normal");
+      for (int k = 0; k < 3; ++k) expect_word("a normal component");  // recomputed, never trusted
+      expect("outer");
+      expect("loop");
+      double corners[9];
+      for (int corner = 0; corner < 3; ++corner) {
+        expect("vertex");
+        for (int k = 0; k < 3; ++k) {
+          double& value = corners[3 * corner + k];
+          if (!tokens_.next_number(value)) {  // a long token, or not a number: read as a word
+            const std::string_view number = expect_word("a vertex coordinate");
+            if (!parse_number(number, value)) fail("vertex coordinate " + quoted(number) + " is not a finite number");
+          }
+        }
+      }
+      expect("endloop");
+      expect("endfacet");
+      on_facet(corners);
+    }
+  }
+
   static std::string quoted(std::string_view token) {
     if (token.empty()) return "the end of the file";
     std::string text(1, '\'');
@@ -314,6 +360,124 @@ class AsciiStlParser {
   std::uintmax_t size_;
   std::string hint_;
 };
+
+// ASCII on several threads: the text is read in windows of a part a
+// thread, cut at lines that begin with the word "facet" (every writer
+// puts one facet keyword a line); the parts are parsed at once, each in
+// place, then welded in order, so that the mesh is the one a
+// single pass gives. A part that fails, a window with no such line, or a
+// part that does not end as its place needs (inside a solid, or, the
+// last, outside) gives up: the file is then read again in one pass, which
+// finds the first error with its line number, or reads what the cuts could
+// not.
+constexpr std::size_t part_bytes = std::size_t{4} << 20;
+
+bool is_facet_line(std::string_view text, std::size_t line) {
+  while (line < text.size() && (text[line] == ' ' || text[line] == '\t')) ++line;
+  return text.size() - line > 5 && text.compare(line, 5, "facet") == 0 && is_space(text[line + 5]);
+}
+
+// The start of the first facet line after `from`, or npos.
+std::size_t facet_line_after(std::string_view text, std::size_t from) {
+  for (std::size_t newline = text.find('\n', from); newline != std::string_view::npos;
+       newline = text.find('\n', newline + 1)) {
+    if (is_facet_line(text, newline + 1)) return newline + 1;
+  }
+  return std::string_view::npos;
+}
+
+// The start of the last facet line after `from`, or npos.
+std::size_t last_facet_line(std::string_view text, std::size_t from) {
+  for (std::size_t newline = text.rfind('\n'); newline != std::string_view::npos && newline >= from;
+       newline = newline == 0 ? std::string_view::npos : text.rfind('\n', newline - 1)) {
+    if (is_facet_line(text, newline + 1)) return newline + 1;
+  }
+  return std::string_view::npos;
+}
+
+struct AsciiPart {
+  std::vector<double> points;                               // 9 a facet
+  std::vector<std::pair<std::size_t, std::string>> solids;  // begun at (facets before, name)
+  bool open_at_end = false;
+  bool failed = false;
+};
+
+std::optional<TriMesh> read_ascii_in_parts(std::FILE* file, const std::string& name, std::uintmax_t size,
+                                           std::size_t threads) {
+  TriMesh mesh;
+  const auto facets = static_cast<std::size_t>(size / 250) + 16;
+  mesh.triangles.reserve(facets);
+  mesh.triangle_patch.reserve(facets);
+  VertexWelder<double> welder(mesh.vertices, facets / 2);
+  std::vector<std::uint32_t> indices;
+  const std::size_t wanted = threads * part_bytes;
+  std::vector<char> window(wanted + part_bytes);  // [0, filled): the text not parsed yet
+  std::size_t filled = 0;
+  bool end_of_file = false, at_start = true;
+  while (!end_of_file) {
+    if (window.size() < filled + wanted) window.resize(filled + wanted);  // a long tail kept
+    const std::size_t got = std::fread(window.data() + filled, 1, wanted, file);
+    filled += got;
+    if (got < wanted) {
+      if (std::ferror(file)) throw std::runtime_error(name + ": read failed: " + std::strerror(errno));
+      end_of_file = true;
+    }
+    const std::string_view text(window.data(), filled);
+    std::vector<std::size_t> cuts = {0};
+    for (std::size_t k = 1; k < threads; ++k) {
+      const std::size_t cut = facet_line_after(text, std::max(cuts.back(), k * text.size() / threads));
+      if (cut == std::string_view::npos) break;
+      cuts.push_back(cut);
+    }
+    const std::size_t end = end_of_file ? text.size() : last_facet_line(text, cuts.back() + 1);
+    if (end == std::string_view::npos) return std::nullopt;
+    cuts.push_back(end);
+    std::vector<AsciiPart> parts(cuts.size() - 1);
+    parallel_for(parts.size(), parts.size(), [&](std::size_t p, std::size_t) {
+      try {
+        AsciiStlParser parser(text.substr(cuts[p], cuts[p + 1] - cuts[p]), name);
+        parts[p].open_at_end = parser.parse_part(at_start && p == 0, parts[p].points, parts[p].solids);
+      } catch (const ParseError&) {
+        parts[p].failed = true;
+      }
+    });
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const bool last = end_of_file && p + 1 == parts.size();
+      if (parts[p].failed || parts[p].open_at_end == last) return std::nullopt;
+      const std::vector<double>& points = parts[p].points;
+      const std::size_t count = points.size() / 9;
+      indices.resize(3 * count);
+      welder.add_all(points.data(), 3 * count, indices.data());
+      std::size_t solid = 0;
+      for (std::size_t f = 0; f < count; ++f) {
+        for (; solid < parts[p].solids.size() && parts[p].solids[solid].first == f; ++solid) {
+          mesh.patches.push_back(MeshPatch{parts[p].solids[solid].second, "", "", 0});
+        }
+        mesh.triangles.push_back({indices[3 * f], indices[3 * f + 1], indices[3 * f + 2]});
+        mesh.triangle_patch.push_back(static_cast<std::uint32_t>(mesh.patches.size() - 1));
+      }
+      for (; solid < parts[p].solids.size(); ++solid) {  // solids begun after the part's last facet
+        mesh.patches.push_back(MeshPatch{parts[p].solids[solid].second, "", "", 0});
+      }
+    }
+    std::memmove(window.data(), window.data() + end, filled - end);
+    filled -= end;
+    at_start = false;
+  }
+  if (mesh.patches.empty()) return std::nullopt;
+  return mesh;
+}
+
+// An ASCII STL: in parts when it is large enough and there are threads for
+// them, else, or when the parts give up, in one pass.
+TriMesh read_ascii(std::FILE* file, const std::string& name, std::uintmax_t size, const std::string& hint) {
+  const std::size_t threads = std::min<std::size_t>(default_thread_count(), size / part_bytes);
+  if (threads >= 2) {
+    if (std::optional<TriMesh> mesh = read_ascii_in_parts(file, name, size, threads)) return std::move(*mesh);
+    std::rewind(file);
+  }
+  return AsciiStlParser(file, name, size, hint).parse();
+}
 
 }  // namespace
 
@@ -354,7 +518,8 @@ TriMesh read_stl(const std::filesystem::path& path) {
     return static_cast<unsigned char>(c) < 0x09;
   });
   std::rewind(file.get());
-  return AsciiStlParser(file.get(), name, size, looks_binary ? " (read as ASCII because it begins with 'solid'; " + as_binary + ")" : "").parse();
+  return read_ascii(file.get(), name, size,
+                    looks_binary ? " (read as ASCII because it begins with 'solid'; " + as_binary + ")" : "");
 }
 
 }  // namespace vakhum

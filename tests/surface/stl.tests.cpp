@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -12,6 +13,7 @@
 #include "../test_support/scratch.h"
 #include "vakhum/io/byte_order.h"
 #include "vakhum/io/input_file.h"
+#include "vakhum/io/parallel.h"
 #include "vakhum/io/parse_error.h"
 
 namespace vakhum {
@@ -160,6 +162,104 @@ TEST(Stl, binary_reports_the_first_bad_facet_of_the_file) {
   test::expect_parse_error([&] { read_stl(path); }, path.string(), 0,
                            "byte " + std::to_string(84 + 100'000 * 50 + 12 + 8 * 4) +
                                ": facet 100001, corner 3: coordinate is NaN or infinite");
+}
+
+// An ASCII STL of `facets` facets over a lattice (so that welding joins
+// corners far apart), a new solid every 9,973 facets, in the spelling and
+// line ending given; over 8 MiB from 40,000 facets, so that read_stl reads it
+// in parts on two or more threads.
+std::string lattice_ascii(std::size_t facets, const char* facet_word = "facet", const char* newline = "\n") {
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> step(-30, 30);
+  std::string text;
+  const auto line = [&](std::initializer_list<std::string_view> words) {
+    for (const std::string_view word : words) text.append(word);
+    text.append(newline);
+  };
+  line({"solid part0"});
+  for (std::size_t f = 0; f < facets; ++f) {
+    if (f > 0 && f % 9973 == 0) {
+      line({"endsolid part", std::to_string(f / 9973 - 1)});
+      line({"solid part", std::to_string(f / 9973)});
+    }
+    line({" ", facet_word, " normal 0 0 1"});
+    line({"  outer loop"});
+    for (int corner = 0; corner < 3; ++corner) {
+      std::string vertex = "   vertex";
+      for (int k = 0; k < 3; ++k) vertex.append(" ").append(std::to_string(0.125 * step(random))).append("00000001");
+      line({vertex});
+    }
+    line({"  endloop"});
+    line({" endfacet"});
+  }
+  line({"endsolid"});
+  return text;
+}
+
+// read_stl with `threads` threads.
+TriMesh read_stl_on(std::size_t threads, const std::filesystem::path& path) {
+  set_default_thread_count(threads);
+  try {
+    TriMesh mesh = read_stl(path);
+    set_default_thread_count(0);
+    return mesh;
+  } catch (...) {
+    set_default_thread_count(0);
+    throw;
+  }
+}
+
+void expect_same_mesh(const TriMesh& a, const TriMesh& b) {
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.triangle_patch, b.triangle_patch);
+  ASSERT_EQ(a.patches.size(), b.patches.size());
+  for (std::size_t i = 0; i < a.patches.size(); ++i) EXPECT_EQ(a.patches[i].name, b.patches[i].name);
+}
+
+TEST(Stl, ascii_read_in_parts_gives_the_mesh_of_one_pass) {
+  const ScratchDirectory dir;
+  for (const char* newline : {"\n", "\r\n"}) {
+    const std::string text = lattice_ascii(60'000, "facet", newline);
+    ASSERT_GT(text.size(), std::size_t{12} << 20);
+    const auto path = dir.write("lattice.stl", text);
+    const TriMesh one_pass = read_stl_on(1, path);
+    ASSERT_EQ(one_pass.triangles.size(), 60'000u);
+    ASSERT_EQ(one_pass.patches.size(), 7u);
+    EXPECT_EQ(one_pass.patches[6].name, "part6");
+    EXPECT_LT(one_pass.vertices.size(), 61u * 61u * 61u);
+    for (std::size_t threads : {2, 3, 5}) expect_same_mesh(read_stl_on(threads, path), one_pass);
+  }
+  // No line begins with "facet" (a writer's capitals): read in one pass.
+  const auto upper = dir.write("upper.stl", lattice_ascii(45'000, "FACET"));
+  expect_same_mesh(read_stl_on(2, upper), read_stl_on(1, upper));
+}
+
+TEST(Stl, ascii_read_in_parts_reports_the_first_error_with_its_line) {
+  std::string text = lattice_ascii(60'000);
+  // Damage the 50,000th facet's first vertex (the file's second half) and the 55,000th.
+  const auto line_of = [&](std::size_t offset) { return 1 + std::count(text.begin(), text.begin() + offset, '\n'); };
+  std::size_t bad = 0;
+  for (std::size_t n = 0; n < 50'000; ++n) bad = text.find(" facet", bad + 1);
+  bad = text.find("vertex", bad) + 7;
+  text[bad] = 'x';
+  const std::size_t line = line_of(bad);
+  std::size_t later = bad;
+  for (std::size_t n = 0; n < 5'000; ++n) later = text.find(" facet", later + 1);
+  text.replace(text.find("endloop", later), 7, "endloup");
+  const ScratchDirectory dir;
+  const auto path = dir.write("bad.stl", text);
+  for (std::size_t threads : {1, 2, 3}) {
+    set_default_thread_count(threads);
+    test::expect_parse_error([&] { read_stl(path); }, path.string(), line, "is not a finite number");
+    set_default_thread_count(0);
+  }
+  // Cut short inside a facet: the end of the file where a coordinate was expected.
+  const auto short_path = dir.write("short.stl", text.substr(0, bad));
+  set_default_thread_count(2);
+  test::expect_parse_error([&] { read_stl(short_path); }, short_path.string(), line,
+                           "expected a vertex coordinate, found the end of the file");
+  set_default_thread_count(0);
 }
 
 TEST(Stl, binary_is_told_by_its_size_even_when_the_header_begins_with_solid) {
