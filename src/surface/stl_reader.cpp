@@ -11,6 +11,7 @@
 // holds the mesh and its weld table but never the whole file. Stored normals
 // are ignored (writers recompute them from the winding).
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -361,16 +362,16 @@ class AsciiStlParser {
   std::string hint_;
 };
 
-// ASCII on several threads: the text is read in windows of a part a
-// thread, cut at lines that begin with the word "facet" (every writer
-// puts one facet keyword a line); the parts are parsed at once, each in
-// place, then welded in order, so that the mesh is the one a
-// single pass gives. A part that fails, a window with no such line, or a
-// part that does not end as its place needs (inside a solid, or, the
+// ASCII on several threads: the text is read in windows of 2 MiB a thread,
+// cut at lines that begin with the word "facet" (every writer puts one
+// facet keyword a line); the parts are parsed at once, each in place, and
+// welded in order while the next window is parsed, so that the mesh is the
+// one a single pass gives. A part that fails, a window with no such line,
+// or a part that does not end as its place needs (inside a solid, or, the
 // last, outside) gives up: the file is then read again in one pass, which
-// finds the first error with its line number, or reads what the cuts could
-// not.
-constexpr std::size_t part_bytes = std::size_t{4} << 20;
+// finds the first error with its line number, or reads what the cuts
+// could not.
+constexpr std::size_t window_bytes_a_thread = std::size_t{2} << 20;
 
 bool is_facet_line(std::string_view text, std::size_t line) {
   while (line < text.size() && (text[line] == ' ' || text[line] == '\t')) ++line;
@@ -410,40 +411,11 @@ std::optional<TriMesh> read_ascii_in_parts(std::FILE* file, const std::string& n
   mesh.triangle_patch.reserve(facets);
   VertexWelder<double> welder(mesh.vertices, facets / 2);
   std::vector<std::uint32_t> indices;
-  const std::size_t wanted = threads * part_bytes;
-  std::vector<char> window(wanted + part_bytes);  // [0, filled): the text not parsed yet
-  std::size_t filled = 0;
-  bool end_of_file = false, at_start = true;
-  while (!end_of_file) {
-    if (window.size() < filled + wanted) window.resize(filled + wanted);  // a long tail kept
-    const std::size_t got = std::fread(window.data() + filled, 1, wanted, file);
-    filled += got;
-    if (got < wanted) {
-      if (std::ferror(file)) throw std::runtime_error(name + ": read failed: " + std::strerror(errno));
-      end_of_file = true;
-    }
-    const std::string_view text(window.data(), filled);
-    std::vector<std::size_t> cuts = {0};
-    for (std::size_t k = 1; k < threads; ++k) {
-      const std::size_t cut = facet_line_after(text, std::max(cuts.back(), k * text.size() / threads));
-      if (cut == std::string_view::npos) break;
-      cuts.push_back(cut);
-    }
-    const std::size_t end = end_of_file ? text.size() : last_facet_line(text, cuts.back() + 1);
-    if (end == std::string_view::npos) return std::nullopt;
-    cuts.push_back(end);
-    std::vector<AsciiPart> parts(cuts.size() - 1);
-    parallel_for(parts.size(), parts.size(), [&](std::size_t p, std::size_t) {
-      try {
-        AsciiStlParser parser(text.substr(cuts[p], cuts[p + 1] - cuts[p]), name);
-        parts[p].open_at_end = parser.parse_part(at_start && p == 0, parts[p].points, parts[p].solids);
-      } catch (const ParseError&) {
-        parts[p].failed = true;
-      }
-    });
+  // Welds a window's parts into the mesh, in order: false when one failed
+  // or ends out of its place (inside a solid, or, the file's last, outside).
+  const auto weld = [&](const std::vector<AsciiPart>& parts, bool last_window) {
     for (std::size_t p = 0; p < parts.size(); ++p) {
-      const bool last = end_of_file && p + 1 == parts.size();
-      if (parts[p].failed || parts[p].open_at_end == last) return std::nullopt;
+      if (parts[p].failed || parts[p].open_at_end == (last_window && p + 1 == parts.size())) return false;
       const std::vector<double>& points = parts[p].points;
       const std::size_t count = points.size() / 9;
       indices.resize(3 * count);
@@ -460,9 +432,60 @@ std::optional<TriMesh> read_ascii_in_parts(std::FILE* file, const std::string& n
         mesh.patches.push_back(MeshPatch{parts[p].solids[solid].second, "", "", 0});
       }
     }
+    return true;
+  };
+  // Each window is parsed in two parts a thread while the window before it
+  // is welded, one task beside them; the parts' memory is kept from window
+  // to window.
+  const std::size_t wanted = threads * window_bytes_a_thread, parts_a_window = 2 * threads;
+  std::vector<char> window(wanted + window_bytes_a_thread);  // [0, filled): the text not parsed yet
+  std::size_t filled = 0;
+  std::array<std::vector<AsciiPart>, 2> window_parts;  // of this window, and of the one before
+  bool end_of_file = false, at_start = true, welded = true;
+  for (std::size_t w = 0; !end_of_file; ++w) {
+    if (window.size() < filled + wanted) window.resize(filled + wanted);  // a long tail kept
+    const std::size_t got = std::fread(window.data() + filled, 1, wanted, file);
+    filled += got;
+    if (got < wanted) {
+      if (std::ferror(file)) throw std::runtime_error(name + ": read failed: " + std::strerror(errno));
+      end_of_file = true;
+    }
+    const std::string_view text(window.data(), filled);
+    std::vector<std::size_t> cuts = {0};
+    for (std::size_t k = 1; k < parts_a_window; ++k) {
+      const std::size_t cut = facet_line_after(text, std::max(cuts.back(), k * text.size() / parts_a_window));
+      if (cut == std::string_view::npos) break;
+      cuts.push_back(cut);
+    }
+    const std::size_t end = end_of_file ? text.size() : last_facet_line(text, cuts.back() + 1);
+    if (end == std::string_view::npos) return std::nullopt;
+    cuts.push_back(end);
+    std::vector<AsciiPart>& current = window_parts[w % 2];
+    const std::vector<AsciiPart>& before = window_parts[(w + 1) % 2];
+    current.resize(cuts.size() - 1);
+    for (AsciiPart& part : current) {
+      part.points.clear();
+      part.solids.clear();
+      part.failed = false;
+    }
+    parallel_for(current.size() + 1, threads, [&](std::size_t task, std::size_t) {
+      if (task == 0) {
+        if (w > 0) welded = weld(before, false);
+        return;
+      }
+      AsciiPart& part = current[task - 1];
+      try {
+        AsciiStlParser parser(text.substr(cuts[task - 1], cuts[task] - cuts[task - 1]), name);
+        part.open_at_end = parser.parse_part(at_start && task == 1, part.points, part.solids);
+      } catch (const ParseError&) {
+        part.failed = true;
+      }
+    });
+    if (!welded) return std::nullopt;
     std::memmove(window.data(), window.data() + end, filled - end);
     filled -= end;
     at_start = false;
+    if (end_of_file && !weld(current, true)) return std::nullopt;
   }
   if (mesh.patches.empty()) return std::nullopt;
   return mesh;
@@ -471,7 +494,7 @@ std::optional<TriMesh> read_ascii_in_parts(std::FILE* file, const std::string& n
 // An ASCII STL: in parts when it is large enough and there are threads for
 // them, else, or when the parts give up, in one pass.
 TriMesh read_ascii(std::FILE* file, const std::string& name, std::uintmax_t size, const std::string& hint) {
-  const std::size_t threads = std::min<std::size_t>(default_thread_count(), size / part_bytes);
+  const std::size_t threads = std::min<std::size_t>(default_thread_count(), size / window_bytes_a_thread);
   if (threads >= 2) {
     if (std::optional<TriMesh> mesh = read_ascii_in_parts(file, name, size, threads)) return std::move(*mesh);
     std::rewind(file);

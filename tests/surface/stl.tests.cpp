@@ -166,8 +166,8 @@ TEST(Stl, binary_reports_the_first_bad_facet_of_the_file) {
 
 // An ASCII STL of `facets` facets over a lattice (so that welding joins
 // corners far apart), a new solid every 9,973 facets, in the spelling and
-// line ending given; over 8 MiB from 40,000 facets, so that read_stl reads it
-// in parts on two or more threads.
+// line ending given; over 4 MiB from 20,000 facets, so that read_stl reads it
+// in parts, several windows of them, on two or more threads.
 std::string lattice_ascii(std::size_t facets, const char* facet_word = "facet", const char* newline = "\n") {
   std::mt19937 random(11);
   std::uniform_int_distribution<int> step(-30, 30);
