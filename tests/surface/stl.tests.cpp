@@ -262,6 +262,41 @@ TEST(Stl, ascii_read_in_parts_reports_the_first_error_with_its_line) {
   set_default_thread_count(0);
 }
 
+// Damage of every kind a part could meet (a byte changed, a line cut out,
+// a stray facet line, an early endsolid): read in parts, each copy gives the
+// mesh or the error (message and line) of one pass.
+TEST(Stl, ascii_read_in_parts_agrees_with_one_pass_on_damaged_files) {
+  const std::string clean = lattice_ascii(25'000);
+  std::mt19937 random(5);
+  const ScratchDirectory dir;
+  const std::vector<std::string> insertions = {"x", "\n", " facet normal 0 0 1\n", "endsolid\n", "endsolid a\nsolid b\n",
+                                               "\nfacet", "1e999 "};
+  for (int trial = 0; trial < 24; ++trial) {
+    std::string text = clean;
+    const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 100)(random);
+    switch (trial % 3) {
+      case 0: text[at] = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(random)); break;
+      case 1: text.erase(at, std::uniform_int_distribution<std::size_t>(1, 300)(random)); break;
+      default: text.insert(at, insertions[static_cast<std::size_t>(trial / 3) % insertions.size()]); break;
+    }
+    const auto path = dir.write("damaged.stl", text);
+    std::string one_pass_error;
+    TriMesh one_pass;
+    try {
+      one_pass = read_stl_on(1, path);
+    } catch (const ParseError& error) {
+      one_pass_error = error.what();
+    }
+    try {
+      const TriMesh in_parts = read_stl_on(2, path);
+      EXPECT_EQ(one_pass_error, "") << "trial " << trial;
+      expect_same_mesh(in_parts, one_pass);
+    } catch (const ParseError& error) {
+      EXPECT_EQ(error.what(), one_pass_error) << "trial " << trial;
+    }
+  }
+}
+
 TEST(Stl, binary_is_told_by_its_size_even_when_the_header_begins_with_solid) {
   const ScratchDirectory dir;
   const TriMesh mesh = read_stl(dir.write("s.stl", binary_stl("solid looks like ASCII", two_facets)));
