@@ -64,10 +64,9 @@ void add_outputs(const AnimateOptions& o, const fs::path& output, Outputs& outpu
   }
   if (o.bake.empty()) return;
   const fs::path bake(o.bake);
-  const std::string format_name = !o.bake_format.empty() ? o.bake_format
-                                  : bake.extension() == ".pvd" || bake.extension().empty() ? "vtk"
-                                                                                            : "float32";
-  outputs.bake_format = option_value("--bake-format", [&] { return parse_bake_format(format_name); });
+  outputs.bake_format = o.bake_format.empty()
+                            ? default_bake_format(bake)
+                            : option_value("--bake-format", [&] { return parse_bake_format(o.bake_format); });
   const bool vtk = outputs.bake_format == BakeFormat::vtk_series;
   const fs::path folder = bake.has_filename() ? bake : bake.parent_path();
   outputs.bake = add_output(outputs.set, bake,

@@ -505,6 +505,11 @@ BakeFormat parse_bake_format(std::string_view name) {
   throw InputError("bake format \"" + std::string(name) + "\": expected float32, float64, int16 or vtk");
 }
 
+BakeFormat default_bake_format(const std::filesystem::path& out) {
+  const std::filesystem::path extension = out.extension();
+  return extension == ".pvd" || extension.empty() ? BakeFormat::vtk_series : BakeFormat::binary_float32;
+}
+
 BakeSummary bake_vertices(const Trial& trial, const std::vector<PosedBone>& bones, const std::filesystem::path& out,
                           BakeFormat format, const ProgressCallback& progress) {
   const BakePlan plan = plan_bake(trial, bones);

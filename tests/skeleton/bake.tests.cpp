@@ -445,6 +445,13 @@ TEST(BakeVertices, int16_refuses_a_bone_too_large_for_its_bound_and_writes_nothi
   EXPECT_TRUE(std::filesystem::is_empty(folder));
 }
 
+TEST(DefaultBakeFormat, is_the_vtk_series_for_a_collection_or_a_folder_and_float32_otherwise) {
+  EXPECT_EQ(default_bake_format("out/walk.pvd"), BakeFormat::vtk_series);
+  EXPECT_EQ(default_bake_format("out/walk"), BakeFormat::vtk_series);
+  EXPECT_EQ(default_bake_format("out/walk/"), BakeFormat::vtk_series);
+  EXPECT_EQ(default_bake_format("out/walk.bin"), BakeFormat::binary_float32);
+}
+
 TEST(ParseBakeFormat, knows_the_four_names_and_lists_them_otherwise) {
   EXPECT_EQ(parse_bake_format("float32"), BakeFormat::binary_float32);
   EXPECT_EQ(parse_bake_format("float64"), BakeFormat::binary_float64);

@@ -42,6 +42,11 @@ enum class BakeFormat {
 /// "float32", "float64", "int16" or "vtk" -> the format; InputError listing them otherwise.
 BakeFormat parse_bake_format(std::string_view name);
 
+/// The format a bake written to `out` has unless one is named: the VTK
+/// series for a .pvd collection or a folder (no extension, or a trailing
+/// '/'), float32 otherwise (OUT.bin).
+BakeFormat default_bake_format(const std::filesystem::path& out);
+
 /// Magic of the binary header ("format" field), and its version.
 inline constexpr std::string_view bake_format_name = "vakhum-bake";
 inline constexpr int bake_format_version = 1;
