@@ -1,6 +1,7 @@
 #include "loadable_module.h"
 
 #include <dlfcn.h>
+#include <link.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -16,12 +17,21 @@ namespace vakhum {
 namespace {
 
 // The folder of the program or shared object that holds this code: the
-// executable, a test, or the Python module.
+// executable, a test, or the Python module. The loader names a shared
+// object by the path it loaded; the program has no name of its own there
+// (dladdr would give argv[0], "vakhum" when run from PATH), so it is
+// /proc/self/exe.
 fs::path caller_folder() {
   Dl_info info{};
-  if (dladdr(reinterpret_cast<const void*>(&caller_folder), &info) == 0 || info.dli_fname == nullptr) return {};
+  link_map* map = nullptr;
+  if (dladdr1(reinterpret_cast<const void*>(&caller_folder), &info, reinterpret_cast<void**>(&map),
+              RTLD_DL_LINKMAP) == 0 ||
+      map == nullptr) {
+    return {};
+  }
   std::error_code error;
-  const fs::path caller = fs::weakly_canonical(info.dli_fname, error);
+  const fs::path caller = map->l_name[0] == '\0' ? fs::read_symlink("/proc/self/exe", error)
+                                                   : fs::weakly_canonical(map->l_name, error);
   return error ? fs::path() : caller.parent_path();
 }
 
@@ -54,7 +64,7 @@ const void* load_module_table(const char* file, const char* entry, const char* w
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     throw ModuleError(failure + "cannot be loaded: " + dlerror() +
-                     " (VAKHUM_MODULE_DIR can name the folder that holds it; docs/building.md)");
+                      " (VAKHUM_MODULE_DIR can name the folder that holds it; docs/building.md)");
   }
   using Entry = const void* (*)();
   const auto function = reinterpret_cast<Entry>(dlsym(handle, entry));
@@ -63,8 +73,8 @@ const void* load_module_table(const char* file, const char* entry, const char* w
   const auto* stamp = static_cast<const ModuleStamp*>(table);
   if (std::strcmp(stamp->version, version) != 0 || stamp->table_bytes != table_bytes) {
     throw ModuleError(failure + "was built for another vakhum (version " + stamp->version + ", a table of " +
-                     std::to_string(stamp->table_bytes) + " bytes; this one: " + version + ", " +
-                     std::to_string(table_bytes) + " bytes): install both from one build");
+                      std::to_string(stamp->table_bytes) + " bytes; this one: " + version + ", " +
+                      std::to_string(table_bytes) + " bytes): install both from one build");
   }
   tables.emplace(entry, table);
   return table;

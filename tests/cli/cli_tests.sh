@@ -392,6 +392,8 @@ check "ct info without the DICOM module: the loader's reason" contains "$message
 check "--version without the modules" env VAKHUM_MODULE_DIR="$work/no_modules" "$VAKHUM" --version
 check "GDCM and libpq are not loaded at start-up" \
   test "$(LD_DEBUG=libs "$VAKHUM" --version 2>&1 | grep -c 'calling init: .*lib\(gdcm\|pq\)')" -eq 0
+check "the DICOM module is found when vakhum is run from PATH" \
+  env PATH="$(dirname "$VAKHUM"):$PATH" vakhum --quiet ct info "$zipdir/loose/ct"
 check "GDCM is loaded for DICOM" \
   test "$(LD_DEBUG=libs "$VAKHUM" ct info "$zipdir/loose/ct" 2>&1 | grep -c 'calling init: .*libgdcmDICT')" -eq 1
 check "mesh info without the modules" env VAKHUM_MODULE_DIR="$work/no_modules" "$VAKHUM" --quiet mesh info "$zipdir/loose/femur.stl"
