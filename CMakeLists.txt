@@ -191,6 +191,7 @@ add_library(vakhum
   src/imaging/dicom_module.cpp
   src/imaging/dicom_scan.cpp
   src/imaging/ct_dataset.cpp
+  src/imaging/ct_input.cpp
   src/imaging/volume_stacking.cpp
   src/imaging/volume_sampler.cpp
   src/imaging/volume_resampling.cpp

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "vakhum/imaging/contour_output.h"
 #include "vakhum/imaging/ct_dataset.h"
+#include "vakhum/imaging/ct_input.h"
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/nifti.h"
 #include "vakhum/imaging/nrrd.h"
@@ -26,23 +27,6 @@
 
 namespace vakhum::cli {
 namespace {
-
-std::vector<CtDataset> scan_datasets(const Globals& globals, const std::string& folder) {
-  const DicomScan scan = scan_dicom(folder, 0, progress_reporter(globals, "scanning " + folder));
-  for (const auto& problem : scan.problems) note(globals, "note: " + problem);
-  auto datasets = group_ct_datasets(scan.slices);
-  if (datasets.empty()) {
-    throw InputError(folder + ": no DICOM CT image found (" + std::to_string(scan.files) + " file(s) looked at)");
-  }
-  return datasets;
-}
-
-void note_problems(const Globals& globals, const CtDataset& dataset) {
-  for (const auto& problem : dataset.problems) note(globals, "note: " + problem);
-  for (const auto& series : dataset.series) {
-    for (const auto& problem : series.problems) note(globals, "note: " + problem);
-  }
-}
 
 std::string fixed(double value, int decimals) {
   char text[48];
@@ -270,26 +254,15 @@ void run_ct_export(const Globals& globals, const CtExportOptions& o) {
 }  // namespace
 
 Volume load_ct_dataset(const Globals& globals, const std::string& folder, std::size_t choice) {
-  if (volume_file_format(folder)) {  // one file, one dataset
-    if (choice != 1) {
-      throw CLI::ValidationError("--dataset", folder + " is one volume: there is only dataset 1");
-    }
-    return read_volume_file(folder);
+  CtInput input = open_ct(folder, 0, progress_reporter(globals, "scanning " + folder));
+  std::size_t index = 0;
+  try {
+    index = ct_dataset_index(input, choice);
+  } catch (const InputError& error) {  // a --dataset that the input does not have
+    throw CLI::ValidationError("--dataset", error.what());
   }
-  const auto datasets = scan_datasets(globals, folder);
-  if (choice < 1 || choice > datasets.size()) {
-    throw CLI::ValidationError("--dataset", "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder +
-                                                " (see `vakhum ct info`)");
-  }
-  if (datasets.size() > 1) {
-    note(globals, "note: " + folder + " holds " + std::to_string(datasets.size()) + " datasets; using dataset " +
-                      std::to_string(choice) + " (--dataset)");
-  }
-  const CtDataset& dataset = datasets[choice - 1];
-  note_problems(globals, dataset);
-  std::vector<std::string> problems;
-  Volume volume = load_volume(dataset, problems, 0, progress_reporter(globals, "loading " + folder));
-  for (const auto& problem : problems) note(globals, "note: " + problem);
+  Volume volume = load_ct(input, index, 0, progress_reporter(globals, "loading " + folder));
+  for (const std::string& problem : input.notes) note(globals, "note: " + problem);
   return volume;
 }
 

@@ -12,7 +12,7 @@
 
 #include "bindings.h"
 #include "vakhum/imaging/ct_dataset.h"
-#include "vakhum/imaging/dicom_scan.h"
+#include "vakhum/imaging/ct_input.h"
 #include "vakhum/imaging/fiducial_table.h"
 #include "vakhum/imaging/find_fiducials.h"
 #include "vakhum/imaging/nifti.h"
@@ -21,6 +21,7 @@
 #include "vakhum/imaging/volume.h"
 #include "vakhum/imaging/volume_resampling.h"
 #include "vakhum/imaging/volume_sampler.h"
+#include "vakhum/imaging/volume_file.h"
 #include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/io/parse_error.h"
 
@@ -82,48 +83,14 @@ py::dict dataset_info(const CtDataset& d) {
   return out;
 }
 
-std::vector<CtDataset> scan_datasets(const std::filesystem::path& folder, std::size_t threads,
-                                     std::vector<std::string>& problems) {
-  DicomScan scan = scan_dicom(folder, threads);
-  problems = std::move(scan.problems);
-  auto datasets = group_ct_datasets(std::move(scan.slices));
-  if (datasets.empty()) {
-    throw InputError(folder.string() + ": no DICOM CT image found (" + std::to_string(scan.files) +
-                     " file(s) looked at)");
-  }
-  return datasets;
-}
-
-// The dataset `choice` names: its number from 1 (as `vakhum ct info` lists
-// them and `--dataset` takes), or its StudyInstanceUID or FrameOfReferenceUID.
-std::size_t dataset_index(const std::vector<CtDataset>& datasets, const std::variant<std::size_t, std::string>& choice,
-                          const std::filesystem::path& folder) {
-  const std::string listing = "there are " + std::to_string(datasets.size()) + " dataset(s) in " + folder.string() +
-                              " (see vakhum.ct_datasets)";
-  if (const auto* number = std::get_if<std::size_t>(&choice)) {
-    if (*number < 1 || *number > datasets.size()) throw InputError("dataset " + std::to_string(*number) + ": " + listing);
-    return *number - 1;
-  }
-  const std::string& uid = std::get<std::string>(choice);
-  for (std::size_t i = 0; i < datasets.size(); ++i) {
-    if (datasets[i].study_uid == uid || datasets[i].frame_of_reference_uid == uid) return i;
-  }
-  throw InputError("no dataset with study or frame of reference UID " + uid + ": " + listing);
-}
-
-Volume read_ct(const std::filesystem::path& folder, const std::variant<std::size_t, std::string>& choice,
-               std::size_t threads) {
-  std::vector<std::string> problems;
+Volume read_ct_warning(const std::filesystem::path& path, const CtDatasetChoice& choice, std::size_t threads) {
+  std::vector<std::string> notes;
   Volume volume;
   {
     py::gil_scoped_release release;
-    const auto datasets = scan_datasets(folder, threads, problems);
-    const CtDataset& dataset = datasets[dataset_index(datasets, choice, folder)];
-    problems.insert(problems.end(), dataset.problems.begin(), dataset.problems.end());
-    for (const auto& series : dataset.series) problems.insert(problems.end(), series.problems.begin(), series.problems.end());
-    volume = load_volume(dataset, problems, threads);
+    volume = read_ct(path, choice, notes, threads);
   }
-  for (const auto& problem : problems) warn(problem);
+  for (const auto& note : notes) warn(note);
   return volume;
 }
 
@@ -249,7 +216,12 @@ void bind_imaging(py::module_& m) {
         std::vector<CtDataset> datasets;
         {
           py::gil_scoped_release release;
-          datasets = scan_datasets(folder, threads, problems);
+          if (volume_file_format(folder)) {
+            throw InputError(folder.string() + " is one volume file (NRRD or NIfTI), not DICOM: read_ct reads it");
+          }
+          CtInput input = open_ct(folder, threads);
+          datasets = std::move(input.datasets);
+          problems = std::move(input.notes);
         }
         for (const auto& problem : problems) warn(problem);
         py::list out;
@@ -262,8 +234,9 @@ void bind_imaging(py::module_& m) {
       "frame_of_reference_uid, z_range and coverage in mm, stacked_slices, sequences with their\n"
       "thickness, spacing, pixel_spacing (row, column) mm, size, z_range, problems). Files that are not\n"
       "images are reported as warnings. InputError if there is no CT image.");
-  m.def("read_ct", &read_ct, py::arg("folder"), py::arg("dataset") = std::size_t{1}, py::arg("threads") = 0,
-        "The CT dataset of a folder (guide chapter II; a folder, a zip archive or one file) as a Volume:\n"
+  m.def("read_ct", &read_ct_warning, py::arg("folder"), py::arg("dataset") = std::size_t{1}, py::arg("threads") = 0,
+        "The CT dataset of a folder (guide chapter II; a folder, a zip archive or one file; or one NRRD\n"
+        "or NIfTI volume file, dataset 1) as a Volume:\n"
         "its sequences stacked in the CT frame, thinner slices winning where they overlap (Table 1).\n"
         "dataset: the number from 1 as ct_datasets() lists them (`vakhum ct slice --dataset`), or the\n"
         "dataset's StudyInstanceUID or FrameOfReferenceUID. Problems found (gaps, duplicate positions,\n"

@@ -35,6 +35,7 @@ add_executable(vakhum_tests
   surface/model_resolution.tests.cpp
   surface/plane_section.tests.cpp
   imaging/ct_dataset.tests.cpp
+  imaging/ct_input.tests.cpp
   imaging/dicom_pixels.tests.cpp
   imaging/reslice.tests.cpp
   imaging/volume_io.tests.cpp

@@ -215,6 +215,12 @@ def test_export_reads_back_in_nibabel_and_as_nrrd(volume, dicom, cli, tmp_path):
     np.testing.assert_array_equal(np.frombuffer(raw, "<i2").reshape(uniform.shape), uniform.array)
     np.testing.assert_array_equal(vakhum.read_nrrd(tmp_path / "v.nrrd").array, uniform.array)
     np.testing.assert_array_equal(vakhum.read_nifti(tmp_path / "v.nii").array, uniform.array)
+    # read_ct takes a volume file as dataset 1, as the CLI's ct commands do.
+    np.testing.assert_array_equal(vakhum.read_ct(tmp_path / "v.nii").array, uniform.array)
+    with pytest.raises(vakhum.InputError, match="only dataset 1"):
+        vakhum.read_ct(tmp_path / "v.nrrd", dataset=2)
+    with pytest.raises(vakhum.InputError, match="not DICOM"):
+        vakhum.ct_datasets(tmp_path / "v.nrrd")
 
 
 def test_fiducials_are_the_truths(tree, volume, tmp_path):
