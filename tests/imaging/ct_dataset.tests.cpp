@@ -144,12 +144,7 @@ TEST(CtDataset, coverage_beyond_1000_mm_is_reported) {
 
 TEST(CtDataset, series_of_another_pixel_grid_form_a_dataset_of_their_own) {
   ScratchDirectory scratch;
-  test::SyntheticStudy study = test::new_study();
-  study.size = 8;
-  test::write_synthetic_series(scratch / "a", study, {positions(0, 4, 1), 1.0, 1, "a"});
-  test::SyntheticStudy coarse = study;
-  coarse.pixel = 1.6;
-  test::write_synthetic_series(scratch / "b", coarse, {positions(5, 20, 3), 3.0, 2, "b"});
+  test::write_two_pixel_grids(scratch.operator/(""));
   const auto datasets = group_ct_datasets(scan_dicom(scratch.operator/("")).slices);
   ASSERT_EQ(datasets.size(), 2u);
   EXPECT_TRUE(any_problem_contains(all_problems(datasets), "in-plane grid differs"));

@@ -11,24 +11,14 @@
 namespace vakhum {
 namespace {
 
-using test::positions;
-
 bool any_contains(const std::vector<std::string>& notes, const std::string& text) {
   return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) { return n.find(text) != std::string::npos; });
 }
 
-// Two datasets in one folder: 5 slices of 8 x 8 pixels and 6 slices of
-// pixels 1.6 times as large, which cannot stack with them (ct_dataset.h).
+// Two datasets in one folder (synthetic_ct.h).
 struct TwoDatasets {
   ScratchDirectory scratch;
-  TwoDatasets() {
-    test::SyntheticStudy study = test::new_study();
-    study.size = 8;
-    test::write_synthetic_series(scratch / "ct/a", study, {positions(0, 4, 1), 1.0, 1, "a"});
-    test::SyntheticStudy coarse = study;
-    coarse.pixel = 1.6;
-    test::write_synthetic_series(scratch / "ct/b", coarse, {positions(5, 20, 3), 3.0, 2, "b"});
-  }
+  TwoDatasets() { test::write_two_pixel_grids(scratch / "ct"); }
 };
 
 TEST(CtInput, a_dataset_is_chosen_by_its_number_from_1_or_its_uid_and_a_bad_choice_names_the_count) {

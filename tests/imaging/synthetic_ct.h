@@ -174,4 +174,16 @@ inline void write_two_sequences(const std::filesystem::path& folder, const Synth
   write_synthetic_series(folder / "seq2", study, {positions(36, 120, 3), 3.0, 2, "diaphysis 3 mm"}, 8);
 }
 
+/// Two datasets under `folder`/a and /b: 5 slices (z 0..4) of 8 x 8 pixels
+/// of 0.8 mm, and 6 (z 5..20, 3 mm) of pixels of 1.6 mm, a grid that cannot
+/// stack with the first.
+inline void write_two_pixel_grids(const std::filesystem::path& folder) {
+  SyntheticStudy study = new_study();
+  study.size = 8;
+  write_synthetic_series(folder / "a", study, {positions(0, 4, 1), 1.0, 1, "a"});
+  SyntheticStudy coarse = study;
+  coarse.pixel = 1.6;
+  write_synthetic_series(folder / "b", coarse, {positions(5, 20, 3), 3.0, 2, "b"});
+}
+
 }  // namespace vakhum::test
