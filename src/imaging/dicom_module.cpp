@@ -1,8 +1,10 @@
 // The public DICOM functions, forwarded to vakhum_dicom.so, which is loaded
 // on the first call (dicom_module.h). A thread count of 0 is resolved here,
-// where the program's --threads is known (io/parallel.h).
+// where the program's --threads is known (io/parallel.h), and the bytes of
+// this thread's InputBytesScope are looked up here (io/input_file.h).
 #include "dicom_module.h"
 
+#include "vakhum/io/input_file.h"
 #include "vakhum/io/parallel.h"
 
 namespace vakhum {
@@ -16,12 +18,14 @@ std::size_t threads_or_default(std::size_t threads) { return threads == 0 ? defa
 
 }  // namespace
 
-DicomSlice read_dicom_header(const std::filesystem::path& file) { return dicom().read_dicom_header(file); }
+DicomSlice read_dicom_header(const std::filesystem::path& file) {
+  return dicom().read_dicom_header(file, InputBytesScope::bytes_for(file));
+}
 
 std::string transfer_syntax_name(const std::string& uid) { return dicom().transfer_syntax_name(uid); }
 
 void decode_dicom_pixels(const DicomSlice& slice, std::int16_t* hu, std::vector<char>& buffer) {
-  dicom().decode_dicom_pixels(slice, hu, buffer);
+  dicom().decode_dicom_pixels(slice, hu, buffer, InputBytesScope::bytes_for(slice.file));
 }
 
 DicomLayout screen_dicom(std::istream& in, const std::string& name) { return dicom().screen_dicom(in, name); }

@@ -14,6 +14,7 @@
 #include "../test_support/skip.h"
 #include "python_check.h"
 #include "vakhum/imaging/ct_dataset.h"
+#include "vakhum/imaging/dicom_pixels.h"
 #include "vakhum/imaging/dicom_scan.h"
 #include "vakhum/imaging/volume_stacking.h"
 #include "vakhum/io/atomic_output.h"
@@ -198,6 +199,27 @@ TEST(DicomSeriesWriter, output_is_bit_identical_from_run_to_run_and_thread_count
   EXPECT_NE(c.study, b.study);
   EXPECT_NE(c.frame_of_reference, b.frame_of_reference);  // guide Figure 2: two frames
   EXPECT_NE(c.series, b.series);
+}
+
+// The catalog and the website hand the readers bytes already in memory
+// (InputBytesScope); the DICOM readers live in a module with its own copy
+// of the library, so the scope must reach it: here the path does not exist.
+TEST(DicomSeriesWriter, header_and_pixels_are_read_from_the_bytes_of_an_input_scope) {
+  const Volume volume = truth_volume();
+  const auto files = dicom_series_files(volume, sequence(2, 3.0), 4, 1, 1);
+  ASSERT_EQ(files.size(), 1u);
+  const ScratchDirectory scratch;
+  const std::filesystem::path absent = scratch / "not_on_disk.dcm";
+  const InputBytesScope scope(absent, files[0].second);
+  const DicomSlice slice = read_dicom_header(absent);
+  ASSERT_EQ(slice.columns, columns);
+  ASSERT_EQ(slice.rows, rows);
+  std::vector<std::int16_t> hu(columns * rows);
+  std::vector<char> buffer;
+  decode_dicom_pixels(slice, hu.data(), buffer);
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < columns; ++c) ASSERT_EQ(hu[c + columns * r], truth_hu(c, r, 4)) << c << ", " << r;
+  }
 }
 
 TEST(DicomSeriesWriter, uids_are_valid_and_fit_an_instance_number_under_any_root) {
