@@ -56,7 +56,9 @@ Volume load_ct(CtInput& input, std::size_t index, std::size_t threads,
                     " datasets; using dataset " + std::to_string(index + 1));
   }
   notes.insert(notes.end(), dataset.problems.begin(), dataset.problems.end());
-  for (const DicomSeries& series : dataset.series) notes.insert(notes.end(), series.problems.begin(), series.problems.end());
+  for (const DicomSeries& series : dataset.series) {
+    notes.insert(notes.end(), series.problems.begin(), series.problems.end());
+  }
   return load_volume(dataset, notes, threads, progress);
 }
 

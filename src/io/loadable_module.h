@@ -30,9 +30,10 @@ struct ModuleStamp {
 /// e.g. "vakhum_dicom.so") returns, loaded once and kept for the process.
 /// The module is looked for in $VAKHUM_MODULE_DIR when set, else in the
 /// build folder when the calling program lives there, else in $libdir/vakhum
-/// beside an installed executable, else in the configured $libdir/vakhum. Throws ModuleError naming `what` ("DICOM", "The
-/// PostgreSQL catalog"), the file and the loader's message when the module
-/// cannot be loaded or its stamp differs from `version` and `table_bytes`.
+/// beside an installed executable, else in the configured $libdir/vakhum.
+/// Throws ModuleError naming `what` ("DICOM", "The PostgreSQL catalog"), the
+/// file and the loader's message when the module cannot be loaded or its
+/// stamp differs from `version` and `table_bytes`.
 const void* load_module_table(const char* file, const char* entry, const char* what, const char* version,
                               std::uint32_t table_bytes);
 

@@ -12,7 +12,8 @@ namespace vakhum {
 namespace {
 
 bool any_contains(const std::vector<std::string>& notes, const std::string& text) {
-  return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) { return n.find(text) != std::string::npos; });
+  return std::any_of(notes.begin(), notes.end(),
+                     [&](const std::string& n) { return n.find(text) != std::string::npos; });
 }
 
 // Two datasets in one folder (synthetic_ct.h).
@@ -77,7 +78,8 @@ TEST(CtInput, a_folder_without_ct_images_says_how_many_files_it_looked_at) {
     open_ct(scratch / "notes");
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()), (scratch / "notes").string() + ": no DICOM CT image found (1 file(s) looked at)");
+    EXPECT_EQ(std::string(error.what()),
+              (scratch / "notes").string() + ": no DICOM CT image found (1 file(s) looked at)");
   }
 }
 

@@ -269,8 +269,8 @@ TEST(Stl, ascii_read_in_parts_agrees_with_one_pass_on_damaged_files) {
   const std::string clean = lattice_ascii(25'000);
   std::mt19937 random(5);
   const ScratchDirectory dir;
-  const std::vector<std::string> insertions = {"x", "\n", " facet normal 0 0 1\n", "endsolid\n", "endsolid a\nsolid b\n",
-                                               "\nfacet", "1e999 "};
+  const std::vector<std::string> insertions = {"x",         "\n", " facet normal 0 0 1\n", "endsolid\n",
+                                               "endsolid a\nsolid b\n", "\nfacet", "1e999 "};
   for (int trial = 0; trial < 24; ++trial) {
     std::string text = clean;
     const std::size_t at = std::uniform_int_distribution<std::size_t>(0, text.size() - 100)(random);

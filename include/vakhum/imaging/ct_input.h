@@ -35,7 +35,8 @@ struct CtInput {
 /// Reads a volume file, or scans the DICOM input (scan_dicom on `threads`,
 /// then group_ct_datasets). Throws InputError "PATH: no DICOM CT image found
 /// (N file(s) looked at)" when no dataset is found, and as the readers do.
-CtInput open_ct(const std::filesystem::path& path, std::size_t threads = 0, const std::function<void(std::size_t, std::size_t)>& progress = {});
+CtInput open_ct(const std::filesystem::path& path, std::size_t threads = 0,
+                const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// The index into the input's datasets of `choice`; InputError naming how
 /// many there are otherwise ("... only dataset 1" for a volume file).
@@ -44,7 +45,8 @@ std::size_t ct_dataset_index(const CtInput& input, const CtDatasetChoice& choice
 /// The dataset `index` of the input as one Volume (load_volume on `threads`),
 /// the problems of the dataset, its series and its slices appended to the
 /// input's notes, and, when there are several datasets, which one this is.
-Volume load_ct(CtInput& input, std::size_t index, std::size_t threads = 0, const std::function<void(std::size_t, std::size_t)>& progress = {});
+Volume load_ct(CtInput& input, std::size_t index, std::size_t threads = 0,
+               const std::function<void(std::size_t, std::size_t)>& progress = {});
 
 /// open_ct, ct_dataset_index and load_ct; the notes go to `notes`.
 Volume read_ct(const std::filesystem::path& path, const CtDatasetChoice& choice, std::vector<std::string>& notes,
